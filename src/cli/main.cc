@@ -1,0 +1,34 @@
+// teleopsim: the command-line entry point. Subcommands register in commands.h.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "src/cli/commands.h"
+#include "vehicle/errors.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"teleopsim: remote driving under 4G network delay, embedded in SUMO traffic.\n"
+               "Compares nodelay, delayed, smith (Smith predictor) and srpt (successive\n"
+               "reference-pose tracking with an on-vehicle NMPC) on SUMO scenarios."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "teleopsim 0.1.0");
+  teleopsim::cli::AddRunCommand(app);
+  teleopsim::cli::AddManeuverCommand(app);
+  teleopsim::cli::AddDelayCommand(app);
+  teleopsim::cli::AddSweepCommand(app);
+  teleopsim::cli::AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const teleopsim::InputError& e) {
+    std::fprintf(stderr, "teleopsim: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "teleopsim: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

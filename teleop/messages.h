@@ -1,0 +1,33 @@
+#pragma once
+// Packets exchanged between the vehicle and the control station. Every packet carries the
+// time it was sent (for frames: the capture time stamp, paper Section II-A), so the
+// receiver knows its downlink delay tau2 = arrival - capture.
+#include "vehicle/sim_time.h"
+
+namespace teleopsim::teleop {
+
+// Downlink, vehicle -> station, 30 fps (the "image frame" with its pose telemetry).
+struct StateFrame {
+  SimTime capture_time = 0;  // [us]
+  double x = 0, y = 0, yaw = 0;  // CG pose, world frame
+  double speed = 0;              // [m/s]
+  double beta = 0, yaw_rate = 0; // for the Smith predictor's P' initial state
+  double steer = 0;              // road-wheel angle [rad]
+};
+
+// Uplink, station -> vehicle, 30 Hz: steer command (nodelay, delayed, smith modes).
+struct SteerCommand {
+  SimTime send_time = 0;
+  double steer_rad = 0;       // road-wheel angle target
+  double speed_ref_mps = 0;   // cruise speed reference
+};
+
+// Uplink, station -> vehicle, 30 Hz: reference pose (srpt mode, paper Section II-C).
+struct PoseCommand {
+  SimTime send_time = 0;
+  double x = 0, y = 0, yaw = 0;  // target pose, world frame
+  double speed_ref_mps = 0;
+  double mu_cons = 0.9;          // conservative friction the operator assigns
+};
+
+}  // namespace teleopsim::teleop
