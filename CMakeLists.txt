@@ -35,6 +35,18 @@ find_package(SUMO REQUIRED HINTS /usr/share/sumo/cmake)
 add_library(teleopsim_warnings INTERFACE)
 target_compile_options(teleopsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+# teleopsim_library(NAME DIR DEPS...): a static library from DIR/*.cc, include root = repo.
+function(teleopsim_library name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cc)
+  if(NOT srcs)
+    message(STATUS "teleopsim: ${name} has no sources yet, skipped")
+    return()
+  endif()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE teleopsim_warnings)
+endfunction()
+
 add_subdirectory(vehicle)
 add_subdirectory(teleop)
 add_subdirectory(src)

@@ -5,7 +5,7 @@ include(GoogleTest)
 
 function(teleopsim_test_suite name dir label lib)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
-  if(NOT srcs)
+  if(NOT srcs OR NOT TARGET ${lib})
     return()
   endif()
   add_executable(${name} ${srcs})
