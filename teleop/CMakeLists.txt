@@ -1,3 +1,3 @@
 # teleop: delay models, FIFO channel, Stanley operator, Smith predictor, pose selector, NMPC.
 # Depends on vehicle, Eigen, Ipopt. No libsumo, no OpenCV.
-teleopsim_library(teleopsim_teleop ${CMAKE_CURRENT_SOURCE_DIR} teleopsim_vehicle PkgConfig::IPOPT)
+teleopsim_library(teleopsim_teleop ${CMAKE_CURRENT_SOURCE_DIR} teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT)
