@@ -1,0 +1,296 @@
+#include "src/sim/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "src/sim/yaml_reader.h"
+
+namespace teleopsim::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Smooth 0 -> 1 ramp over [0, 1] with zero slope at both ends: continuous heading.
+double CosRamp(double u) {
+  if (u <= 0) return 0.0;
+  if (u >= 1) return 1.0;
+  return 0.5 * (1.0 - std::cos(M_PI * u));
+}
+
+std::string Resolve(const std::string& scenario_file, const std::string& rel) {
+  const fs::path p(rel);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+std::string RequireFile(const YamlReader& r, const std::string& key) {
+  const std::string path = Resolve(r.file(), r.String(key));
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) r.Fail(key, "file not found: " + path);
+  return path;
+}
+
+teleop::DelaySpec ParseDelay(const YamlReader& r) {
+  r.AllowOnly({"model", "ms", "xi", "mu_ms", "sigma_ms", "file", "at_end"});
+  teleop::DelaySpec d;
+  const std::string model = r.Enum("model", {"constant", "gev", "trace"}, "constant");
+  if (model == "constant") {
+    d.kind = teleop::DelaySpec::Kind::kConstant;
+    d.constant_ms = r.InRange("ms", 0.0, 60'000.0);
+  } else if (model == "gev") {
+    d.kind = teleop::DelaySpec::Kind::kGev;
+    d.xi = r.InRange("xi", -1.0, 0.99, 0.29);
+    d.mu_ms = r.InRange("mu_ms", 0.0, 60'000.0, 200.0);
+    d.sigma_ms = r.Positive("sigma_ms", 9.0);
+    if (d.xi > 0 && d.mu_ms - d.sigma_ms / d.xi < 0)
+      r.Fail("mu_ms", "GEV lower bound mu - sigma/xi is negative: delays cannot be negative");
+  } else {
+    d.kind = teleop::DelaySpec::Kind::kTrace;
+    d.trace_path = RequireFile(r, "file");
+    d.trace_loop = r.Enum("at_end", {"loop", "stop"}, "loop") == "loop";
+  }
+  return d;
+}
+
+Maneuver ParseManeuver(const YamlReader& r) {
+  Maneuver m;
+  const std::string type = r.Enum("type", {"double_lane_change", "slalom"}, "");
+  if (type == "double_lane_change") {
+    r.AllowOnly({"type", "begin_m", "offset_m", "ramp_m", "hold_m"});
+    m.type = Maneuver::Type::kDoubleLaneChange;
+    m.offset_m = r.InRange("offset_m", -10.0, 10.0, 3.5);
+    m.ramp_m = r.Positive("ramp_m", 15.0);
+    m.hold_m = r.InRange("hold_m", 0.0, 1000.0, 15.0);
+  } else {
+    r.AllowOnly({"type", "begin_m", "amplitude_m", "wavelength_m", "cycles"});
+    m.type = Maneuver::Type::kSlalom;
+    m.amplitude_m = r.InRange("amplitude_m", -5.0, 5.0, 1.2);
+    m.wavelength_m = r.Positive("wavelength_m", 24.0);
+    m.cycles = r.Int("cycles", 3);
+    if (m.cycles < 1 || m.cycles > 100) r.Fail("cycles", "must be in [1, 100]");
+  }
+  m.begin_m = r.InRange("begin_m", 0.0, 1e5, 0.0);
+  return m;
+}
+
+std::vector<Eigen::Vector2d> ParsePolygon(const YamlReader& r, const std::string& key) {
+  std::vector<Eigen::Vector2d> poly;
+  for (const auto& p : r.List(key)) {
+    if (!p.node().IsSequence() || p.node().size() != 2) p.Fail("", "polygon vertex must be [x, y]");
+    double x = 0, y = 0;
+    if (!YAML::convert<double>::decode(p.node()[0], x) || !YAML::convert<double>::decode(p.node()[1], y))
+      p.Fail("", "polygon vertex must be two numbers");
+    poly.emplace_back(x, y);
+  }
+  if (poly.size() < 3) r.Fail(key, "a polygon needs at least 3 vertices");
+  return poly;
+}
+
+// Band (start_m..end_m) or polygon; shared by friction patches and wind zones.
+template <class Zone>
+void ParseExtent(const YamlReader& r, Zone& z) {
+  if (r.Has("polygon")) {
+    if (r.Has("start_m") || r.Has("end_m")) r.Fail("polygon", "give either polygon or start_m/end_m, not both");
+    z.polygon = ParsePolygon(r, "polygon");
+  } else {
+    z.start_m = r.InRange("start_m", 0.0, 1e6);
+    z.end_m = r.Number("end_m");
+    if (!(z.end_m > z.start_m)) r.Fail("end_m", "must be greater than start_m");
+    z.half_width_m = r.Positive("half_width_m", z.half_width_m);
+  }
+  z.blend_m = r.InRange("blend_m", 0.0, 100.0, z.blend_m);
+}
+
+}  // namespace
+
+double Maneuver::Length() const {
+  switch (type) {
+    case Type::kDoubleLaneChange: return 2 * ramp_m + hold_m;
+    case Type::kSlalom: return cycles * wavelength_m;
+    case Type::kNone: return 0.0;
+  }
+  return 0.0;
+}
+
+double Maneuver::Offset(double u) const {
+  switch (type) {
+    case Type::kDoubleLaneChange:
+      // Up over ramp_m, hold, back down over ramp_m (cosine ramps: continuous heading).
+      return offset_m * (CosRamp(u / ramp_m) - CosRamp((u - ramp_m - hold_m) / ramp_m));
+    case Type::kSlalom: {
+      if (u <= 0 || u >= Length()) return 0.0;
+      const double half = 0.5 * wavelength_m;
+      const double fade = std::min(CosRamp(u / half), CosRamp((Length() - u) / half));
+      return amplitude_m * fade * std::sin(2 * M_PI * u / wavelength_m);
+    }
+    case Type::kNone: return 0.0;
+  }
+  return 0.0;
+}
+
+Eigen::Vector2d WindZone::Velocity() const {
+  // Blowing FROM compass bearing b (clockwise from north): the air moves towards b + 180.
+  const double v = speed_kmh / 3.6;
+  const double b = from_deg * kDegToRad;
+  return Eigen::Vector2d(-v * std::sin(b), -v * std::cos(b));
+}
+
+double Scenario::SpeedKmh(const std::string& mode) const {
+  auto it = mode_speed_kmh.find(mode);
+  return it == mode_speed_kmh.end() ? speed_kmh : it->second;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  const YamlReader root = YamlReader::FromFile(path);
+  root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections", "road",
+                  "friction", "wind", "network", "operator", "srpt", "end"});
+  Scenario sc;
+  sc.file = path;
+  sc.name = root.String("name");
+  sc.seed = root.UInt64("seed", 1);
+
+  const YamlReader sumo = root.Child("sumo");
+  sumo.AllowOnly({"net", "demand", "step_s", "options"});
+  sc.net_file = RequireFile(sumo, "net");
+  if (sumo.Has("demand")) {
+    const auto files = sumo.Strings("demand");
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string p = Resolve(path, files[i]);
+      std::error_code ec;
+      if (!fs::is_regular_file(p, ec)) throw InputError(path, sumo.Field("demand") + "[" + std::to_string(i) + "]", "file not found: " + p);
+      sc.demand_files.push_back(p);
+    }
+  }
+  sc.sumo_step_s = sumo.InRange("step_s", 0.001, 1.0, 0.02);
+  // The plant ticks at 1 ms: the SUMO step must be a whole number of ticks.
+  const double ticks = sc.sumo_step_s * 1000.0;
+  if (std::abs(ticks - std::round(ticks)) > 1e-9) sumo.Fail("step_s", "must be a multiple of 0.001 s");
+  if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
+
+  const YamlReader ego = root.Child("ego");
+  ego.AllowOnly({"vehicle", "route", "start_m", "end_m", "reference"});
+  sc.vehicle_file = RequireFile(ego, "vehicle");
+  const YamlReader route = ego.Child("route");
+  route.AllowOnly({"edges", "lane"});
+  sc.route_edges = route.Strings("edges");
+  if (sc.route_edges.empty()) route.Fail("edges", "the ego route needs at least one edge");
+  sc.route_lane = route.Int("lane", 0);
+  if (sc.route_lane < 0) route.Fail("lane", "must be >= 0");
+  sc.start_m = ego.InRange("start_m", 0.0, 1e6, 5.0);
+  if (ego.Has("end_m")) {
+    sc.end_m = ego.Number("end_m");
+    if (!(*sc.end_m > sc.start_m)) ego.Fail("end_m", "must be greater than start_m");
+  }
+  if (ego.Has("reference")) {
+    const YamlReader ref = ego.Child("reference");
+    ref.AllowOnly({"spacing_m", "smoothing_m"});
+    sc.reference_spacing_m = ref.InRange("spacing_m", 0.05, 0.5, 0.25);
+    sc.reference_smoothing_m = ref.InRange("smoothing_m", 0.0, 50.0, 4.0);
+  }
+
+  sc.speed_kmh = root.InRange("speed_kmh", 0.0, 150.0, 20.0, /*lo_open=*/true);
+  if (root.Has("mode_speed_kmh")) {
+    const YamlReader ms = root.Child("mode_speed_kmh");
+    ms.AllowOnly({"nodelay", "delayed", "smith", "srpt"});
+    for (const char* m : {"nodelay", "delayed", "smith", "srpt"})
+      if (ms.Has(m)) sc.mode_speed_kmh[m] = ms.InRange(m, 0.0, 150.0, std::nullopt, true);
+  }
+
+  if (root.Has("sections")) {
+    double prev_end = -1;
+    for (const auto& s : root.List("sections")) {
+      s.AllowOnly({"id", "name", "kind", "start_m", "end_m", "mu_cons", "maneuver"});
+      Section sec;
+      sec.id = s.String("id");
+      sec.name = s.String("name", sec.id);
+      sec.kind = s.Enum("kind", {"straight", "cornering", "double_lane_change", "low_adhesion", "crosswind", "slalom", "urban"},
+                        "cornering");
+      sec.start_m = s.InRange("start_m", 0.0, 1e6);
+      sec.end_m = s.Number("end_m");
+      if (!(sec.end_m > sec.start_m)) s.Fail("end_m", "must be greater than start_m");
+      if (sec.start_m < prev_end) s.Fail("start_m", "sections must be in order and must not overlap (previous ends at " + std::to_string(prev_end) + ")");
+      prev_end = sec.end_m;
+      sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, 0.9, true);
+      if (s.Has("maneuver")) {
+        sec.maneuver = ParseManeuver(s.Child("maneuver"));
+        if (sec.start_m + sec.maneuver.begin_m + sec.maneuver.Length() > sec.end_m + 1e-9)
+          s.Fail("maneuver", "the manoeuvre (begin_m + length) extends beyond the section's end_m");
+      }
+      for (const auto& other : sc.sections)
+        if (other.id == sec.id) s.Fail("id", "duplicate section id '" + sec.id + "'");
+      sc.sections.push_back(sec);
+    }
+  }
+
+  if (root.Has("road")) {
+    const YamlReader road = root.Child("road");
+    road.AllowOnly({"mu"});
+    sc.base_mu = road.InRange("mu", 0.0, 1.5, 1.0, true);
+  }
+  if (root.Has("friction")) {
+    for (const auto& f : root.List("friction")) {
+      f.AllowOnly({"mu", "start_m", "end_m", "half_width_m", "polygon", "blend_m"});
+      FrictionPatch p;
+      p.mu = f.InRange("mu", 0.0, 1.5, std::nullopt, true);
+      ParseExtent(f, p);
+      sc.friction.push_back(p);
+    }
+  }
+  if (root.Has("wind")) {
+    for (const auto& w : root.List("wind")) {
+      w.AllowOnly({"speed_kmh", "from_deg", "start_m", "end_m", "half_width_m", "polygon", "blend_m"});
+      WindZone z;
+      z.speed_kmh = w.InRange("speed_kmh", 0.0, 300.0);
+      z.from_deg = w.InRange("from_deg", 0.0, 360.0, 315.0);
+      ParseExtent(w, z);
+      sc.wind.push_back(z);
+    }
+  }
+
+  // Network: paper defaults (uplink 60 ms constant, downlink GEV(0.29, 200 ms, 9 ms)).
+  sc.link.uplink.kind = teleop::DelaySpec::Kind::kConstant;
+  sc.link.uplink.constant_ms = 60.0;
+  sc.link.downlink.kind = teleop::DelaySpec::Kind::kGev;
+  if (root.Has("network")) {
+    const YamlReader net = root.Child("network");
+    net.AllowOnly({"uplink", "downlink", "frame_rate_hz", "command_rate_hz", "outages"});
+    if (net.Has("uplink")) sc.link.uplink = ParseDelay(net.Child("uplink"));
+    if (net.Has("downlink")) sc.link.downlink = ParseDelay(net.Child("downlink"));
+    sc.link.frame_rate_hz = net.InRange("frame_rate_hz", 1.0, 1000.0, 30.0);
+    sc.link.command_rate_hz = net.InRange("command_rate_hz", 1.0, 1000.0, 30.0);
+    if (net.Has("outages")) {
+      for (const auto& o : net.List("outages")) {
+        o.AllowOnly({"direction", "from_s", "to_s"});
+        LinkConfig::Outage out;
+        out.direction = o.Enum("direction", {"uplink", "downlink", "both"}, "both");
+        out.from_s = o.InRange("from_s", 0.0, 1e6);
+        out.to_s = o.Number("to_s");
+        if (!(out.to_s > out.from_s)) o.Fail("to_s", "must be greater than from_s");
+        sc.link.outages.push_back(out);
+      }
+    }
+  }
+  if (root.Has("operator")) {
+    const YamlReader op = root.Child("operator");
+    op.AllowOnly({"stanley_k"});
+    sc.stanley_k = op.Positive("stanley_k", 0.7);
+  }
+  if (root.Has("srpt")) {
+    const YamlReader sr = root.Child("srpt");
+    sr.AllowOnly({"horizon_s", "pose_timeout_s"});
+    sc.srpt_horizon_s = sr.InRange("horizon_s", 0.1, 5.0, 1.0);
+    sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
+  }
+  if (root.Has("end")) {
+    const YamlReader end = root.Child("end");
+    end.AllowOnly({"left_road_m", "stop_on_collision", "max_time_s"});
+    sc.left_road_m = end.Positive("left_road_m", 4.0);
+    sc.stop_on_collision = end.Bool("stop_on_collision", true);
+    sc.max_time_s = end.InRange("max_time_s", 0.0, 1e6, 0.0);
+  }
+  return sc;
+}
+
+}  // namespace teleopsim::sim

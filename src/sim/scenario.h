@@ -1,0 +1,109 @@
+#pragma once
+// Scenario: everything one teleoperation study needs, loaded from one YAML file and
+// validated in one place (LoadScenario). The schema, with every field, unit and default, is
+// documented in scenarios/README.md; errors name the file and the field, e.g.
+// "scenarios/x.yaml: sections[2].end_m: must be greater than start_m (120 <= 150)".
+// Paths inside a scenario are relative to the scenario file.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "teleop/delay.h"
+
+namespace teleopsim::sim {
+
+// Lateral-offset profile added to the lane centre line inside a section (left positive).
+struct Maneuver {
+  enum class Type { kNone, kDoubleLaneChange, kSlalom };
+  Type type = Type::kNone;
+  double begin_m = 0.0;      // start of the profile, from the section start [m]
+  // double lane change: ramp over ramp_m to offset_m, hold hold_m, ramp back over ramp_m.
+  double offset_m = 3.5, ramp_m = 15.0, hold_m = 15.0;
+  // slalom: amplitude_m * sin(2 pi u / wavelength_m) for `cycles` periods, faded in and out
+  // over half a wavelength so the reference heading stays continuous.
+  double amplitude_m = 1.2, wavelength_m = 24.0;
+  int cycles = 3;
+  double Offset(double u) const;  // u: metres from the profile start
+  double Length() const;
+};
+
+struct Section {
+  std::string id, name, kind;  // kind: cornering, double_lane_change, low_adhesion, crosswind, slalom, straight, urban
+  double start_m = 0, end_m = 0;  // along the lane centre line of the ego route [m]
+  double mu_cons = 0.9;           // conservative friction the operator assigns (SRPT)
+  Maneuver maneuver;
+};
+
+// Friction patch: a band along the route (start_m..end_m, |lateral| <= half_width_m) or a
+// polygon in world coordinates; mu blends linearly to the base value over blend_m.
+struct FrictionPatch {
+  double mu = 0.3;
+  double start_m = 0, end_m = 0, half_width_m = 8.0;
+  std::vector<Eigen::Vector2d> polygon;  // if non-empty, used instead of the band
+  double blend_m = 2.0;
+};
+
+// Wind zone: uniform wind inside a band or polygon, blended over blend_m at its edges.
+struct WindZone {
+  double speed_kmh = 100.0;
+  double from_deg = 315.0;  // compass direction the wind blows FROM (0 = north, 90 = east)
+  double start_m = 0, end_m = 0, half_width_m = 15.0;
+  std::vector<Eigen::Vector2d> polygon;
+  double blend_m = 5.0;
+  Eigen::Vector2d Velocity() const;  // air velocity in the world frame [m/s]
+};
+
+struct LinkConfig {
+  teleop::DelaySpec uplink, downlink;
+  double frame_rate_hz = 30.0;    // downlink state frames
+  double command_rate_hz = 30.0;  // uplink commands / poses
+  struct Outage { std::string direction; double from_s = 0, to_s = 0; };  // "uplink", "downlink", "both"
+  std::vector<Outage> outages;
+};
+
+struct Scenario {
+  std::string file;        // the YAML it came from
+  std::string name;
+  std::uint64_t seed = 1;
+  // SUMO
+  std::string net_file;
+  std::vector<std::string> demand_files;
+  double sumo_step_s = 0.02;
+  std::vector<std::string> sumo_options;
+  // Ego
+  std::string vehicle_file;
+  std::vector<std::string> route_edges;
+  int route_lane = 0;
+  double start_m = 5.0;              // initial position along the reference
+  std::optional<double> end_m;       // finish line along the reference (default: length - 15 m)
+  double reference_spacing_m = 0.25;
+  double reference_smoothing_m = 4.0;
+  // Speeds
+  double speed_kmh = 20.0;
+  std::map<std::string, double> mode_speed_kmh;  // per-mode override, e.g. delayed: 12
+  // Study
+  std::vector<Section> sections;
+  double base_mu = 1.0;  // road friction outside patches
+  std::vector<FrictionPatch> friction;
+  std::vector<WindZone> wind;
+  LinkConfig link;
+  // Operators and vehicle controller
+  double stanley_k = 0.7;
+  double srpt_horizon_s = 1.0;
+  double srpt_pose_timeout_s = 1.0;
+  // End conditions
+  double left_road_m = 4.0;       // |lateral deviation| beyond which the ego has left the road
+  bool stop_on_collision = true;
+  double max_time_s = 0.0;        // 0: 3 x (route length / speed) + 30 s
+
+  double SpeedKmh(const std::string& mode) const;
+};
+
+// Throws InputError(file, field, message) on any problem; never returns a half-read scenario.
+Scenario LoadScenario(const std::string& path);
+
+}  // namespace teleopsim::sim

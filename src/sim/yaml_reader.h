@@ -1,0 +1,59 @@
+#pragma once
+// YamlReader: typed, path-aware access to a YAML mapping for the loaders. Every error is an
+// InputError naming the file and the dotted field path ("sections[2].end_m") with the YAML
+// line, and unknown keys are rejected (a typo must not silently fall back to a default).
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "vehicle/errors.h"
+
+namespace teleopsim::sim {
+
+class YamlReader {
+ public:
+  YamlReader(std::string file, YAML::Node node, std::string path = "");
+  // Parses a file; YAML syntax errors become InputError(file, "line L, column C", ...).
+  static YamlReader FromFile(const std::string& file);
+
+  bool Has(const std::string& key) const;
+  YamlReader Child(const std::string& key) const;       // required mapping
+  std::vector<YamlReader> List(const std::string& key) const;  // required sequence (of anything)
+
+  double Number(const std::string& key) const;
+  double Number(const std::string& key, double fallback) const;
+  int Int(const std::string& key, int fallback) const;
+  std::uint64_t UInt64(const std::string& key, std::uint64_t fallback) const;
+  bool Bool(const std::string& key, bool fallback) const;
+  std::string String(const std::string& key) const;
+  std::string String(const std::string& key, const std::string& fallback) const;
+  std::string Enum(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const;
+  std::vector<std::string> Strings(const std::string& key) const;
+  std::vector<double> Numbers(const std::string& key) const;  // sequence of numbers
+
+  // Range checks: throw naming the field when !pred.
+  double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) const;
+  double InRange(const std::string& key, double lo, double hi, std::optional<double> fallback = std::nullopt,
+                 bool lo_open = false) const;
+
+  // Rejects keys not in `known`.
+  void AllowOnly(const std::set<std::string>& known) const;
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& file() const { return file_; }
+  std::string Field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& path() const { return path_; }
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
+
+ private:
+  YAML::Node Get(const std::string& key) const;
+  std::string file_;
+  YAML::Node node_;
+  std::string path_;
+};
+
+}  // namespace teleopsim::sim
