@@ -146,6 +146,42 @@ SimTime TraceDelay::Sample(SimTime send_time) {
   return delay_[static_cast<std::size_t>(it - t_.begin()) - 1];
 }
 
+DelayStatistics EmpiricalStatistics(std::vector<double> d) {
+  TELEOPSIM_CHECK(!d.empty(), "EmpiricalStatistics of an empty sample");
+  std::sort(d.begin(), d.end());
+  auto quantile = [&](double p) {
+    const double h = p * static_cast<double>(d.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(h));
+    const std::size_t hi = std::min(lo + 1, d.size() - 1);
+    return d[lo] + (h - static_cast<double>(lo)) * (d[hi] - d[lo]);
+  };
+  DelayStatistics s;
+  s.min_ms = d.front();
+  double sum = 0;
+  for (double v : d) sum += v;
+  s.mean_ms = sum / static_cast<double>(d.size());
+  s.median_ms = quantile(0.5);
+  s.p99_ms = quantile(0.99);
+  s.p999_ms = quantile(0.999);
+  return s;
+}
+
+DelayStatistics AnalyticStatistics(const DelaySpec& spec) {
+  DelayStatistics s;
+  if (spec.kind == DelaySpec::Kind::kConstant) {
+    s.min_ms = s.mean_ms = s.median_ms = s.p99_ms = s.p999_ms = spec.constant_ms;
+    return s;
+  }
+  TELEOPSIM_CHECK(spec.kind == DelaySpec::Kind::kGev, "AnalyticStatistics: a trace has no analytic law");
+  const GevParams p{spec.xi, spec.mu_ms, spec.sigma_ms};
+  s.min_ms = GevLowerBound(p);
+  s.mean_ms = GevMean(p);
+  s.median_ms = GevMedian(p);
+  s.p99_ms = GevQuantile(p, 0.99);
+  s.p999_ms = GevQuantile(p, 0.999);
+  return s;
+}
+
 std::unique_ptr<DelayModel> MakeDelayModel(const DelaySpec& spec, std::uint64_t seed) {
   switch (spec.kind) {
     case DelaySpec::Kind::kConstant:

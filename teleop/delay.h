@@ -97,6 +97,17 @@ class TraceDelay final : public DelayModel {
   bool loop_;
 };
 
+// Summary statistics of a delay distribution [ms], as printed by `teleopsim delay`.
+struct DelayStatistics {
+  double min_ms = 0, mean_ms = 0, median_ms = 0, p99_ms = 0, p999_ms = 0;
+};
+// Of a sample: quantiles by linear interpolation between order statistics (Hyndman & Fan
+// type 7, the R/NumPy default). Needs a non-empty sample.
+DelayStatistics EmpiricalStatistics(std::vector<double> delays_ms);
+// Of a kConstant or kGev spec (the GEV min is the lower bound mu - sigma/xi, -infinity for
+// xi <= 0; the mean is +infinity for xi >= 1). Programmer check for kTrace.
+DelayStatistics AnalyticStatistics(const DelaySpec& spec);
+
 // Builds the model of a validated spec (kTrace loads spec.trace_path). The seed matters for
 // kGev only; pass different seeds for the two directions.
 std::unique_ptr<DelayModel> MakeDelayModel(const DelaySpec& spec, std::uint64_t seed);
