@@ -11,6 +11,7 @@
 
 #include "vehicle/environment.h"
 #include "vehicle/params.h"
+#include "vehicle/plant14.h"
 
 namespace teleopsim::vehicle {
 
@@ -22,6 +23,12 @@ struct CarCommand {
   double speed_ref_mps = 0.0;     // cruise PI speed reference
   double accel_ff_mps2 = 0.0;     // feed-forward longitudinal acceleration (NMPC's a), 0 otherwise
   bool brake_to_stop = false;     // safe stop: cruise disabled, brakes at params.safe_stop_decel
+  // Open-loop longitudinal input for validation manoeuvres (coast-down, fixed torque):
+  // kTorque bypasses the cruise controller and applies these torques (clamped to limits).
+  enum class LongitudinalMode { kCruise, kTorque };
+  LongitudinalMode longitudinal_mode = LongitudinalMode::kCruise;
+  double drive_torque_nm = 0.0;   // kTorque: front-axle drive torque (>= 0)
+  double brake_torque_nm = 0.0;   // kTorque: total brake torque (>= 0), split by brake bias
 };
 
 struct CarState {
@@ -54,6 +61,12 @@ class Car {
   // Diagnostics for validation tests and plots.
   double WheelLoad(int wheel) const;  // vertical tyre force [N], wheel 0 FL, 1 FR, 2 RL, 3 RR
   double KineticEnergy() const;       // body + wheel spin [J]
+  // Kinetic + potential (springs, bars, tyres, gravity; 0 at rest) + tyre deflection [J].
+  double MechanicalEnergy() const;
+  const Plant14& plant() const;
+  const P14Vector& plant_state() const;
+  // Tyre forces and accelerations at the current state (last Step's end).
+  const PlantOutputs& outputs() const;
 
  private:
   struct Impl;
