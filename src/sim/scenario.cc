@@ -119,12 +119,11 @@ double Maneuver::Offset(double u) const {
     case Type::kDoubleLaneChange:
       // Up over ramp_m, hold, back down over ramp_m (cosine ramps: continuous heading).
       return offset_m * (CosRamp(u / ramp_m) - CosRamp((u - ramp_m - hold_m) / ramp_m));
-    case Type::kSlalom: {
+    case Type::kSlalom:
+      // One-sided slalom A (1 - cos(2 pi u / lambda)): swings between 0 and 2A to the left,
+      // zero slope at both ends (continuous heading), stays inside the two ego lanes.
       if (u <= 0 || u >= Length()) return 0.0;
-      const double half = 0.5 * wavelength_m;
-      const double fade = std::min(CosRamp(u / half), CosRamp((Length() - u) / half));
-      return amplitude_m * fade * std::sin(2 * M_PI * u / wavelength_m);
-    }
+      return amplitude_m * (1.0 - std::cos(2 * M_PI * u / wavelength_m));
     case Type::kNone: return 0.0;
   }
   return 0.0;

@@ -23,8 +23,8 @@ struct Maneuver {
   double begin_m = 0.0;      // start of the profile, from the section start [m]
   // double lane change: ramp over ramp_m to offset_m, hold hold_m, ramp back over ramp_m.
   double offset_m = 3.5, ramp_m = 15.0, hold_m = 15.0;
-  // slalom: amplitude_m * sin(2 pi u / wavelength_m) for `cycles` periods, faded in and out
-  // over half a wavelength so the reference heading stays continuous.
+  // slalom: amplitude_m * (1 - cos(2 pi u / wavelength_m)) for `cycles` periods: swings
+  // between 0 and 2 amplitude_m, zero slope at both ends (continuous heading).
   double amplitude_m = 1.2, wavelength_m = 24.0;
   int cycles = 3;
   double Offset(double u) const;  // u: metres from the profile start

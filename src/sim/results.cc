@@ -1,0 +1,200 @@
+#include "src/sim/results.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "vehicle/errors.h"
+
+namespace teleopsim::sim {
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+double Round(double v, int decimals) {
+  if (!std::isfinite(v)) return v;
+  const double f = std::pow(10.0, decimals);
+  const double r = std::round(v * f) / f;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+namespace {
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, "", "cannot write file");
+  out << text;
+  if (!out) throw InputError(path, "", "write failed");
+}
+
+std::string SectionId(const World& w, int idx) {
+  return idx >= 0 ? w.sections[static_cast<std::size_t>(idx)].id : "";
+}
+
+ordered_json SectionJson(const SectionResult& s) {
+  ordered_json j;
+  j["id"] = s.range.id;
+  j["name"] = s.range.name;
+  j["kind"] = s.range.kind;
+  j["start_m"] = Round(s.range.start_m, 2);
+  j["end_m"] = Round(s.range.end_m, 2);
+  j["rms_lateral_m"] = Round(s.metrics.rms_lateral_m, 4);
+  j["max_abs_lateral_m"] = Round(s.metrics.max_abs_lateral_m, 4);
+  j["covered_m"] = Round(s.metrics.covered_m, 2);
+  j["complete"] = s.metrics.complete;
+  return j;
+}
+
+}  // namespace
+
+ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
+  ordered_json j;
+  j["mode"] = ModeName(r.mode);
+  j["completed"] = r.completed;
+  j["outcome"] = r.outcome;
+  j["speed_kmh"] = Round(r.speed_kmh, 3);
+  j["sim_s"] = Round(r.sim_s, 3);
+  j["wall_s"] = Round(r.wall_s, 3);
+  j["real_time_factor"] = Round(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, 1);
+  j["collisions"] = r.collisions;
+  j["overall_rms_lateral_m"] = Round(r.overall.rms_lateral_m, 4);
+  j["overall_max_abs_lateral_m"] = Round(r.overall.max_abs_lateral_m, 4);
+  j["distance_m"] = Round(r.overall.covered_m, 2);
+  ordered_json secs = ordered_json::array();
+  for (const auto& s : r.sections) secs.push_back(SectionJson(s));
+  j["sections"] = secs;
+  ordered_json ev = ordered_json::array();
+  for (const auto& e : r.events) {
+    ev.push_back({{"t_s", Round(e.t_s, 3)}, {"kind", e.kind}, {"s_m", Round(e.s_m, 2)}, {"x_m", Round(e.x_m, 2)},
+                  {"y_m", Round(e.y_m, 2)}, {"detail", e.detail}});
+  }
+  j["events"] = ev;
+  j["link"] = {{"frames_sent", r.frames_sent},
+               {"frames_received", r.frames_received},
+               {"commands_sent", r.commands_sent},
+               {"commands_received", r.commands_received}};
+  if (r.nmpc) {
+    const auto& n = *r.nmpc;
+    j["nmpc"] = {{"solves", n.solves},
+                 {"mean_ms", Round(n.MeanMs(), 3)},
+                 {"p50_ms", Round(n.PercentileMs(50), 3)},
+                 {"p99_ms", Round(n.PercentileMs(99), 3)},
+                 {"max_ms", Round(n.MaxMs(), 3)},
+                 {"mean_iterations", Round(n.MeanIterations(), 3)},
+                 {"failures", n.failures},
+                 {"fallbacks", n.fallbacks},
+                 {"safe_stops", n.safe_stops}};
+  }
+  j["time_breakdown_s"] = {{"plant", Round(r.time.plant_s, 3)},
+                           {"sumo", Round(r.time.sumo_s, 3)},
+                           {"control", Round(r.time.control_s, 3)},
+                           {"nmpc", Round(r.time.nmpc_s, 3)},
+                           {"other", Round(r.time.other_s, 3)}};
+  (void)world;
+  return j;
+}
+
+ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs) {
+  ordered_json j;
+  j["scenario"] = world.scenario.name;
+  j["seed"] = world.scenario.seed;
+  j["reference_length_m"] = Round(world.reference.Length(), 2);
+  ordered_json modes = ordered_json::object();
+  for (const auto& r : runs) modes[ModeName(r.mode)] = ModeMetricsJson(world, r);
+  j["modes"] = modes;
+  return j;
+}
+
+std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& runs) {
+  std::ostringstream md;
+  md << "# " << world.scenario.name << " (seed " << world.scenario.seed << ")\n\n";
+  md << "RMS lateral deviation of the CG from the reference [m], paper eq. 34 (integrated over distance).\n\n";
+  md << "| mode | speed km/h | outcome |";
+  for (const auto& s : world.sections) md << " " << s.id << " |";
+  md << " overall | collisions |\n|---|---|---|";
+  for (std::size_t i = 0; i < world.sections.size(); ++i) md << "---|";
+  md << "---|---|\n";
+  char buf[64];
+  for (const auto& r : runs) {
+    std::snprintf(buf, sizeof buf, "%.1f", r.speed_kmh);
+    md << "| " << ModeName(r.mode) << " | " << buf << " | " << r.outcome << " |";
+    for (const auto& s : r.sections) {
+      if (s.metrics.covered_m <= 0) {
+        md << " - |";
+        continue;
+      }
+      std::snprintf(buf, sizeof buf, "%.3f%s", s.metrics.rms_lateral_m, s.metrics.complete ? "" : "*");
+      md << " " << buf << " |";
+    }
+    std::snprintf(buf, sizeof buf, "%.3f", r.overall.rms_lateral_m);
+    md << " " << buf << " | " << r.collisions << " |\n";
+  }
+  md << "\n`*` section not completed (RMS over the part driven).\n";
+  const RunResult* smith = nullptr;
+  const RunResult* srpt = nullptr;
+  for (const auto& r : runs) {
+    if (r.mode == Mode::kSmith) smith = &r;
+    if (r.mode == Mode::kSrpt) srpt = &r;
+  }
+  if (smith && srpt) {
+    md << "\n## SRPT against Smith\n\n| section | smith RMS m | srpt RMS m | change |\n|---|---|---|---|\n";
+    for (std::size_t i = 0; i < world.sections.size(); ++i) {
+      const double a = smith->sections[i].metrics.rms_lateral_m, b = srpt->sections[i].metrics.rms_lateral_m;
+      if (smith->sections[i].metrics.covered_m <= 0 || srpt->sections[i].metrics.covered_m <= 0) continue;
+      std::snprintf(buf, sizeof buf, "| %s | %.3f | %.3f | %+.0f %% |\n", world.sections[i].id.c_str(), a, b,
+                    a > 0 ? 100.0 * (b - a) / a : 0.0);
+      md << buf;
+    }
+  }
+  for (const auto& r : runs) {
+    if (!r.nmpc) continue;
+    const auto& n = *r.nmpc;
+    std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50), n.PercentileMs(99),
+                  n.MaxMs());
+    md << "\nNMPC (" << ModeName(r.mode) << "): " << n.solves << " solves, mean/p50/p99/max " << buf
+       << " ms, failures " << n.failures << ", fallbacks " << n.fallbacks << "\n";
+  }
+  return md.str();
+}
+
+void WriteReferenceCsv(const World& world, const std::string& path) {
+  std::ostringstream os;
+  os << "s_m,x_m,y_m,heading_rad,curvature_1pm,section\n";
+  char buf[160];
+  for (const auto& q : world.reference.Samples()) {
+    std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%.5f,%.5f,", q.s, q.x, q.y, q.heading, q.curvature);
+    os << buf << SectionId(world, world.SectionAt(q.s)) << "\n";
+  }
+  WriteText(path, os.str());
+}
+
+void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::string& path) {
+  std::ostringstream os;
+  os << "t_s,s_m,x_m,y_m,yaw_rad,speed_mps,lateral_m,steer_rad,steer_rate_radps,ay_mps2,section\n";
+  char buf[256];
+  for (const auto& q : r.trajectory) {
+    std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%.3f,%.5f,%.4f,%.4f,%.5f,%.5f,%.4f,", q.t_s, q.s_m, q.x_m, q.y_m,
+                  q.yaw_rad, q.speed_mps, q.lateral_m, q.steer_rad, q.steer_rate_radps, q.ay_mps2);
+    os << buf << SectionId(world, q.section) << "\n";
+  }
+  WriteText(path, os.str());
+}
+
+void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "--out", "cannot create directory: " + ec.message());
+  WriteReferenceCsv(world, (fs::path(dir) / "reference.csv").string());
+  for (const auto& r : runs) {
+    const fs::path md = fs::path(dir) / ModeName(r.mode);
+    fs::create_directories(md, ec);
+    if (ec) throw InputError(md.string(), "--out", "cannot create directory: " + ec.message());
+    WriteTrajectoryCsv(world, r, (md / "trajectory.csv").string());
+    WriteText((md / "metrics.json").string(), ModeMetricsJson(world, r).dump(2) + "\n");
+  }
+  WriteText((fs::path(dir) / "summary.json").string(), SummaryJson(world, runs).dump(2) + "\n");
+  WriteText((fs::path(dir) / "summary.md").string(), SummaryMarkdown(world, runs));
+}
+
+}  // namespace teleopsim::sim

@@ -1,0 +1,33 @@
+#pragma once
+// Result writers: the files under --out, whose names and keys are a contract
+// (docs/results.md; /work/shared/DESIGN.md "Results"):
+//   DIR/reference.csv, DIR/<mode>/trajectory.csv, DIR/<mode>/metrics.json,
+//   DIR/summary.json, DIR/summary.md, and the images (overlay_all.png,
+//   overlay_<section>.png, signals.png, rms_by_section.png).
+// JSON numbers are rounded to fixed decimals so that the same scenario and seed give
+// byte-identical files (wall-time fields excepted).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "src/sim/simulation.h"
+
+namespace teleopsim::sim {
+
+nlohmann::ordered_json ModeMetricsJson(const World& world, const RunResult& r);
+nlohmann::ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs);
+std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& runs);
+
+void WriteReferenceCsv(const World& world, const std::string& path);
+void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::string& path);
+
+// Writes every file above into dir (creating it and DIR/<mode>/).
+void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
+// Renders the images for the runs; returns the wall time spent [s].
+double RenderResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
+
+// Rounds to `decimals` places (for deterministic JSON text).
+double Round(double v, int decimals);
+
+}  // namespace teleopsim::sim

@@ -1,0 +1,112 @@
+// Scenario loading: the shipped files load; each class of bad input is rejected with a
+// message naming the file and the field.
+#include "src/sim/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "vehicle/errors.h"
+
+namespace teleopsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kSrc = TELEOPSIM_SOURCE_DIR;
+
+// A minimal valid scenario whose paths point into the source tree.
+std::string Base() {
+  return "name: t\n"
+         "sumo:\n  net: " + kSrc + "/sumo_net/paper_track/paper_track.net.xml\n"
+         "ego:\n  vehicle: " + kSrc + "/vehicle/params/small_fwd_car.yaml\n"
+         "  route: {edges: [t_start, t_AB], lane: 0}\n";
+}
+
+std::string Write(const std::string& text) {
+  static int n = 0;
+  const fs::path p = fs::temp_directory_path() / ("teleopsim_scenario_test_" + std::to_string(::getpid()) + "_" +
+                                                  std::to_string(n++) + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(Scenario, ShippedPaperTrackLoads) {
+  const Scenario sc = LoadScenario(kSrc + "/scenarios/paper_track.yaml");
+  EXPECT_EQ(sc.name, "paper_track");
+  ASSERT_EQ(sc.sections.size(), 6u);
+  EXPECT_EQ(sc.sections[2].id, "C");
+  EXPECT_EQ(sc.sections[2].maneuver.type, Maneuver::Type::kDoubleLaneChange);
+  EXPECT_DOUBLE_EQ(sc.sections[3].mu_cons, 0.25);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh("delayed"), 12.0);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh("srpt"), 20.0);
+  EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
+  EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
+}
+
+TEST(Scenario, ManeuverProfiles) {
+  Maneuver dlc;
+  dlc.type = Maneuver::Type::kDoubleLaneChange;
+  dlc.offset_m = 3.5, dlc.ramp_m = 15, dlc.hold_m = 25;
+  EXPECT_DOUBLE_EQ(dlc.Offset(0.0), 0.0);
+  EXPECT_NEAR(dlc.Offset(7.5), 1.75, 1e-12);  // half-way up the cosine ramp
+  EXPECT_DOUBLE_EQ(dlc.Offset(20.0), 3.5);
+  EXPECT_NEAR(dlc.Offset(40.0 + 7.5), 1.75, 1e-12);
+  EXPECT_DOUBLE_EQ(dlc.Offset(55.0), 0.0);
+  Maneuver sl;
+  sl.type = Maneuver::Type::kSlalom;
+  sl.amplitude_m = 1.25, sl.wavelength_m = 22, sl.cycles = 4;
+  EXPECT_DOUBLE_EQ(sl.Length(), 88.0);
+  EXPECT_NEAR(sl.Offset(11.0), 2.5, 1e-12);  // half a wavelength: 1.25 (1 - cos pi) = 2.5
+  EXPECT_NEAR(sl.Offset(22.0), 0.0, 1e-12);
+}
+
+TEST(Scenario, WindFromSouthWestBlowsNorthEast) {
+  WindZone w;
+  w.speed_kmh = 100, w.from_deg = 225;
+  const Eigen::Vector2d v = w.Velocity();
+  // 27.78 m/s towards the north-east: both components +27.78/sqrt(2) = +19.64 m/s.
+  EXPECT_NEAR(v.x(), 100 / 3.6 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(v.y(), 100 / 3.6 / std::sqrt(2.0), 1e-9);
+}
+
+void ExpectError(const std::string& yaml, const std::string& fragment) {
+  const std::string path = Write(yaml);
+  EXPECT_THAT([&] { LoadScenario(path); }, ThrowsMessage<InputError>(HasSubstr(fragment))) << yaml;
+  EXPECT_THAT([&] { LoadScenario(path); }, ThrowsMessage<InputError>(HasSubstr(path)));
+}
+
+TEST(Scenario, RejectsBadInputNamingTheField) {
+  ExpectError("name: t\nsumo: [1, 2\n", "line");                                  // YAML syntax
+  ExpectError(Base() + "speed_kmh: fast\n", "speed_kmh: expected a number");      // wrong type
+  ExpectError(Base() + "speed_kmh: -3\n", "speed_kmh: must be in");                // out of range
+  ExpectError(Base() + "sped_kmh: 20\n", "sped_kmh: unknown field");               // typo
+  ExpectError("name: t\nego: {}\n", "sumo: missing required field");              // missing
+  ExpectError(Base() + "friction:\n  - {mu: 2.5, start_m: 1, end_m: 5}\n", "friction[0].mu: must be in (0, 1.5]");
+  ExpectError(Base() + "friction:\n  - {mu: 0, start_m: 1, end_m: 5}\n", "friction[0].mu");
+  ExpectError(Base() + "sections:\n  - {id: A, start_m: 50, end_m: 40}\n", "sections[0].end_m: must be greater");
+  ExpectError(Base() + "sections:\n  - {id: A, start_m: 10, end_m: 40}\n  - {id: B, start_m: 30, end_m: 60}\n",
+              "sections[1].start_m: sections must be in order");
+  ExpectError(Base() + "sections:\n  - {id: A, start_m: 10, end_m: 20, maneuver: {type: slalom, wavelength_m: 22}}\n",
+              "sections[0].maneuver: the manoeuvre");
+  ExpectError(Base() + "network:\n  downlink: {model: gev, sigma_ms: -1}\n", "network.downlink.sigma_ms: must be positive");
+  ExpectError(Base() + "network:\n  downlink: {model: pareto}\n", "network.downlink.model: 'pareto' is not one of");
+  ExpectError(Base() + "network:\n  uplink: {model: trace, file: /nonexistent.csv}\n", "network.uplink.file: file not found");
+  ExpectError("name: t\nsumo:\n  net: /nonexistent/x.net.xml\n", "sumo.net: file not found");
+  ExpectError(Base() + "sumo2: 1\n", "sumo2");
+  ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
+}
+
+TEST(Scenario, StepMustBeWholeTicks) {
+  std::string y = Base();
+  y.replace(y.find("ego:"), 0, "  step_s: 0.0105\n");
+  ExpectError(y, "sumo.step_s: must be a multiple of 0.001 s");
+}
+
+}  // namespace
+}  // namespace teleopsim::sim
