@@ -34,7 +34,8 @@ const char* ModeName(Mode m);
 std::optional<Mode> ParseMode(const std::string& s);
 
 struct LaneGeometry {
-  std::string id;
+  std::string id, edge_id;
+  int index = 0;  // lane index within its edge, 0 = rightmost
   std::vector<Eigen::Vector2d> shape;
   double width_m = 3.2;
   bool internal = false;

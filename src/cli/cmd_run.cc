@@ -1,0 +1,95 @@
+// teleopsim run: closed-loop runs of one scenario in one or more modes; results in --out.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "src/cli/commands.h"
+#include "src/sim/results.h"
+#include "src/sim/scenario.h"
+#include "src/sim/simulation.h"
+#include "vehicle/errors.h"
+
+namespace teleopsim::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string modes = "all";
+  std::string out = "out";
+  long long seed = -1;
+  double speed_kmh = -1;
+  bool quiet = false;
+  bool no_images = false;
+  std::string record_nmpc;
+};
+
+std::vector<sim::Mode> ParseModes(const std::string& list) {
+  std::vector<sim::Mode> modes;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "all") {
+      for (sim::Mode m : sim::kAllModes) modes.push_back(m);
+      continue;
+    }
+    auto m = sim::ParseMode(item);
+    if (!m) throw InputError("", "--mode", "unknown mode '" + item + "' (nodelay, delayed, smith, srpt, all)");
+    modes.push_back(*m);
+  }
+  if (modes.empty()) throw InputError("", "--mode", "no mode given");
+  return modes;
+}
+
+void Run(const RunArgs& a) {
+  const auto modes = ParseModes(a.modes);
+  sim::Scenario sc = sim::LoadScenario(a.scenario);
+  if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
+  if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
+    throw InputError("", "--speed-kmh", "must be in (0, 150]");
+  if (!a.quiet) std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n", sc.name.c_str());
+  const sim::World world = sim::BuildWorld(sc);
+  std::vector<sim::RunResult> runs;
+  for (sim::Mode m : modes) {
+    sim::RunOptions opt;
+    if (a.speed_kmh > 0) opt.speed_kmh = a.speed_kmh;
+    opt.quiet = a.quiet;
+    if (m == sim::Mode::kSrpt) opt.nmpc_record_path = a.record_nmpc;
+    if (!a.quiet) opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
+    runs.push_back(sim::RunMode(world, m, opt));
+    const auto& r = runs.back();
+    if (!a.quiet)
+      std::fprintf(stderr, "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
+                   sim::ModeName(m), r.outcome.c_str(), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
+                   r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
+  }
+  sim::WriteResults(world, runs, a.out);
+  if (!a.no_images) {
+    const double t = sim::RenderResults(world, runs, a.out);
+    if (!a.quiet) std::fprintf(stderr, "  images rendered in %.2f s\n", t);
+  }
+  if (!a.quiet) std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out << "/\n";
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand(
+      "run", "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
+             "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, OUT/<mode>/{trajectory.csv,metrics.json},\n"
+             "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/rms_by_section.png.");
+  run->add_option("--scenario,-s", args->scenario, "scenario YAML file (see scenarios/README.md)")->required();
+  run->add_option("--mode,-m", args->modes,
+                  "comma-separated modes: nodelay, delayed, smith, srpt, or all (default: all)");
+  run->add_option("--out,-o", args->out, "output directory (default: out)");
+  run->add_option("--seed", args->seed, "override the scenario's seed (delay draws, SUMO)");
+  run->add_option("--speed-kmh", args->speed_kmh, "override the reference speed of every mode [km/h]");
+  run->add_flag("--quiet,-q", args->quiet, "no progress or summary output");
+  run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
+  run->add_option("--record-nmpc", args->record_nmpc,
+                  "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
+  run->callback([args] { Run(*args); });
+}
+
+}  // namespace teleopsim::cli

@@ -1,0 +1,79 @@
+// RenderResults: fills a render::Scene from the world and the runs, writes the images.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "src/render/bars.h"
+#include "src/render/overlay.h"
+#include "src/render/signals.h"
+#include "src/sim/results.h"
+
+namespace teleopsim::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) {
+  render::Scene scene;
+  for (const auto& l : world.lanes) {
+    render::LaneShape ls;
+    ls.shape = l.shape;
+    ls.width_m = l.width_m;
+    ls.internal = l.internal;
+    ls.edge_id = l.edge_id;
+    ls.index = l.index;
+    scene.lanes.push_back(std::move(ls));
+  }
+  scene.reference = world.reference;
+  for (const auto& s : world.sections) scene.sections.push_back({s.id, s.name, s.kind, s.start_m, s.end_m});
+  for (const auto& f : world.environment->FrictionOutlines()) scene.friction.push_back({f.polygon, f.mu});
+  for (const auto& z : world.environment->WindOutlines()) scene.wind.push_back({z.polygon, z.wind});
+  // Background traffic from the first run (the same demand in every mode): a few instants.
+  if (!runs.empty()) {
+    for (const auto& snap : runs.front().traffic)
+      for (const auto& v : snap.vehicles)
+        scene.traffic.push_back(render::Footprint{v.x, v.y, v.yaw, v.length, v.width, snap.t_s, false, ""});
+  }
+  for (const auto& r : runs) {
+    render::ModeTrace m;
+    m.mode = ModeName(r.mode);
+    for (const auto& q : r.trajectory) {
+      m.t_s.push_back(q.t_s), m.s_m.push_back(q.s_m), m.x_m.push_back(q.x_m), m.y_m.push_back(q.y_m);
+      m.lateral_m.push_back(q.lateral_m), m.steer_rad.push_back(q.steer_rad);
+      m.steer_rate_radps.push_back(q.steer_rate_radps), m.speed_mps.push_back(q.speed_mps);
+      m.ay_mps2.push_back(q.ay_mps2);
+    }
+    scene.modes.push_back(std::move(m));
+    for (const auto& e : r.events)
+      if (e.kind != "finished") scene.events.push_back({e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind});
+  }
+  scene.title = world.scenario.name + ", seed " + std::to_string(world.scenario.seed);
+  scene.steer_rate_limit_radps = world.vehicle.steer_rate_max_deg_s * M_PI / 180.0;
+  return scene;
+}
+
+}  // namespace
+
+double RenderResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const render::Scene scene = MakeScene(world, runs);
+  const fs::path d(dir);
+  render::RenderOverlayAll(scene, (d / "overlay_all.png").string());
+  for (const auto& s : scene.sections) render::RenderOverlaySection(scene, s, (d / render::OverlayFileName(s)).string());
+  render::RenderSignals(scene, (d / "signals.png").string());
+  std::vector<std::string> modes;
+  for (const auto& r : runs) modes.push_back(ModeName(r.mode));
+  std::vector<render::BarGroup> groups;
+  for (std::size_t i = 0; i < world.sections.size(); ++i) {
+    render::BarGroup g;
+    g.section = world.sections[i].id;
+    for (const auto& r : runs)
+      g.values.push_back(r.sections[i].metrics.covered_m > 0 ? r.sections[i].metrics.rms_lateral_m : std::nan(""));
+    groups.push_back(std::move(g));
+  }
+  render::RenderRmsBars(modes, groups, (d / "rms_by_section.png").string(),
+                        world.scenario.name + ": RMS lateral deviation by section (paper eq. 34)");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace teleopsim::sim
