@@ -171,7 +171,6 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   const SimTime max_time = FromSeconds(sc.max_time_s > 0 ? sc.max_time_s
                                                          : 3.0 * (world.end_s - world.start_s) / v_ref + 30.0);
   double s_hint = world.start_s;
-  double prev_steer = car.State().steer;
   SimTime t = 0;
   SimTime last_snapshot = -kTrafficSnapshotPeriod;
   std::string outcome;
@@ -310,8 +309,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
       q.speed_mps = s.speed();
       q.lateral_m = pr.lateral;
       q.steer_rad = s.steer;
-      q.steer_rate_radps = (s.steer - prev_steer) / ToSeconds(kRecordPeriod);
-      prev_steer = s.steer;
+      q.steer_rate_radps = s.steer_rate;
       q.ay_mps2 = s.ay;
       q.section = world.SectionAt(pr.s);
       res.trajectory.push_back(q);
