@@ -1,0 +1,335 @@
+#include "src/sumo/bridge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <libsumo/libsumo.h>
+
+#include "src/sumo/session.h"
+#include "vehicle/errors.h"
+
+namespace teleopsim::sumo {
+
+const char* EgoStatusName(EgoStatus s) {
+  switch (s) {
+    case EgoStatus::kOk: return "ok";
+    case EgoStatus::kEgoEndOfRoute: return "end_of_route";
+    case EgoStatus::kEgoOffNetwork: return "off_network";
+    case EgoStatus::kEgoRemoved: return "removed";
+  }
+  return "unknown";
+}
+
+// Signal pre-emption of one junction for one approach of the ego (route edge route_index
+// into route edge route_index + 1).
+struct SumoBridge::SignalApproach {
+  enum class Phase { kIdle, kYellow, kAllRed, kGreen, kDone };
+  std::string tls;
+  int route_index = 0;
+  double stop_s = 0;   // end of the approach lane on the centre line (stop line)
+  double clear_s = 0;  // end of the junction's internal lanes + ego length: the ego has left
+  std::vector<bool> ego_link;  // per link index: leaves the ego's approach edge
+  Phase phase = Phase::kIdle;
+  double t0 = 0;
+  std::string program;       // the fixed-time program to restore
+  std::string entry_state;   // signal state when the pre-emption began
+};
+
+namespace {
+std::string EdgeOfLane(const std::string& lane_id) { return lane_id.substr(0, lane_id.rfind('_')); }
+}  // namespace
+
+void SumoBridge::Config::Validate() const {
+  const std::string file = source_file.empty() ? net_file : source_file;
+  auto require = [&](bool ok, const std::string& field, const std::string& msg) {
+    if (!ok) throw InputError(file, field, msg);
+  };
+  require(!net_file.empty(), "net", "no SUMO network given");
+  require(step_s > 0 && step_s <= 1.0, "step_s", "SUMO step must be in (0, 1] s");
+  require(!route_edges.empty(), "route.edges", "the route has no edges");
+  require(route_lane >= 0, "route.lane", "lane index must be >= 0");
+  require(!ego_id.empty(), "ego_id", "must not be empty");
+  require(ego_length_m > 0 && ego_width_m > 0, "ego size", "length and width must be > 0");
+  require(cg_to_front_bumper_m > 0 && cg_to_front_bumper_m <= ego_length_m, "cg_to_front_bumper_m",
+          "must be in (0, length]");
+  require(ego_max_speed_mps > 0, "ego_max_speed_mps", "must be > 0");
+  require(keep_route_mode == 2 || keep_route_mode == 3, "keep_route_mode",
+          "must be 2 (exact position) or 3 (exact position, mapped onto the route)");
+  require(end_of_route_margin_m >= 0, "end_of_route_margin_m", "must be >= 0");
+  require(off_route_distance_m > 0, "off_route_distance_m", "must be > 0");
+  require(signal_priority_distance_m >= 0 && signal_yellow_s >= 0 && signal_all_red_s >= 0, "signal priority",
+          "distances and times must be >= 0");
+}
+
+SumoBridge::SumoBridge(Config config) : config_(std::move(config)) {}
+
+SumoBridge::~SumoBridge() = default;  // session_ closes the simulation
+
+void SumoBridge::Start(const PlanarPose& ego_cg) {
+  TELEOPSIM_CHECK(!session_, "SumoBridge::Start called twice");
+  config_.Validate();
+  const std::string file = config_.source_file.empty() ? config_.net_file : config_.source_file;
+  std::ostringstream step;
+  step.precision(17);
+  step << config_.step_s;
+  std::vector<std::string> options = {"--step-length", step.str(), "--seed", std::to_string(config_.seed),
+                                      "--collision.action", "warn", "--begin", "0"};
+  options.insert(options.end(), config_.extra_options.begin(), config_.extra_options.end());
+  session_ = std::make_unique<SumoSession>(config_.net_file, config_.demand_files, options);
+  try {
+    centre_line_ = ReadRouteCentreLine(config_.route_edges, config_.route_lane, file);
+    // Signal approaches on the route.
+    if (config_.ego_signal_priority) {
+      for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
+        const auto links = libsumo::TrafficLight::getControlledLinks(tls);
+        for (std::size_t i = 0; i + 1 < config_.route_edges.size(); ++i) {
+          SignalApproach a;
+          a.tls = tls;
+          a.route_index = static_cast<int>(i);
+          a.ego_link.assign(links.size(), false);
+          bool onto_route = false;
+          for (std::size_t k = 0; k < links.size(); ++k) {
+            for (const auto& l : links[k]) {
+              if (EdgeOfLane(l.fromLane) != config_.route_edges[i]) continue;
+              a.ego_link[k] = true;
+              if (EdgeOfLane(l.toLane) == config_.route_edges[i + 1]) onto_route = true;
+            }
+          }
+          if (!onto_route) continue;
+          a.stop_s = a.clear_s = 0;
+          for (const auto& p : centre_line_.pieces) {
+            if (p.route_index != a.route_index) continue;
+            if (!p.internal) a.stop_s = p.s1;
+            a.clear_s = std::max(a.clear_s, p.s1);
+          }
+          a.clear_s += config_.ego_length_m;
+          approaches_.push_back(std::move(a));
+        }
+      }
+      std::sort(approaches_.begin(), approaches_.end(),
+                [](const SignalApproach& a, const SignalApproach& b) { return a.stop_s < b.stop_s; });
+    }
+    const std::string type = config_.ego_id + "_type";
+    libsumo::VehicleType::copy("DEFAULT_VEHTYPE", type);
+    libsumo::VehicleType::setLength(type, config_.ego_length_m);
+    libsumo::VehicleType::setWidth(type, config_.ego_width_m);
+    libsumo::VehicleType::setMaxSpeed(type, config_.ego_max_speed_mps);
+    libsumo::VehicleType::setColor(type, libsumo::TraCIColor(255, 200, 0, 255));
+    const std::string route = config_.ego_id + "_route";
+    libsumo::Route::add(route, config_.route_edges);
+    const SumoPose b = CgToSumo(ego_cg, config_.cg_to_front_bumper_m);
+    const CentreLineProjection pr =
+        ProjectOnCentreLine(centre_line_, {b.x, b.y}, 0.0, centre_line_.Length());
+    if (pr.distance > config_.off_route_distance_m) {
+      throw InputError(file, "start", "the ego's start pose is " + std::to_string(pr.distance) +
+                                          " m from the route centre line");
+    }
+    const double first_lane_len = centre_line_.pieces.front().s1;
+    const double depart_pos = std::clamp(pr.s, 0.0, std::max(0.0, first_lane_len - 0.1));
+    libsumo::Vehicle::add(config_.ego_id, route, type, "now", std::to_string(config_.route_lane),
+                          std::to_string(depart_pos), "0");
+    libsumo::Vehicle::setSpeedMode(config_.ego_id, 0);       // SUMO's own safety checks off
+    libsumo::Vehicle::setLaneChangeMode(config_.ego_id, 0);  // no SUMO lane changes
+    ego_in_sumo_ = true;
+    ego_front_s_ = pr.s;
+  } catch (const libsumo::TraCIException& e) {
+    session_.reset();
+    throw InputError(file, "", std::string("SUMO rejected the ego: ") + e.what());
+  } catch (...) {
+    session_.reset();
+    throw;
+  }
+  if (MoveEgo(ego_cg) != EgoStatus::kOk || Step() != EgoStatus::kOk) {
+    const std::string why = last_error_;
+    session_.reset();
+    throw InputError(file, "start", "the ego could not be placed at its start pose: " + why);
+  }
+}
+
+double SumoBridge::Time() const {
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
+  return libsumo::Simulation::getTime();
+}
+
+NetworkGeometry SumoBridge::Geometry() const {
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
+  return ReadNetworkGeometry();
+}
+
+void SumoBridge::EnterRemoved(EgoStatus status, const std::string& why) {
+  status_ = status;
+  last_error_ = why;
+  if (ego_in_sumo_ && !sim_failed_) {
+    try {
+      libsumo::Vehicle::remove(config_.ego_id);
+    } catch (const libsumo::TraCIException&) {
+      // Already gone: nothing to remove.
+    }
+  }
+  ego_in_sumo_ = false;
+  // Give junctions still pre-empted for the ego their program back.
+  for (auto& a : approaches_) {
+    if (a.phase != SignalApproach::Phase::kIdle && a.phase != SignalApproach::Phase::kDone && !sim_failed_) {
+      try {
+        libsumo::TrafficLight::setProgram(a.tls, a.program);
+      } catch (const libsumo::TraCIException&) {
+      }
+    }
+    a.phase = SignalApproach::Phase::kDone;
+  }
+}
+
+EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
+  if (status_ != EgoStatus::kOk) return status_;
+  const SumoPose b = CgToSumo(ego_cg, config_.cg_to_front_bumper_m);
+  // Search a window around the last progress: the ego moves < 1 m per step, and a route that
+  // passes near itself (urban loops) must not snap to a later or earlier part.
+  constexpr double kBackWindow = 20.0, kAheadWindow = 50.0;  // [m]
+  const CentreLineProjection pr =
+      ProjectOnCentreLine(centre_line_, {b.x, b.y}, ego_front_s_ - kBackWindow, ego_front_s_ + kAheadWindow);
+  if (pr.distance > config_.off_route_distance_m) {
+    EnterRemoved(EgoStatus::kEgoOffNetwork, "ego front bumper " + std::to_string(pr.distance) +
+                                                " m from the route centre line");
+    return status_;
+  }
+  ego_front_s_ = pr.s;
+  if (ego_front_s_ >= centre_line_.Length() - config_.end_of_route_margin_m) {
+    EnterRemoved(EgoStatus::kEgoEndOfRoute, "ego reached the end of its route");
+    return status_;
+  }
+  try {
+    libsumo::Vehicle::moveToXY(config_.ego_id, "", -1, b.x, b.y, b.angle_deg, config_.keep_route_mode);
+    UpdateSignals();
+  } catch (const libsumo::TraCIException& e) {
+    EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO rejected moving the ego: ") + e.what());
+  }
+  return status_;
+}
+
+void SumoBridge::UpdateSignals() {
+  if (approaches_.empty()) return;
+  const double t = libsumo::Simulation::getTime();
+  using Phase = SignalApproach::Phase;
+  for (auto& a : approaches_) {
+    if (a.phase == Phase::kDone) continue;
+    if (ego_front_s_ >= a.clear_s) {
+      if (a.phase != Phase::kIdle) libsumo::TrafficLight::setProgram(a.tls, a.program);
+      a.phase = Phase::kDone;
+      continue;
+    }
+    const std::size_t n = a.ego_link.size();
+    auto state = [&](char ego_char, bool others_yellow) {
+      std::string s(n, 'r');
+      for (std::size_t k = 0; k < n; ++k) {
+        const char e = k < a.entry_state.size() ? a.entry_state[k] : 'r';
+        if (a.ego_link[k]) {
+          s[k] = ego_char == 0 ? ((e == 'G' || e == 'g') ? 'G' : 'r') : ego_char;
+        } else if (others_yellow && (e == 'G' || e == 'g' || e == 'y' || e == 'Y')) {
+          s[k] = 'y';
+        }
+      }
+      return s;
+    };
+    switch (a.phase) {
+      case Phase::kIdle:
+        if (ego_front_s_ >= a.stop_s - config_.signal_priority_distance_m) {
+          a.program = libsumo::TrafficLight::getProgram(a.tls);
+          a.entry_state = libsumo::TrafficLight::getRedYellowGreenState(a.tls);
+          a.t0 = t;
+          a.phase = Phase::kYellow;
+          ++preemptions_;
+          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state(0, true));
+        }
+        break;
+      case Phase::kYellow:
+        if (t - a.t0 >= config_.signal_yellow_s) {
+          a.phase = Phase::kAllRed;
+          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state(0, false));
+        }
+        break;
+      case Phase::kAllRed:
+        if (t - a.t0 >= config_.signal_yellow_s + config_.signal_all_red_s) {
+          a.phase = Phase::kGreen;
+          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state('G', false));
+        }
+        break;
+      case Phase::kGreen:
+      case Phase::kDone:
+        break;
+    }
+  }
+}
+
+EgoStatus SumoBridge::Step() {
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
+  if (sim_failed_) return status_;
+  try {
+    libsumo::Simulation::step();
+  } catch (const libsumo::TraCIException& e) {
+    sim_failed_ = true;
+    vehicles_.clear();
+    EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO step failed: ") + e.what());
+    return status_;
+  }
+  try {
+    if (ego_in_sumo_) {
+      for (const std::string& id : libsumo::Simulation::getArrivedIDList()) {
+        if (id == config_.ego_id) {
+          ego_in_sumo_ = false;  // already gone: nothing to remove
+          EnterRemoved(EgoStatus::kEgoRemoved, "SUMO removed the ego");
+          break;
+        }
+      }
+    }
+    if (ego_in_sumo_ && (config_.keep_route_mode & 1) == 0) {
+      // keepRoute without the route bit: SUMO may have replaced the route by the current
+      // edge (sumo-cosim.md, #6140); put the remaining scenario edges back.
+      const std::vector<std::string> r = libsumo::Vehicle::getRoute(config_.ego_id);
+      const std::string road = libsumo::Vehicle::getRoadID(config_.ego_id);
+      const auto& edges = config_.route_edges;
+      const auto it = std::find(edges.begin(), edges.end(), road);
+      if (it != edges.end() && r.size() != static_cast<std::size_t>(edges.end() - it)) {
+        libsumo::Vehicle::setRoute(config_.ego_id, std::vector<std::string>(it, edges.end()));
+      }
+    }
+    ReadVehicles();
+  } catch (const libsumo::TraCIException& e) {
+    EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO call failed after a step: ") + e.what());
+  }
+  return status_;
+}
+
+void SumoBridge::ReadVehicles() {
+  vehicles_.clear();
+  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+    if (id == config_.ego_id) continue;
+    auto it = sizes_.find(id);
+    if (it == sizes_.end()) {
+      it = sizes_.emplace(id, Size{libsumo::Vehicle::getLength(id), libsumo::Vehicle::getWidth(id)}).first;
+    }
+    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    BackgroundVehicle v;
+    v.id = id;
+    v.length_m = it->second.length_m;
+    v.width_m = it->second.width_m;
+    v.pose = SumoToCg({p.x, p.y, libsumo::Vehicle::getAngle(id)}, 0.5 * v.length_m);
+    v.speed_mps = libsumo::Vehicle::getSpeed(id);
+    vehicles_.push_back(std::move(v));
+  }
+}
+
+std::vector<std::string> SumoBridge::CollidingVehicles(const OrientedBox& ego) const {
+  std::vector<std::string> out;
+  const double ego_r = 0.5 * std::hypot(ego.length_m, ego.width_m);
+  for (const auto& v : vehicles_) {
+    const OrientedBox box = v.Footprint();
+    // Bounding-circle pre-check before the separating-axis test.
+    if ((box.centre - ego.centre).norm() > ego_r + 0.5 * std::hypot(v.length_m, v.width_m)) continue;
+    if (Overlap(ego, box)) out.push_back(v.id);
+  }
+  return out;
+}
+
+}  // namespace teleopsim::sumo

@@ -1,0 +1,156 @@
+#pragma once
+// SumoBridge: the co-simulation with SUMO through libsumo, in-process.
+//
+// Inputs per SUMO step:  the plant's CG pose (x, y, yaw) in the world frame.
+// Outputs per SUMO step: the ego's status (EgoStatus), the background vehicles (pose of the
+//                        footprint centre, size, speed), the simulation time.
+// State:                 the SUMO simulation (process-wide singleton, one bridge at a time),
+//                        the ego's progress s along its route centre line, the signal
+//                        pre-emption state of the junctions on the ego's route.
+//
+// Per step (the caller's loop, src/sim/simulation.h):
+//   MoveEgo(pose)  ->  Vehicle::moveToXY(ego, "", -1, x_b, y_b, angle, keep_route_mode)
+//                      with (x_b, y_b, angle) = CgToSumo(pose, cg_to_front_bumper_m)
+//                      (sumo/frames.h; ../shared/notes/sumo-cosim.md "moveToXY")
+//   Step()         ->  Simulation::step() once, then reads the background vehicles.
+//
+// Keeping the ego's route ahead (sumo-cosim.md: after a remap the route is just the current
+// edge and junctions ignore the ego, #6140/#6152; a vehicle moved past the end of its route
+// aborts the Debian libsumo): the ego is added with the FULL scenario route and moved with
+// keepRoute = 3 by default = bit 1 (exact x, y, may leave the lanes; the "keepRoute = 2" of
+// the notes) plus bit 0 (map only onto the current route). With bit 0 SUMO never replaces the
+// ego's route (libsumo Vehicle::moveToXY keeps `edges` empty on the route-matching path), so
+// the route always holds every edge ahead and junction logic sees the ego coming. If a
+// caller picks keep_route_mode = 2, the bridge re-sets the remaining route edges after each
+// step whenever SUMO has shortened it.
+//
+// Guards so no libsumo call is made in a state SUMO rejects with an assertion:
+//  - the ego's front bumper is tracked on the route centre line (our own projection); within
+//    end_of_route_margin_m of the route end -> kEgoEndOfRoute, farther than
+//    off_route_distance_m from the centre line -> kEgoOffNetwork. In both cases the ego is
+//    removed from SUMO once and never moved again; Step() keeps the background running.
+//  - the ego disappearing from SUMO for any other reason -> kEgoRemoved.
+//  - every libsumo::TraCIException is caught: at start it becomes an InputError, during the
+//    run it becomes kEgoRemoved with the message in LastError().
+//
+// Red lights (docs/networks.md "Red lights and the ego"): with ego_signal_priority, a
+// signalised junction the ego approaches (front bumper within signal_priority_distance_m of
+// the end of its approach lane) is pre-empted: links from other approaches go yellow
+// (signal_yellow_s), then all red except the ego's approach (signal_all_red_s), then the ego's
+// approach gets green; once the ego has left the junction the fixed-time program is restored.
+//
+// Collisions are not taken from SUMO (it misses those with remote-controlled vehicles,
+// #6327/#10952): use Vehicles() with sumo/footprint.h, e.g. CollidingVehicles().
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "src/sumo/footprint.h"
+#include "src/sumo/frames.h"
+#include "src/sumo/network.h"
+
+namespace teleopsim::sumo {
+
+class SumoSession;
+
+enum class EgoStatus {
+  kOk,             // the ego is in SUMO and was moved
+  kEgoEndOfRoute,  // the ego reached the end of its route (removed from SUMO)
+  kEgoOffNetwork,  // the ego is too far from its route centre line (removed from SUMO)
+  kEgoRemoved,     // SUMO removed the ego or rejected a call (LastError() says why)
+};
+const char* EgoStatusName(EgoStatus s);
+
+struct BackgroundVehicle {
+  std::string id;
+  PlanarPose pose;  // centre of the footprint rectangle, yaw CCW from east
+  double length_m = 0, width_m = 0;
+  double speed_mps = 0;
+  OrientedBox Footprint() const { return {{pose.x, pose.y}, pose.yaw, length_m, width_m}; }
+};
+
+class SumoBridge {
+ public:
+  struct Config {
+    // Error messages about the route fields name this file (the scenario); default net_file.
+    std::string source_file;
+    std::string net_file;
+    std::vector<std::string> demand_files;
+    double step_s = 0.02;     // SUMO step length [s]
+    std::uint64_t seed = 1;   // SUMO's --seed
+    // Appended to the SUMO command line, e.g. {"--no-warnings", "true"}. The bridge already
+    // passes --collision.action warn, --step-length, --seed, --begin 0.
+    std::vector<std::string> extra_options;
+    // Ego, passed in as numbers (vehicle/params.h owns them).
+    std::string ego_id = "ego";
+    double ego_length_m = 3.9, ego_width_m = 1.7;
+    double ego_max_speed_mps = 30.0;      // SUMO keeps the old speed above the vType max
+    double cg_to_front_bumper_m = 2.3;
+    std::vector<std::string> route_edges;
+    int route_lane = 0;
+    int keep_route_mode = 3;              // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
+    double end_of_route_margin_m = 10.0;  // front bumper this close to the route end -> kEgoEndOfRoute
+    double off_route_distance_m = 15.0;   // front bumper farther from the centre line -> kEgoOffNetwork
+    bool ego_signal_priority = true;
+    double signal_priority_distance_m = 60.0;
+    double signal_yellow_s = 3.0, signal_all_red_s = 1.0;
+    // Throws InputError(source_file or net_file, field, ...) on a bad value.
+    void Validate() const;
+  };
+
+  explicit SumoBridge(Config config);
+  ~SumoBridge();  // closes the simulation, so another bridge can follow in this process
+  SumoBridge(const SumoBridge&) = delete;
+  SumoBridge& operator=(const SumoBridge&) = delete;
+
+  // Validates the config and files, loads SUMO, builds the route centre line (throws
+  // InputError on any problem), adds the ego at `ego_cg`, and steps once so it is inserted.
+  // Time() is one step after 0 on return.
+  void Start(const PlanarPose& ego_cg);
+
+  // Moves the ego to the plant pose for the coming step. Returns kOk, or the event that
+  // ended the ego's presence in SUMO (sticky: once not kOk, every later call returns it and
+  // makes no libsumo call).
+  EgoStatus MoveEgo(const PlanarPose& ego_cg);
+  // Advances SUMO by one step and refreshes Vehicles(). Returns the ego status after it.
+  EgoStatus Step();
+
+  double Time() const;        // SUMO simulation time [s]
+  double StepLength() const { return config_.step_s; }
+  EgoStatus Status() const { return status_; }
+  const std::string& LastError() const { return last_error_; }
+  // Background vehicles after the last Step() (the ego excluded).
+  const std::vector<BackgroundVehicle>& Vehicles() const { return vehicles_; }
+  // Ids of background vehicles whose footprint overlaps `ego` (sumo/footprint.h).
+  std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const;
+  // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
+  double EgoFrontS() const { return ego_front_s_; }
+  const RouteCentreLine& CentreLine() const { return centre_line_; }
+  NetworkGeometry Geometry() const;  // lanes and junctions of the loaded network
+  // Number of junction pre-emptions started so far (signal priority).
+  int SignalPreemptions() const { return preemptions_; }
+
+ private:
+  struct SignalApproach;
+  void EnterRemoved(EgoStatus status, const std::string& why);
+  void UpdateSignals();
+  void ReadVehicles();
+  struct Size { double length_m = 0, width_m = 0; };
+
+  Config config_;
+  std::unique_ptr<SumoSession> session_;
+  RouteCentreLine centre_line_;
+  std::vector<SignalApproach> approaches_;
+  std::vector<BackgroundVehicle> vehicles_;
+  std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once
+  bool sim_failed_ = false;
+  EgoStatus status_ = EgoStatus::kOk;
+  std::string last_error_;
+  double ego_front_s_ = 0;
+  bool ego_in_sumo_ = false;
+  int preemptions_ = 0;
+};
+
+}  // namespace teleopsim::sumo

@@ -1,0 +1,81 @@
+#pragma once
+// Reading a SUMO network: lane geometry for rendering, and the centre line of an ego route.
+//
+// Both read the network through libsumo from the simulation currently loaded (a SumoSession
+// or a running SumoBridge); the Load* convenience functions open their own short SumoSession
+// on the net file alone and close it again (so they must not be called while a bridge runs).
+//
+// Route centre line (docs/networks.md): for route edges e_0..e_{n-1} and lane index k, the
+// shape of lane e_i_k, then the shape of the junction internal lane(s) ("via" lanes of the
+// connection e_i_k -> e_{i+1}_k, following chained via lanes), then lane e_{i+1}_k, and so
+// on. Consecutive duplicate points are dropped. Arc length s is the cumulative polyline
+// length from the first point.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace teleopsim::sumo {
+
+struct LaneInfo {
+  std::string id;       // SUMO lane id, e.g. "t_C_0" or ":J2_11_0"
+  std::string edge_id;  // the lane's edge ("t_C", ":J2_11")
+  int index = 0;        // lane index within the edge, 0 = rightmost
+  std::vector<Eigen::Vector2d> shape;  // centre line [m], world frame
+  double width_m = 0;
+  bool internal = false;  // junction-internal lane (edge id starts with ':')
+};
+
+struct JunctionInfo {
+  std::string id;
+  std::vector<Eigen::Vector2d> polygon;  // outline [m]; empty for junctions without one
+};
+
+struct NetworkGeometry {
+  std::vector<LaneInfo> lanes;  // every lane, sorted by edge id then lane index
+  std::vector<JunctionInfo> junctions;
+};
+
+// One piece of the route centre line: a normal lane of route edge route_index, or an internal
+// lane of the junction after that edge.
+struct RoutePiece {
+  std::string lane_id;
+  int route_index = 0;
+  bool internal = false;
+  double s0 = 0, s1 = 0;  // arc-length range on the centre line [m]
+};
+
+struct RouteCentreLine {
+  std::vector<std::string> edges;
+  int lane = 0;
+  std::vector<Eigen::Vector2d> points;  // polyline [m]
+  std::vector<double> s;                // arc length at each point [m], s[0] = 0
+  std::vector<RoutePiece> pieces;       // in route order, contiguous in s
+  double Length() const { return s.empty() ? 0.0 : s.back(); }
+};
+
+// Lane and junction geometry of the loaded network.
+NetworkGeometry ReadNetworkGeometry();
+
+// Centre line of the route on the loaded network. Validation, all as
+// InputError(error_file, field, ...): edges empty ("route.edges"), an edge not in the
+// network or internal ("route.edges[i]"), lane index missing on some edge ("route.lane"), an
+// edge pair not connected from lane `lane` ("route.edges[i+1]", naming both edges and the
+// lanes from which they are connected, if any).
+RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane, const std::string& error_file);
+
+// Convenience: open the net alone, read, close.
+NetworkGeometry LoadNetworkGeometry(const std::string& net_file);
+RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges, int lane,
+                                    const std::string& error_file);
+
+// Closest point of the centre line to p, searched over points with s in [s_min, s_max].
+struct CentreLineProjection {
+  double s = 0;         // arc length of the closest point [m]
+  double distance = 0;  // distance from p to it [m]
+  int piece = -1;       // index into pieces
+};
+CentreLineProjection ProjectOnCentreLine(const RouteCentreLine& line, const Eigen::Vector2d& p, double s_min,
+                                         double s_max);
+
+}  // namespace teleopsim::sumo
