@@ -7,6 +7,8 @@ import math
 import os
 import sys
 
+sys.dont_write_bytecode = True  # keep __pycache__ out of the source tree
+
 sys.path.insert(0, os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
 import sumolib  # noqa: E402
 

@@ -109,6 +109,47 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
   EXPECT_EQ(collisions, 0);
 }
 
+// Section C of docs/networks.md: the documented double-lane-change offset clears the parked
+// obstacle, and without it the ego hits the obstacle where the table says it stands.
+TEST(BridgeTest, DoubleLaneChangeClearsTheParkedObstacle) {
+  // Lateral offset (left +) of the CG reference, docs/networks.md section C.
+  auto dlc = [](double s) {
+    const double a = 252.54, b = 267.54, c = 292.54, d = 307.54;
+    if (s < a || s > d) return 0.0;
+    if (s < b) return 1.75 * (1 - std::cos(M_PI * (s - a) / 15));
+    if (s < c) return 3.5;
+    return 1.75 * (1 + std::cos(M_PI * (s - c) / 15));
+  };
+  for (bool with_dlc : {true, false}) {
+    const SumoBridge::Config c = PaperConfig();
+    const double s0 = 240.0;
+    SumoBridge bridge(c);
+    bridge.Start(StartPose(c, s0));
+    double first_hit_s = -1;
+    for (int k = 1; k <= 800; ++k) {  // to s = 240 + 88.9 = 328.9, past the section
+      const double s = s0 + kV * c.step_s * k;
+      PlanarPose p = OnLine(bridge.CentreLine(), s);
+      const double off = with_dlc ? dlc(s) : 0.0;
+      p.x -= off * std::sin(p.yaw);
+      p.y += off * std::cos(p.yaw);
+      ASSERT_EQ(bridge.MoveEgo(p), EgoStatus::kOk);
+      ASSERT_EQ(bridge.Step(), EgoStatus::kOk);
+      const auto hit = bridge.CollidingVehicles(FootprintFromPose(p, 3.9, 1.7, 2.3));
+      if (first_hit_s < 0 && !hit.empty()) {
+        EXPECT_EQ(hit.front(), "obstacle_C");
+        first_hit_s = s;
+      }
+    }
+    if (with_dlc) {
+      EXPECT_LT(first_hit_s, 0) << "hit at s = " << first_hit_s;
+    } else {
+      // The obstacle's rear is at s = 278.04; the ego's front (CG + 2.3 m) touches it at
+      // CG s = 275.74, detected within one step (0.11 m).
+      EXPECT_NEAR(first_hit_s, 275.74, 0.12);
+    }
+  }
+}
+
 TEST(BridgeTest, EndOfRouteIsAnEventNotAnAbort) {
   const SumoBridge::Config c = PaperConfig();
   // CG at s = 700: front at 702.3; the end-of-route margin (10 m) is reached at front
