@@ -99,8 +99,8 @@ void RunStatistics(const DelayOptions& o) {
   row("p99", sample.p99_ms, analytic.p99_ms);
   row("p99.9", sample.p999_ms, analytic.p999_ms);
   if (o.model == "gev")
-    std::printf("(analytic min is the lower bound mu - sigma/xi; the median of the minimum of %lld draws is "
-                "%.3f ms)\n",
+    std::printf("(analytic min: %s; the median of the minimum of %lld draws is %.3f ms)\n",
+                o.xi > 0 ? "the lower bound mu - sigma/xi" : "none, xi <= 0 has no lower bound",
                 static_cast<long long>(o.samples), MinOfNMedian(spec, o.samples));
 }
 
