@@ -1,0 +1,711 @@
+#include "src/render/overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include <opencv2/imgproc.hpp>
+
+#include "src/render/canvas.h"
+#include "src/render/plot.h"
+#include "src/render/style.h"
+
+namespace teleopsim::render {
+namespace {
+
+using Eigen::Vector2d;
+using Polyline = std::vector<Vector2d>;
+
+Vector2d Left(const Vector2d& t) { return {-t.y(), t.x()}; }
+
+// Polyline shifted by d to its left (d < 0: right), mitred at the vertices; the mitre is
+// limited to 3 x |d| so sharp SUMO kinks do not spike.
+Polyline OffsetPolyline(const Polyline& in, double d) {
+  Polyline c;
+  c.reserve(in.size());
+  for (const auto& p : in) {
+    if (p.allFinite() && (c.empty() || (p - c.back()).squaredNorm() > 1e-12)) c.push_back(p);
+  }
+  Polyline out;
+  if (c.size() < 2) return out;
+  out.reserve(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Vector2d t_prev = (c[i > 0 ? i : 1] - c[i > 0 ? i - 1 : 0]).normalized();
+    const Vector2d t_next = (c[i + 1 < c.size() ? i + 1 : i] - c[i + 1 < c.size() ? i : i - 1]).normalized();
+    Vector2d t = t_prev + t_next;
+    if (t.squaredNorm() < 1e-12) t = t_next;
+    t.normalize();
+    const Vector2d n = Left(t);
+    const double cos_half = std::max(n.dot(Left(t_next)), 1.0 / 3.0);
+    out.push_back(c[i] + n * (d / cos_half));
+  }
+  return out;
+}
+
+// The polyline with its first and last segments prolonged by d.
+Polyline Extended(const Polyline& in, double d) {
+  Polyline out = in;
+  if (out.size() < 2) return out;
+  const Vector2d t0 = out[1] - out[0], t1 = out[out.size() - 1] - out[out.size() - 2];
+  if (t0.norm() > 1e-9) out.front() -= d * t0.normalized();
+  if (t1.norm() > 1e-9) out.back() += d * t1.normalized();
+  return out;
+}
+
+Polyline ToPixels(const WorldToPixel& w2p, const Polyline& world) {
+  Polyline out;
+  out.reserve(world.size());
+  for (const auto& p : world) out.push_back(w2p.ToPixel(p));
+  return out;
+}
+
+Polyline TracePoints(const ModeTrace& m) {
+  const std::size_t n = std::min(m.x_m.size(), m.y_m.size());
+  Polyline out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) out.emplace_back(m.x_m[i], m.y_m[i]);
+  return out;
+}
+
+Bounds PolylineBounds(const Polyline& pts) {
+  Bounds b;
+  for (const auto& p : pts) b.Extend(p);
+  return b;
+}
+
+bool Overlaps(const Bounds& a, const Bounds& b) {
+  return a.Valid() && b.Valid() && a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
+         b.min.y() <= a.max.y();
+}
+
+void PadView(Bounds& b, const OverlayOptions& o, double min_m) {
+  if (!b.Valid()) return;
+  b.Pad(std::max(min_m, o.margin_fraction * std::max(b.Width(), b.Height())));
+}
+
+std::vector<Vector2d> Corners(const Footprint& f) {
+  const Vector2d e(std::cos(f.yaw), std::sin(f.yaw));
+  const Vector2d l = Left(e);
+  const Vector2d c(f.x, f.y);
+  const double a = 0.5 * f.length_m, b = 0.5 * f.width_m;
+  return {c + a * e + b * l, c - a * e + b * l, c - a * e - b * l, c + a * e - b * l};
+}
+
+Vector2d Centroid(const Polyline& p) {
+  Vector2d s(0, 0);
+  for (const auto& q : p) s += q;
+  return p.empty() ? s : Vector2d(s / static_cast<double>(p.size()));
+}
+
+// "from SW": where the wind comes from, 8-point compass (meteorological convention).
+std::string CompassFrom(const Vector2d& wind) {
+  static const char* kNames[] = {"E", "NE", "N", "NW", "W", "SW", "S", "SE"};
+  const double a = std::atan2(-wind.y(), -wind.x());  // direction the air comes from
+  int k = static_cast<int>(std::lround(a / (std::numbers::pi / 4)));
+  k = ((k % 8) + 8) % 8;
+  return kNames[k];
+}
+
+// 0.3 -> "0.3", 0.25 -> "0.25", 1 -> "1".
+std::string ShortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// 1, 2, 5 x 10^k metres, the largest not exceeding target_m.
+double ScaleBarLength(double target_m) {
+  const double mag = std::pow(10.0, std::floor(std::log10(target_m)));
+  for (double m : {5.0, 2.0, 1.0}) {
+    if (m * mag <= target_m) return m * mag;
+  }
+  return mag;
+}
+
+
+// Chooses where labels go: among candidate centres, the box that covers the least "ink"
+// (drawn lines, text, markers, asphalt) and no label placed before, inside the map.
+// Ink is the morphological gradient of the image (flat fills have none) plus the asphalt
+// itself, so labels land on open ground next to what they name.
+class LabelPlacer {
+ public:
+  void Build(const cv::Mat& img, const cv::Rect& map) {
+    map_ = map;
+    cv::Mat gray, grad, ink, asphalt;
+    cv::cvtColor(img, gray, cv::COLOR_BGR2GRAY);
+    cv::morphologyEx(gray, grad, cv::MORPH_GRADIENT, cv::Mat());
+    ink = grad > 12;
+    cv::inRange(img, palette::kAsphalt - cv::Scalar::all(4), palette::kAsphalt + cv::Scalar::all(4), asphalt);
+    ink |= asphalt;
+    cv::integral(ink / 255, integral_, CV_32S);
+  }
+  // Candidates in order of preference; returns the chosen box (size incl. padding).
+  cv::Rect Place(const cv::Size& size, const std::vector<Vector2d>& centres) {
+    cv::Rect best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const cv::Rect r(static_cast<int>(std::lround(centres[i].x() - 0.5 * size.width)),
+                       static_cast<int>(std::lround(centres[i].y() - 0.5 * size.height)), size.width, size.height);
+      if ((r & map_) != r) continue;
+      double score = Ink(r) + 2.0 * static_cast<double>(i);  // mild preference for early candidates
+      for (const auto& q : placed_) score += 4.0 * (r & q).area();
+      if (score < best_score) {
+        best_score = score;
+        best = r;
+      }
+    }
+    if (best.area() == 0 && !centres.empty()) {  // nothing fits inside: clamp the first one in
+      best = cv::Rect(static_cast<int>(centres[0].x() - 0.5 * size.width),
+                      static_cast<int>(centres[0].y() - 0.5 * size.height), size.width, size.height);
+      best.x = std::clamp(best.x, map_.x, std::max(map_.x, map_.br().x - size.width));
+      best.y = std::clamp(best.y, map_.y, std::max(map_.y, map_.br().y - size.height));
+    }
+    placed_.push_back(best);
+    return best;
+  }
+  void Reserve(const cv::Rect& r) { placed_.push_back(r); }
+  double Ink(const cv::Rect& r) const {
+    const cv::Rect c = r & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
+    if (c.area() == 0) return 0;
+    return integral_.at<int>(c.y, c.x) + integral_.at<int>(c.br().y, c.br().x) - integral_.at<int>(c.y, c.br().x) -
+           integral_.at<int>(c.br().y, c.x);
+  }
+
+ private:
+  cv::Rect map_;
+  cv::Mat integral_;
+  std::vector<cv::Rect> placed_;
+};
+
+// Text in a white box with a thin frame, inside `box` (as returned by LabelPlacer).
+void BoxedText(cv::Mat& img, const std::string& s, const cv::Rect& box, const TextStyle& st, bool frame) {
+  cv::rectangle(img, box, palette::kWhite, cv::FILLED);
+  if (frame) cv::rectangle(img, box, palette::kTextMuted, 1, cv::LINE_8);
+  DrawText(img, s, {box.x + box.width / 2, box.y + box.height / 2}, st, HAlign::kCenter, VAlign::kMiddle, nullptr, 0);
+}
+
+cv::Size PaddedTextSize(const std::string& s, const TextStyle& st, int pad) {
+  const cv::Size t = TextSize(s, st);
+  return {t.width + 2 * pad, t.height + 2 * pad};
+}
+
+// Candidate centres around a polygon (pixels): its vertices pushed out from the centroid.
+std::vector<Vector2d> AroundPolygon(const Polyline& px, double push_px, const cv::Size& label) {
+  std::vector<Vector2d> out;
+  const Vector2d c = Centroid(px);
+  const std::size_t step = std::max<std::size_t>(1, px.size() / 24);
+  for (std::size_t i = 0; i < px.size(); i += step) {
+    Vector2d d = px[i] - c;
+    if (d.norm() < 1e-9) continue;
+    d.normalize();
+    out.push_back(px[i] + d.cwiseProduct(Vector2d(push_px + 0.5 * label.width, push_px + 0.5 * label.height)));
+  }
+  out.push_back(c);
+  return out;
+}
+
+class OverlayPainter {
+ public:
+  OverlayPainter(const Scene& scene, const OverlayOptions& o, cv::Mat& img, const WorldToPixel& w2p,
+                 const cv::Rect& map)
+      : scene_(scene), o_(o), img_(img), w2p_(w2p), map_(map) {
+    view_.Extend(w2p.ToWorld(Vector2d(map.x, map.y)));
+    view_.Extend(w2p.ToWorld(Vector2d(map.x + map.width, map.y + map.height)));
+  }
+
+  bool InView(const Polyline& world) const { return Overlaps(PolylineBounds(world), view_); }
+  bool InMap(const Vector2d& px) const {
+    return px.x() >= map_.x && px.x() < map_.br().x && px.y() >= map_.y && px.y() < map_.br().y;
+  }
+
+  void Lanes() {
+    // Asphalt first for every lane, so markings are never covered by a neighbour's fill.
+    std::vector<const LaneShape*> visible;
+    for (const auto& lane : scene_.lanes) {
+      Bounds b = PolylineBounds(lane.shape);
+      b.Pad(lane.width_m);
+      if (Overlaps(b, view_)) visible.push_back(&lane);
+    }
+    for (const LaneShape* lane : visible) {
+      // Lengthened by a few centimetres at both ends: consecutive lanes then overlap and the
+      // anti-aliased polygon edges leave no light seam across the road.
+      const Polyline shape = Extended(lane->shape, 0.6 / w2p_.px_per_m);
+      Polyline left = OffsetPolyline(shape, 0.5 * lane->width_m);
+      const Polyline right = OffsetPolyline(shape, -0.5 * lane->width_m);
+      if (left.size() < 2) continue;
+      left.insert(left.end(), right.rbegin(), right.rend());
+      FillPolygon(img_, ToPixels(w2p_, left), palette::kAsphalt);
+    }
+    // Which lane indices each edge has: the outermost borders are road edges (solid), the
+    // ones in between separate lanes of the same direction (dashed).
+    std::map<std::string, std::pair<int, int>> index_range;
+    for (const LaneShape* lane : visible) {
+      if (lane->internal || lane->edge_id.empty()) continue;
+      auto [it, inserted] = index_range.try_emplace(lane->edge_id, lane->index, lane->index);
+      if (!inserted) {
+        it->second.first = std::min(it->second.first, lane->index);
+        it->second.second = std::max(it->second.second, lane->index);
+      }
+    }
+    for (const LaneShape* lane : visible) {
+      if (lane->internal) continue;
+      const double width_px = lane->width_m * w2p_.px_per_m;
+      const bool markings = width_px >= o_.markings_min_lane_px;
+      int lo = lane->index, hi = lane->index;
+      if (auto it = index_range.find(lane->edge_id); !lane->edge_id.empty() && it != index_range.end()) {
+        std::tie(lo, hi) = it->second;
+      }
+      const Polyline left_px = ToPixels(w2p_, OffsetPolyline(lane->shape, 0.5 * lane->width_m));
+      const Polyline right_px = ToPixels(w2p_, OffsetPolyline(lane->shape, -0.5 * lane->width_m));
+      if (!markings) {
+        if (lane->index == hi) DrawPolyline(img_, left_px, palette::kAsphaltEdge, 1);
+        if (lane->index == lo) DrawPolyline(img_, right_px, palette::kAsphaltEdge, 1);
+        continue;
+      }
+      constexpr double kMarkingWidthM = 0.15, kDashM = 3.0, kGapM = 6.0;
+      const int t = std::max(1, static_cast<int>(std::lround(kMarkingWidthM * w2p_.px_per_m)));
+      if (lane->index == lo) DrawPolyline(img_, right_px, palette::kMarking, t);
+      if (lane->index == hi) {
+        DrawPolyline(img_, left_px, palette::kMarking, t);
+      } else {
+        DrawDashedPolyline(img_, left_px, palette::kMarking, t, kDashM * w2p_.px_per_m, kGapM * w2p_.px_per_m);
+      }
+    }
+  }
+
+  void Friction() {
+    if (scene_.friction.empty()) return;
+    cv::Mat layer = img_.clone();
+    for (const auto& f : scene_.friction) FillPolygon(layer, ToPixels(w2p_, f.polygon), palette::kFrictionFill);
+    BlendLayer(img_, layer, 0.6);
+    for (const auto& f : scene_.friction) DrawPolygonOutline(img_, ToPixels(w2p_, f.polygon), palette::kFrictionEdge, 2);
+  }
+
+  void FrictionLabels() {
+    TextStyle st = text::kNormal;
+    st.color = palette::kFrictionEdge * 0.6;
+    for (const auto& f : scene_.friction) {
+      const Polyline px = ToPixels(w2p_, f.polygon);
+      if (px.size() < 3 || !InView(f.polygon)) continue;
+      const std::string label = "mu = " + ShortNumber(f.mu);
+      const cv::Size size = PaddedTextSize(label, st, 4);
+      BoxedText(img_, label, placer_.Place(size, AroundPolygon(px, 8, size)), st, false);
+    }
+  }
+
+  void Wind() {
+    wind_anchors_.clear();
+    if (scene_.wind.empty()) return;
+    cv::Mat layer = img_.clone();
+    for (const auto& w : scene_.wind) FillPolygon(layer, ToPixels(w2p_, w.polygon), palette::kWindFill);
+    BlendLayer(img_, layer, 0.35);
+    for (const auto& w : scene_.wind) {
+      const Polyline px = ToPixels(w2p_, w.polygon);
+      if (px.size() < 3) {
+        wind_anchors_.emplace_back();
+        continue;
+      }
+      DrawDashedPolyline(img_, [&] { Polyline c = px; c.push_back(px.front()); return c; }(), palette::kWind, 1,
+                         10, 6);
+      const double speed = w.wind_mps.norm();
+      std::vector<cv::Point> poly;
+      for (const auto& p : px) poly.emplace_back(int(std::lround(p.x())), int(std::lround(p.y())));
+      const cv::Rect box = cv::boundingRect(poly) & map_;
+      std::vector<Vector2d> anchors;
+      constexpr int kSpacingPx = 110;
+      for (int v = box.y + kSpacingPx / 2; v < box.y + box.height; v += kSpacingPx) {
+        for (int u = box.x + kSpacingPx / 2; u < box.x + box.width; u += kSpacingPx) {
+          if (cv::pointPolygonTest(poly, cv::Point2f(u, v), false) > 0) anchors.emplace_back(u, v);
+        }
+      }
+      if (anchors.empty()) anchors.push_back(Centroid(px));
+      if (speed > 1e-9) {
+        const Vector2d dir_px = Vector2d(w.wind_mps.x(), -w.wind_mps.y()) / speed;  // image v points south
+        constexpr double kArrowPx = 56;
+        for (const auto& a : anchors) {
+          const Vector2d p0 = a - 0.5 * kArrowPx * dir_px, p1 = a + 0.5 * kArrowPx * dir_px;
+          cv::arrowedLine(img_, ToFixed(p0), ToFixed(p1), palette::kWind, 2, cv::LINE_AA, kShift, 0.3);
+        }
+      }
+      wind_anchors_.push_back(anchors);
+    }
+  }
+
+  void WindLabels() {
+    TextStyle st = text::kNormal;
+    st.color = palette::kWind;
+    for (std::size_t k = 0; k < scene_.wind.size(); ++k) {
+      const WindZone& w = scene_.wind[k];
+      const Polyline px = ToPixels(w2p_, w.polygon);
+      if (px.size() < 3 || !InView(w.polygon)) continue;
+      const double speed = w.wind_mps.norm();
+      const std::string label = "wind " + FormatNumber(speed * 3.6, 0) + " km/h" +
+                                (speed > 1e-9 ? " from " + CompassFrom(w.wind_mps) : std::string());
+      const cv::Size size = PaddedTextSize(label, st, 4);
+      std::vector<Vector2d> cands;
+      for (const auto& a : wind_anchors_[k]) {
+        for (double dv : {38.0, -38.0}) cands.push_back(a + Vector2d(0, dv));
+      }
+      const auto around = AroundPolygon(px, 8, size);
+      cands.insert(cands.end(), around.begin(), around.end());
+      BoxedText(img_, label, placer_.Place(size, cands), st, false);
+    }
+  }
+
+  void WindWash() {
+    if (scene_.wind.empty()) return;
+    cv::Mat layer = img_.clone();
+    for (const auto& w : scene_.wind) FillPolygon(layer, ToPixels(w2p_, w.polygon), palette::kWindFill);
+    BlendLayer(img_, layer, 0.2);
+  }
+
+  void Traffic() {
+    if (scene_.traffic.empty()) return;
+    cv::Mat layer = img_.clone();
+    for (const auto& f : scene_.traffic) {
+      FillPolygon(layer, ToPixels(w2p_, Corners(f)), f.ego ? ModeColor(f.mode) : palette::kTraffic);
+    }
+    BlendLayer(img_, layer, 0.45);
+    for (const auto& f : scene_.traffic) {
+      const cv::Scalar c = f.ego ? ModeColor(f.mode) : palette::kTraffic * 0.75;
+      DrawPolygonOutline(img_, ToPixels(w2p_, Corners(f)), c, 1);
+    }
+  }
+
+  void Paths() {
+    const int t = w2p_.px_per_m >= 8 ? 3 : 2;
+    for (const auto& m : scene_.modes) DrawPolyline(img_, ToPixels(w2p_, TracePoints(m)), ModeColor(m.mode), t);
+  }
+
+  void Reference() {
+    if (scene_.reference.Empty()) return;
+    Polyline px;
+    px.reserve(scene_.reference.Samples().size());
+    for (const auto& s : scene_.reference.Samples()) px.push_back(w2p_.ToPixel(Vector2d(s.x, s.y)));
+    DrawDashedPolyline(img_, px, palette::kReference, o_.reference_thickness_px, o_.reference_dash_on_px,
+                       o_.reference_dash_off_px);
+  }
+
+  void Events() {
+    for (const auto& e : scene_.events) {
+      const Vector2d p = w2p_.ToPixel(Vector2d(e.x, e.y));
+      const cv::Point c = ToFixed(p);
+      constexpr int kR = 10;
+      cv::circle(img_, c, kR << kShift, palette::kEvent, cv::FILLED, cv::LINE_AA, kShift);
+      cv::circle(img_, c, kR << kShift, palette::kText, 2, cv::LINE_AA, kShift);
+      const Vector2d d(5, 5);
+      cv::line(img_, ToFixed(p - d), ToFixed(p + d), palette::kText, 2, cv::LINE_AA, kShift);
+      cv::line(img_, ToFixed(p + Vector2d(5, -5)), ToFixed(p - Vector2d(5, -5)), palette::kText, 2, cv::LINE_AA,
+               kShift);
+    }
+  }
+
+  void EventLabels() {
+    constexpr double kR = 10;
+    for (const auto& e : scene_.events) {
+      const Vector2d p = w2p_.ToPixel(Vector2d(e.x, e.y));
+      if (e.label.empty() || !InMap(p)) continue;
+      const cv::Size size = PaddedTextSize(e.label, text::kSmall, 4);
+      const double dx = kR + 8 + 0.5 * size.width, dy = kR + 6 + 0.5 * size.height;
+      const cv::Rect r = placer_.Place(size, {p + Vector2d(dx, 0), p - Vector2d(dx, 0), p - Vector2d(0, dy),
+                                              p + Vector2d(0, dy), p + Vector2d(dx, -dy), p + Vector2d(-dx, -dy),
+                                              p + Vector2d(dx, dy), p + Vector2d(-dx, dy)});
+      BoxedText(img_, e.label, r, text::kSmall, true);
+    }
+  }
+
+  // A tick across the road at arc length s, and a label beside it on the left of travel.
+  void SectionTick(double s, const std::string& label, bool strong) {
+    if (scene_.reference.Empty()) return;
+    const teleop::PathSample ps = scene_.reference.At(s);
+    const Vector2d p = w2p_.ToPixel(Vector2d(ps.x, ps.y));
+    const Vector2d n_px(-std::sin(ps.heading), -std::cos(ps.heading));  // left normal, v down
+    const double half = std::max(14.0, 5.0 * w2p_.px_per_m);
+    cv::line(img_, ToFixed(p - half * n_px), ToFixed(p + half * n_px), palette::kText, strong ? 3 : 2, cv::LINE_AA,
+             kShift);
+    ticks_.push_back({p, n_px, half, label, strong});
+  }
+
+  // Labels of the ticks, each on whichever side of the road is emptier, once everything
+  // else is drawn (so the placer sees it).
+  void SectionLabels() {
+    for (const auto& t : ticks_) {
+      if (!InMap(t.p)) continue;
+      const TextStyle& st = t.strong ? text::kLabel : text::kNormal;
+      const cv::Size size = PaddedTextSize(t.label, st, 4);
+      std::vector<Vector2d> cands;
+      for (double d : {10.0, 40.0, 80.0}) {
+        for (double side : {1.0, -1.0}) {
+          const Vector2d n = side * t.n_px;
+          const Vector2d edge = t.p + (t.half + d) * n;
+          cands.push_back(edge + Vector2d(0.5 * size.width * n.x(), 0.5 * size.height * n.y()));
+        }
+      }
+      const cv::Rect r = placer_.Place(size, cands);
+      // Leader from the tick end to the label when it sits away from the tick.
+      const Vector2d c(r.x + 0.5 * r.width, r.y + 0.5 * r.height);
+      const Vector2d end = t.p + ((c - t.p).dot(t.n_px) >= 0 ? t.half : -t.half) * t.n_px;
+      if ((c - end).norm() > 0.5 * std::hypot(r.width, r.height) + 12) {
+        cv::line(img_, ToFixed(end), ToFixed(c), palette::kTextMuted, 1, cv::LINE_AA, kShift);
+      }
+      BoxedText(img_, t.label, r, st, true);
+    }
+  }
+
+  void Sections(const SectionMark* focus) {
+    for (const auto& sec : scene_.sections) {
+      if (focus != nullptr && sec.id == focus->id) continue;
+      const std::string label = focus == nullptr ? sec.id + "  " + sec.name : sec.id;
+      SectionTick(sec.start_m, label, false);
+    }
+    if (focus != nullptr) {
+      SectionTick(focus->start_m, focus->id + " start " + FormatNumber(focus->start_m, 0) + " m", true);
+      SectionTick(focus->end_m, focus->id + " end " + FormatNumber(focus->end_m, 0) + " m", true);
+    }
+  }
+
+  void ScaleBarAndNorth() {
+    const double len_m = ScaleBarLength(220.0 / w2p_.px_per_m);
+    const int len_px = static_cast<int>(std::lround(len_m * w2p_.px_per_m));
+    const int x0 = map_.x + 28, y0 = map_.y + map_.height - 34;
+    const int label_w = TextSize(FormatNumber(len_m, 0) + " m", text::kSmall).width;
+    const cv::Rect back(x0 - 12, y0 - 44, len_px + label_w / 2 + 24 + 60, 64);
+    scale_bar_ = back;
+    cv::Mat layer = img_.clone();
+    cv::rectangle(layer, back, palette::kWhite, cv::FILLED);
+    BlendLayer(img_, layer, 0.8);
+    const int half = len_px / 2;
+    cv::rectangle(img_, cv::Rect(x0, y0, half, 8), palette::kText, cv::FILLED);
+    cv::rectangle(img_, cv::Rect(x0 + half, y0, len_px - half, 8), palette::kWhite, cv::FILLED);
+    cv::rectangle(img_, cv::Rect(x0, y0, len_px, 8), palette::kText, 1);
+    DrawText(img_, "0", {x0, y0 - 6}, text::kSmall, HAlign::kCenter, VAlign::kBottom, nullptr, 0);
+    DrawText(img_, FormatNumber(len_m, len_m < 1 ? 1 : 0) + " m", {x0 + len_px, y0 - 6}, text::kSmall,
+             HAlign::kCenter, VAlign::kBottom, nullptr, 0);
+    // North arrow right of the bar.
+    const int nx = x0 + len_px + label_w / 2 + 28;
+    cv::arrowedLine(img_, {nx, y0 + 10}, {nx, y0 - 26}, palette::kText, 2, cv::LINE_AA, 0, 0.35);
+    DrawText(img_, "N", {nx + 8, y0 - 16}, text::kSmall, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
+  }
+
+  cv::Rect Legend() {
+    struct Item {
+      std::string label;
+      cv::Scalar color;
+      enum Kind { kDashed, kLine, kBox, kArrow, kMarker } kind;
+    };
+    std::vector<Item> items;
+    if (!scene_.reference.Empty()) items.push_back({"reference", palette::kReference, Item::kDashed});
+    for (const auto& m : scene_.modes) items.push_back({ModeLabel(m.mode), ModeColor(m.mode), Item::kLine});
+    // Only what can be seen in this view.
+    if (std::any_of(scene_.traffic.begin(), scene_.traffic.end(),
+                    [&](const Footprint& f) { return !f.ego && InView(Corners(f)); })) {
+      items.push_back({"background vehicle", palette::kTraffic, Item::kBox});
+    }
+    if (std::any_of(scene_.friction.begin(), scene_.friction.end(),
+                    [&](const FrictionPatch& f) { return InView(f.polygon); })) {
+      items.push_back({"low-friction patch", palette::kFrictionFill, Item::kBox});
+    }
+    if (std::any_of(scene_.wind.begin(), scene_.wind.end(), [&](const WindZone& w) { return InView(w.polygon); })) {
+      items.push_back({"wind", palette::kWind, Item::kArrow});
+    }
+    if (std::any_of(scene_.events.begin(), scene_.events.end(),
+                    [&](const Event& e) { return InMap(w2p_.ToPixel(Vector2d(e.x, e.y))); })) {
+      items.push_back({"event", palette::kEvent, Item::kMarker});
+    }
+    if (items.empty()) return {};
+    constexpr int kRowPx = 30, kSwatchPx = 40, kPadPx = 12;
+    int text_w = 0;
+    for (const auto& it : items) text_w = std::max(text_w, TextSize(it.label, text::kNormal).width);
+    const cv::Size size(kPadPx * 3 + kSwatchPx + text_w, kPadPx * 2 + kRowPx * static_cast<int>(items.size()));
+    // The map corner with the least drawn on it (fewest pixels differing from the ground).
+    constexpr int kInsetPx = 16;
+    const std::array<cv::Point, 4> corners = {
+        cv::Point(map_.x + map_.width - kInsetPx - size.width, map_.y + kInsetPx),
+        cv::Point(map_.x + kInsetPx, map_.y + kInsetPx),
+        cv::Point(map_.x + map_.width - kInsetPx - size.width, map_.y + map_.height - kInsetPx - size.height),
+        cv::Point(map_.x + kInsetPx, map_.y + map_.height - kInsetPx - size.height)};
+    cv::Rect best;
+    double best_ink = std::numeric_limits<double>::infinity();
+    for (const auto& c : corners) {
+      const cv::Rect r(c, size);
+      const double ink = placer_.Ink(r);
+      if (ink < best_ink) {
+        best_ink = ink;
+        best = r;
+      }
+    }
+    placer_.Reserve(best);
+    cv::Mat layer = img_.clone();
+    cv::rectangle(layer, best, palette::kWhite, cv::FILLED);
+    BlendLayer(img_, layer, 0.88);
+    cv::rectangle(img_, best, palette::kTextMuted, 1);
+    int y = best.y + kPadPx + kRowPx / 2;
+    for (const auto& it : items) {
+      const int x = best.x + kPadPx;
+      const cv::Point a(x, y), b(x + kSwatchPx, y);
+      switch (it.kind) {
+        case Item::kDashed:
+          DrawDashedPolyline(img_, {Vector2d(a.x, a.y), Vector2d(b.x, b.y)}, it.color, 3, 14, 8);
+          break;
+        case Item::kLine:
+          cv::line(img_, a, b, it.color, 4, cv::LINE_AA);
+          break;
+        case Item::kBox:
+          cv::rectangle(img_, cv::Rect(x + 4, y - 8, kSwatchPx - 8, 16), it.color, cv::FILLED);
+          cv::rectangle(img_, cv::Rect(x + 4, y - 8, kSwatchPx - 8, 16), palette::kTextMuted, 1);
+          break;
+        case Item::kArrow:
+          cv::arrowedLine(img_, a, b, it.color, 2, cv::LINE_AA, 0, 0.3);
+          break;
+        case Item::kMarker:
+          cv::circle(img_, {x + kSwatchPx / 2, y}, 9, it.color, cv::FILLED, cv::LINE_AA);
+          cv::circle(img_, {x + kSwatchPx / 2, y}, 9, palette::kText, 2, cv::LINE_AA);
+          break;
+      }
+      DrawText(img_, it.label, {x + kSwatchPx + kPadPx, y}, text::kNormal, HAlign::kLeft, VAlign::kMiddle, nullptr,
+               0);
+      y += kRowPx;
+    }
+    return best;
+  }
+
+ private:
+  const Scene& scene_;
+  const OverlayOptions& o_;
+  cv::Mat& img_;
+  WorldToPixel w2p_;
+  cv::Rect map_;
+  Bounds view_;
+  LabelPlacer placer_;
+  std::vector<std::vector<Vector2d>> wind_anchors_;
+  struct Tick {
+    Vector2d p, n_px;
+    double half;
+    std::string label;
+    bool strong;
+  };
+  std::vector<Tick> ticks_;
+  cv::Rect scale_bar_;
+
+ public:
+  void BuildPlacer() {
+    placer_.Build(img_, map_);
+    placer_.Reserve(scale_bar_);
+  }
+  void ReserveLabelArea(const cv::Rect& r) { placer_.Reserve(r); }
+  LabelPlacer& Placer() { return placer_; }
+};
+
+}  // namespace
+
+cv::Size OverlaySize(const Bounds& padded_view, const OverlayOptions& o) {
+  if (o.height_px > 0) return {o.width_px, o.height_px};
+  double aspect = 0.6;
+  if (padded_view.Valid() && padded_view.Width() > 0) aspect = padded_view.Height() / padded_view.Width();
+  aspect = std::clamp(aspect, 0.5, 0.9);
+  return {o.width_px, o.title_band_px + static_cast<int>(std::lround(aspect * o.width_px))};
+}
+
+Bounds OverallView(const Scene& scene, const OverlayOptions& o) {
+  Bounds b;
+  for (const auto& s : scene.reference.Samples()) b.Extend(Vector2d(s.x, s.y));
+  for (const auto& m : scene.modes) b.Extend(PolylineBounds(TracePoints(m)));
+  if (!b.Valid()) {
+    for (const auto& l : scene.lanes) b.Extend(PolylineBounds(l.shape));
+  }
+  PadView(b, o, o.margin_min_m);
+  return b;
+}
+
+Bounds SectionView(const Scene& scene, const SectionMark& sec, const OverlayOptions& o) {
+  const double lo = std::min(sec.start_m, sec.end_m) - o.section_margin_m;
+  const double hi = std::max(sec.start_m, sec.end_m) + o.section_margin_m;
+  Bounds b;
+  for (const auto& s : scene.reference.Samples()) {
+    if (s.s >= lo && s.s <= hi) b.Extend(Vector2d(s.x, s.y));
+  }
+  for (const auto& m : scene.modes) {
+    const std::size_t n = std::min({m.s_m.size(), m.x_m.size(), m.y_m.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m.s_m[i] >= lo && m.s_m[i] <= hi) b.Extend(Vector2d(m.x_m[i], m.y_m[i]));
+    }
+  }
+  if (!b.Valid()) return OverallView(scene, o);  // section not on the reference: show everything
+  // Sections are short: pad by a fraction of the view, at least a lane and a half.
+  PadView(b, o, 5.0);
+  return b;
+}
+
+cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& title, const SectionMark* focus,
+                    const OverlayOptions& o, OverlayResult* result) {
+  const cv::Size size = OverlaySize(view, o);
+  cv::Mat img(size, CV_8UC3, palette::kBackground);
+  const cv::Rect map(0, o.title_band_px, size.width, std::max(size.height - o.title_band_px, 1));
+  const WorldToPixel w2p = WorldToPixel::FitToBounds(view, map);
+
+  OverlayPainter painter(scene, o, img, w2p, map);
+  // Wind zones under the road (arrows show beside it, not over the driven paths), then a
+  // light wash of the zone over the asphalt so the road reads as inside it.
+  painter.Wind();
+  painter.Lanes();
+  painter.WindWash();
+  painter.Friction();
+  painter.Traffic();
+  painter.Paths();
+  painter.Reference();
+  painter.Events();
+  painter.Sections(focus);
+  painter.ScaleBarAndNorth();
+  painter.BuildPlacer();
+  const cv::Rect legend = painter.Legend();
+  painter.SectionLabels();
+  painter.FrictionLabels();
+  painter.WindLabels();
+  painter.EventLabels();
+
+  // Title band.
+  cv::rectangle(img, cv::Rect(0, 0, size.width, o.title_band_px), palette::kWhite, cv::FILLED);
+  cv::line(img, {0, o.title_band_px - 1}, {size.width - 1, o.title_band_px - 1}, palette::kGrid, 1);
+  const cv::Rect title_box =
+      DrawText(img, title, {20, o.title_band_px / 2}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
+  TextStyle muted = text::kSmall;
+  muted.color = palette::kTextMuted;
+  const std::string note = "north up, equal scale, 1 px = " + FormatNumber(1.0 / w2p.px_per_m, 2) + " m";
+  if (title_box.br().x + 40 + TextSize(note, muted).width < size.width - 20) {
+    DrawText(img, note, {size.width - 20, o.title_band_px / 2}, muted, HAlign::kRight, VAlign::kMiddle, nullptr, 0);
+  }
+
+  if (result != nullptr) *result = {w2p, size, legend};
+  return img;
+}
+
+OverlayResult RenderOverlayAll(const Scene& scene, const std::string& png_path, const OverlayOptions& o) {
+  OverlayResult r;
+  const std::string title = scene.title.empty() ? "All sections" : scene.title + " - all sections";
+  WritePng(DrawOverlay(scene, OverallView(scene, o), title, nullptr, o, &r), png_path);
+  return r;
+}
+
+OverlayResult RenderOverlaySection(const Scene& scene, const SectionMark& sec, const std::string& png_path,
+                                   const OverlayOptions& o) {
+  OverlayResult r;
+  std::string title = "Section " + sec.id + (sec.name.empty() ? "" : ": " + sec.name) + " (" +
+                      FormatNumber(sec.start_m, 0) + "-" + FormatNumber(sec.end_m, 0) + " m)";
+  if (!scene.title.empty()) title = scene.title + " - " + title;
+  WritePng(DrawOverlay(scene, SectionView(scene, sec, o), title, &sec, o, &r), png_path);
+  return r;
+}
+
+std::string OverlayFileName(const SectionMark& section) {
+  std::string id;
+  for (char c : section.id) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    id += ok ? c : '_';
+  }
+  return "overlay_" + (id.empty() ? std::string("section") : id) + ".png";
+}
+
+}  // namespace teleopsim::render
