@@ -56,7 +56,8 @@ void SumoBridge::Config::Validate() const {
   require(ego_max_speed_mps > 0, "ego_max_speed_mps", "must be > 0");
   require(keep_route_mode == 2 || keep_route_mode == 3, "keep_route_mode",
           "must be 2 (exact position) or 3 (exact position, mapped onto the route)");
-  require(end_of_route_margin_m >= 0, "end_of_route_margin_m", "must be >= 0");
+  // Stay clear of the route's last metre, where SUMO would end the ego's trip by itself.
+  require(end_of_route_margin_m >= 1.0, "end_of_route_margin_m", "must be >= 1 m");
   require(off_route_distance_m > 0, "off_route_distance_m", "must be > 0");
   require(signal_priority_distance_m >= 0 && signal_yellow_s >= 0 && signal_all_red_s >= 0, "signal priority",
           "distances and times must be >= 0");

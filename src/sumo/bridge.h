@@ -25,7 +25,9 @@
 // step whenever SUMO has shortened it.
 //
 // Guards so no libsumo call is made in a state SUMO rejects with an assertion:
-//  - the ego's front bumper is tracked on the route centre line (our own projection); within
+//  - the ego's front bumper is tracked on the route centre line (our own projection, searched
+//    from 20 m behind to 50 m ahead of the last progress, so a route passing near itself
+//    does not snap to another part, and a jump of more than 50 m counts as leaving); within
 //    end_of_route_margin_m of the route end -> kEgoEndOfRoute, farther than
 //    off_route_distance_m from the centre line -> kEgoOffNetwork. In both cases the ego is
 //    removed from SUMO once and never moved again; Step() keeps the background running.
@@ -121,7 +123,8 @@ class SumoBridge {
   double StepLength() const { return config_.step_s; }
   EgoStatus Status() const { return status_; }
   const std::string& LastError() const { return last_error_; }
-  // Background vehicles after the last Step() (the ego excluded).
+  // Background vehicles after the last Step() (the ego excluded), at Time(): the same
+  // instant as the pose given to the last MoveEgo, so footprints compare directly.
   const std::vector<BackgroundVehicle>& Vehicles() const { return vehicles_; }
   // Ids of background vehicles whose footprint overlaps `ego` (sumo/footprint.h).
   std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const;

@@ -105,8 +105,26 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
   EXPECT_DOUBLE_EQ(it->length_m, 4.5);
   EXPECT_DOUBLE_EQ(it->width_m, 1.8);
   EXPECT_DOUBLE_EQ(it->speed_mps, 0.0);
-  // Side-road traffic at J1 yields to the ego: no footprint overlap in 10 s.
-  EXPECT_EQ(collisions, 0);
+  // Side-road traffic at J1 yields to the ego: x_J1_LR.0 (departed at t = 0 on the side road
+  // north of J1) waits at the stop line while the ego is in the junction, and moves off once
+  // the ego has passed (2 s more, front bumper ~11 m beyond the junction centre).
+  auto crossing_speed = [&] {
+    for (const auto& b : bridge.Vehicles()) {
+      if (b.id == "x_J1_LR.0") return b.speed_mps;
+    }
+    return -1.0;
+  };
+  EXPECT_DOUBLE_EQ(crossing_speed(), 0.0);
+  for (int k = steps + 1; k <= steps + 100; ++k) {
+    const PlanarPose p = OnLine(line, s0 + kV * c.step_s * k);
+    ASSERT_EQ(bridge.MoveEgo(p), EgoStatus::kOk);
+    ASSERT_EQ(bridge.Step(), EgoStatus::kOk);
+    collisions += !bridge.CollidingVehicles(FootprintFromPose(p, c.ego_length_m, c.ego_width_m,
+                                                              c.cg_to_front_bumper_m))
+                       .empty();
+  }
+  EXPECT_GT(crossing_speed(), 0.5);
+  EXPECT_EQ(collisions, 0);  // no footprint overlap in 12 s
 }
 
 // Section C of docs/networks.md: the documented double-lane-change offset clears the parked
