@@ -41,6 +41,17 @@ nlohmann::json ToJson(const teleop::DelayStatistics& s) {
           {"p999_ms", Number(s.p999_ms)}};
 }
 
+void PrintTable(const char* left_name, const teleop::DelayStatistics& left, const char* right_name,
+                const teleop::DelayStatistics& right) {
+  std::printf("%-10s %12s %12s\n", "[ms]", left_name, right_name);
+  auto row = [](const char* name, double l, double r) { std::printf("%-10s %12.3f %12.3f\n", name, l, r); };
+  row("min", left.min_ms, right.min_ms);
+  row("mean", left.mean_ms, right.mean_ms);
+  row("median", left.median_ms, right.median_ms);
+  row("p99", left.p99_ms, right.p99_ms);
+  row("p99.9", left.p999_ms, right.p999_ms);
+}
+
 // Median of the smallest of n draws: F_min(x) = 1 - (1 - F(x))^n = 1/2.
 double MinOfNMedian(const teleop::DelaySpec& spec, std::int64_t n) {
   const double p = -std::expm1(std::log(0.5) / static_cast<double>(n));
@@ -91,13 +102,7 @@ void RunStatistics(const DelayOptions& o) {
                 static_cast<long long>(o.samples), static_cast<unsigned long long>(o.seed));
   else
     std::printf("constant %g ms, %lld samples\n", o.constant_ms, static_cast<long long>(o.samples));
-  std::printf("%-10s %12s %12s\n", "[ms]", "sample", "analytic");
-  auto row = [](const char* name, double s, double a) { std::printf("%-10s %12.3f %12.3f\n", name, s, a); };
-  row("min", sample.min_ms, analytic.min_ms);
-  row("mean", sample.mean_ms, analytic.mean_ms);
-  row("median", sample.median_ms, analytic.median_ms);
-  row("p99", sample.p99_ms, analytic.p99_ms);
-  row("p99.9", sample.p999_ms, analytic.p999_ms);
+  PrintTable("sample", sample, "analytic", analytic);
   if (o.model == "gev")
     std::printf("(analytic min: %s; the median of the minimum of %lld draws is %.3f ms)\n",
                 o.xi > 0 ? "the lower bound mu - sigma/xi" : "none, xi <= 0 has no lower bound",
@@ -146,13 +151,7 @@ void RunFit(const DelayOptions& o) {
   std::printf("  Kolmogorov-Smirnov D = %.5f, sqrt(n) D = %.3f (5%% level 1.36 for known parameters)\n",
               fit.ks_statistic, fit.ks_sqrt_n);
   std::printf("  Anderson-Darling A^2 = %.3f (5%% level 2.49 for known parameters)\n", fit.anderson_darling);
-  std::printf("%-10s %12s %12s\n", "[ms]", "data", "fitted GEV");
-  auto row = [](const char* name, double s, double a) { std::printf("%-10s %12.3f %12.3f\n", name, s, a); };
-  row("min", sample.min_ms, analytic.min_ms);
-  row("mean", sample.mean_ms, analytic.mean_ms);
-  row("median", sample.median_ms, analytic.median_ms);
-  row("p99", sample.p99_ms, analytic.p99_ms);
-  row("p99.9", sample.p999_ms, analytic.p999_ms);
+  PrintTable("data", sample, "fitted GEV", analytic);
 }
 
 }  // namespace
