@@ -31,6 +31,9 @@
 //    9-state model agree) and exactly the a < 0 branch for a <= -accel_blend_mps2; in between
 //    the two are blended by the C1 smoothstep s = 3t^2 - 2t^3, t = (a + eps) / eps. Fx only
 //    enters through Fx_F sin(delta) and zeta, so the blend changes the dynamics by < 0.1 %.
+//    eps = 0.5 m/s^2: with 0.1 m/s^2 the blend's curvature (a jump of ~265 N over 0.1 m/s^2)
+//    sits exactly where the NMPC's speed-holding accelerations are (a ~ 0) and made Ipopt cycle
+//    (4 of 12 test solves hit 50 iterations); 0.5 m/s^2 converged all (docs/nmpc.md).
 //  - the sqrt argument in zeta is floored smoothly at zeta_min^2 (zeta >= ~zeta_min), so zeta
 //    stays real and differentiable when |Fx| approaches mu_cons m_A g.
 #include <cmath>
@@ -52,7 +55,7 @@ struct SingleTrackParams {
   // Numerical guards (see the header comment).
   double v_floor_mps = 0.01;       // paper: max(0.01, V) in denominators
   double v_floor_smooth_mps = 1e-3;  // width e of the smooth max
-  double accel_blend_mps2 = 0.1;   // width of the eq. (Fxf) branch blend below a = 0
+  double accel_blend_mps2 = 0.5;   // width of the eq. (Fxf) branch blend below a = 0
   double zeta_min = 0.01;          // floor of the friction reduction factor
 
   // Paper Table I; equal to the member defaults (kept as a named constructor so call sites
