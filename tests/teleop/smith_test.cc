@@ -120,6 +120,7 @@ struct LoopRun {
   std::vector<std::pair<SimTime, double>> commands;
   std::vector<std::pair<SimTime, StateFrame>> predictions;
   double max_abs_lateral = 0;
+  double max_prediction_error = 0;  // |X_p(t) - X(t + tau1)| over the run [m]
 };
 
 // nodelay: Stanley on the true state, applied at once. Before kEngage the operator holds
@@ -148,8 +149,10 @@ LoopRun RunNoDelay(const ReferencePath& path) {
 // delays, commands up a FIFO channel with `tau1`. The plant starts V tau1 behind the
 // nodelay start so that at t = tau1, when the first command reaches it, it stands where the
 // nodelay plant stood at t = 0 (both drive straight before that).
-LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, SimTime tau1, bool compensate = true) {
+LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, SimTime tau1, bool compensate = true,
+                 const vehicle::SingleTrackParams& plant_params = vehicle::SingleTrackParams::Paper()) {
   MatchedPlant plant(-kSpeed * ToSeconds(tau1), 0, 0, kSpeed);
+  plant.params = plant_params;
   SmithConfig cfg;
   cfg.tau1 = tau1;
   SmithPredictor smith(vehicle::SingleTrackParams::Paper(), vehicle::VehicleParams{}, cfg);
@@ -191,6 +194,11 @@ LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, Si
     plant.Step(kH, target);
   }
   EXPECT_EQ(smith.history_clamps(), 0u);
+  for (const auto& [t, xp] : r.predictions) {
+    const auto k = static_cast<std::size_t>((t + tau1) / kPlantTick);
+    if (k < r.states.size())
+      r.max_prediction_error = std::max(r.max_prediction_error, std::hypot(xp.x - r.states[k].x, xp.y - r.states[k].y));
+  }
   return r;
 }
 
@@ -236,6 +244,28 @@ TEST(SmithPredictor, WithoutCompensationTheSameDelaysDegradeTracking) {
   const LoopRun sm = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000);
   const LoopRun dl = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, /*compensate=*/false);
   EXPECT_GT(dl.max_abs_lateral, 3 * sm.max_abs_lateral);
+}
+
+TEST(SmithPredictor, ModelMismatchDegradesThePredictionButItStillCompensates) {
+  // Plant tyres 30 % stiffer and 10 % heavier than P' (the kind of mismatch the 14-dof
+  // plant brings): the prediction is no longer exact, but stays far better than no
+  // compensation.
+  const ReferencePath path = TestTrack();
+  vehicle::SingleTrackParams other = vehicle::SingleTrackParams::Paper();
+  other.C_alpha_f *= 1.3;
+  other.C_alpha_r *= 1.3;
+  other.m *= 1.1;
+  other.Iz *= 1.1;
+  const LoopRun matched = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000);
+  const LoopRun mismatched = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, true, other);
+  const LoopRun delayed = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, false, other);
+  EXPECT_LT(matched.max_prediction_error, 1e-9);
+  // Measured 5.2e-3 m: the mismatch shows (> 1 mm) ...
+  EXPECT_GT(mismatched.max_prediction_error, 1e-3);
+  // ... and tracking stays within 2x the matched case (measured 0.027 vs 0.022 m) and well
+  // below the uncompensated one (0.26 m).
+  EXPECT_LT(mismatched.max_abs_lateral, 2 * matched.max_abs_lateral);
+  EXPECT_LT(3 * mismatched.max_abs_lateral, delayed.max_abs_lateral);
 }
 
 TEST(SmithPredictor, ZeroDelayGivesExactlyTheStanleyCommands) {
