@@ -19,6 +19,7 @@ void SmithConfig::Check() const {
   TELEOPSIM_CHECK(step > 0, "SmithConfig.step must be > 0");
   TELEOPSIM_CHECK(history_s * 1e6 > static_cast<double>(tau1 + step), "SmithConfig.history_s must exceed tau1");
   TELEOPSIM_CHECK(mu > 0, "SmithConfig.mu must be > 0");
+  TELEOPSIM_CHECK(initial_speed_mps >= 0, "SmithConfig.initial_speed_mps must be >= 0");
 }
 
 StateFrame ComposeSmithPrediction(const StateFrame& delayed, const SmithModelSample& then,
@@ -68,7 +69,7 @@ void SmithPredictor::Step() {
   servo_.StepAngle(h_, target_);
   next.steer = servo_.angle();
   const double delta_mid = 0.5 * (delta0 + next.steer);
-  const double v = frame_ ? frame_->speed : 0.0;  // at rest until the first frame says otherwise
+  const double v = frame_ ? frame_->speed : config_.initial_speed_mps;
   vehicle::SingleTrack7Rk4Step<double>(model_, config_.mu, cur.x, delta_mid, v, h_, next.x);
   if (count_ < history_.size()) {
     history_[Index(count_)] = next;

@@ -17,7 +17,8 @@
 //   origin; its steer angle delta' from a copy of the vehicle's steer servo
 //   (vehicle::SteerActuator: |delta| <= 25 deg, |delta_dot| <= 10 deg/s, servo gain) driven
 //   by the operator's commands, so P' sees the steer the car will see; its speed V' = the
-//   speed of the latest frame (a = 0 between frames). A ring buffer of P' samples every
+//   speed of the latest frame (a = 0 between frames; initial_speed_mps before the first
+//   one). A ring buffer of P' samples every
 //   `step` over the last `history_s`; the latest frame.
 // Equations:
 //   P' step [t_k, t_k + h): delta' from the servo (target = last command sent at or before
@@ -52,6 +53,9 @@ struct SmithConfig {
   SimTime step = kPlantTick;     // P' integration step [us] (RK4); divides the caller's ticks
   double history_s = 5.0;        // ring buffer length [s]; must exceed tau1 + max tau2
   double mu = 1.0;               // friction P' assumes (enters only zeta, ~1 at a = 0)
+  // V' before the first frame arrives [m/s]: the car's known start speed (e.g. when a run
+  // starts at V_ref), so that P' does not stand still while the car moves.
+  double initial_speed_mps = 0.0;
   void Check() const;            // programmer check (aborts)
 };
 

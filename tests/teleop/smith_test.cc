@@ -300,6 +300,20 @@ TEST(SmithPredictor, InterpolatesBetweenStepsAndClampsToTheBuffer) {
   EXPECT_EQ(s.history_clamps(), 1u);
 }
 
+TEST(SmithPredictor, InitialSpeedDrivesTheModelBeforeTheFirstFrame) {
+  SmithConfig cfg;
+  cfg.initial_speed_mps = 5.0;
+  SmithPredictor s(vehicle::SingleTrackParams::Paper(), vehicle::VehicleParams{}, cfg);
+  s.Advance(1'000'000);
+  EXPECT_NEAR(s.model_now().x[kPosX], 5.0, 1e-12);  // 5 m/s for 1 s, straight
+  EXPECT_FALSE(s.Predict(1'000'000).has_value());   // nothing to predict from yet
+  StateFrame f;
+  f.speed = 2.0;
+  s.OnFrame(f);
+  s.Advance(2'000'000);
+  EXPECT_NEAR(s.model_now().x[kPosX], 7.0, 1e-12);  // then the received 2 m/s
+}
+
 TEST(SmithPredictor, ModelSteerFollowsTheServoRateLimit) {
   SmithPredictor s(vehicle::SingleTrackParams::Paper(), vehicle::VehicleParams{}, SmithConfig{});
   s.OnCommand(0, 0.3);  // 17 deg step
