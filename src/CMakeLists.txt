@@ -3,7 +3,7 @@
 #   teleopsim_render (src/render/) OpenCV bird's-eye overlays and plots
 #   teleopsim_sim    (src/sim/)    scenario loading, the simulation loop, metrics, results
 #   teleopsim        (src/cli/)    the command-line tool
-teleopsim_library(teleopsim_sumo ${CMAKE_CURRENT_SOURCE_DIR}/sumo teleopsim_teleop SUMO::libsumocpp)
+teleopsim_library(teleopsim_sumo ${CMAKE_CURRENT_SOURCE_DIR}/sumo teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)
 teleopsim_library(teleopsim_render ${CMAKE_CURRENT_SOURCE_DIR}/render teleopsim_teleop
                   opencv_core opencv_imgproc opencv_imgcodecs)
 teleopsim_library(teleopsim_sim ${CMAKE_CURRENT_SOURCE_DIR}/sim teleopsim_sumo teleopsim_render

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include <libsumo/libsumo.h>
+#include <libsumo/TraCIDefs.h>
 
+#include "src/sumo/backend.h"
 #include "src/sumo/session.h"
 #include "vehicle/errors.h"
 
@@ -77,13 +78,18 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   std::vector<std::string> options = {"--step-length", step.str(), "--seed", std::to_string(config_.seed),
                                       "--collision.action", "warn", "--begin", "0"};
   options.insert(options.end(), config_.extra_options.begin(), config_.extra_options.end());
-  session_ = std::make_unique<SumoSession>(config_.net_file, config_.demand_files, options);
+  SumoLaunch launch;
+  launch.use_traci = config_.use_traci;
+  launch.binary = config_.traci_binary;
+  session_ = std::make_unique<SumoSession>(config_.net_file, config_.demand_files, options, launch);
+  api_ = &session_->Api();
+  Backend& api = *api_;
   try {
-    centre_line_ = ReadRouteCentreLine(config_.route_edges, config_.route_lane, file);
+    centre_line_ = ReadRouteCentreLine(api, config_.route_edges, config_.route_lane, file);
     // Signal approaches on the route.
     if (config_.ego_signal_priority) {
-      for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
-        const auto links = libsumo::TrafficLight::getControlledLinks(tls);
+      for (const std::string& tls : api.TlsIDs()) {
+        const auto links = api.TlsLinks(tls);
         for (std::size_t i = 0; i + 1 < config_.route_edges.size(); ++i) {
           SignalApproach a;
           a.tls = tls;
@@ -112,13 +118,9 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
                 [](const SignalApproach& a, const SignalApproach& b) { return a.stop_s < b.stop_s; });
     }
     const std::string type = config_.ego_id + "_type";
-    libsumo::VehicleType::copy("DEFAULT_VEHTYPE", type);
-    libsumo::VehicleType::setLength(type, config_.ego_length_m);
-    libsumo::VehicleType::setWidth(type, config_.ego_width_m);
-    libsumo::VehicleType::setMaxSpeed(type, config_.ego_max_speed_mps);
-    libsumo::VehicleType::setColor(type, libsumo::TraCIColor(255, 200, 0, 255));
+    api.AddVehicleType(type, config_.ego_length_m, config_.ego_width_m, config_.ego_max_speed_mps);
     const std::string route = config_.ego_id + "_route";
-    libsumo::Route::add(route, config_.route_edges);
+    api.AddRoute(route, config_.route_edges);
     const SumoPose b = CgToSumo(ego_cg, config_.cg_to_front_bumper_m);
     const CentreLineProjection pr =
         ProjectOnCentreLine(centre_line_, {b.x, b.y}, 0.0, centre_line_.Length());
@@ -128,21 +130,21 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     }
     const double first_lane_len = centre_line_.pieces.front().s1;
     const double depart_pos = std::clamp(pr.s, 0.0, std::max(0.0, first_lane_len - 0.1));
-    libsumo::Vehicle::add(config_.ego_id, route, type, "now", std::to_string(config_.route_lane),
-                          std::to_string(depart_pos), "0");
-    libsumo::Vehicle::setSpeedMode(config_.ego_id, 0);       // SUMO's own safety checks off
-    libsumo::Vehicle::setLaneChangeMode(config_.ego_id, 0);  // no SUMO lane changes
+    api.AddControlledVehicle(config_.ego_id, route, type, config_.route_lane, depart_pos);
     ego_in_sumo_ = true;
     ego_front_s_ = pr.s;
-  } catch (const libsumo::TraCIException& e) {
-    session_.reset();
-    throw InputError(file, "", std::string("SUMO rejected the ego: ") + e.what());
-  } catch (...) {
+  } catch (const InputError&) {
+    api_ = nullptr;
     session_.reset();
     throw;
+  } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
+    api_ = nullptr;
+    session_.reset();
+    throw InputError(file, "", std::string("SUMO rejected the ego: ") + e.what());
   }
   if (MoveEgo(ego_cg) != EgoStatus::kOk || Step() != EgoStatus::kOk) {
     const std::string why = last_error_;
+    api_ = nullptr;
     session_.reset();
     throw InputError(file, "start", "the ego could not be placed at its start pose: " + why);
   }
@@ -150,12 +152,12 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
 
 double SumoBridge::Time() const {
   TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
-  return libsumo::Simulation::getTime();
+  return api_->Time();
 }
 
 NetworkGeometry SumoBridge::Geometry() const {
   TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
-  return ReadNetworkGeometry();
+  return ReadNetworkGeometry(*api_);
 }
 
 void SumoBridge::EnterRemoved(EgoStatus status, const std::string& why) {
@@ -163,8 +165,8 @@ void SumoBridge::EnterRemoved(EgoStatus status, const std::string& why) {
   last_error_ = why;
   if (ego_in_sumo_ && !sim_failed_) {
     try {
-      libsumo::Vehicle::remove(config_.ego_id);
-    } catch (const libsumo::TraCIException&) {
+      api_->RemoveVehicle(config_.ego_id);
+    } catch (const std::exception&) {
       // Already gone: nothing to remove.
     }
   }
@@ -173,8 +175,9 @@ void SumoBridge::EnterRemoved(EgoStatus status, const std::string& why) {
   for (auto& a : approaches_) {
     if (a.phase != SignalApproach::Phase::kIdle && a.phase != SignalApproach::Phase::kDone && !sim_failed_) {
       try {
-        libsumo::TrafficLight::setProgram(a.tls, a.program);
-      } catch (const libsumo::TraCIException&) {
+        api_->TlsSetProgram(a.tls, a.program);
+      } catch (const std::exception&) {
+        // The simulation is failing; nothing left to restore.
       }
     }
     a.phase = SignalApproach::Phase::kDone;
@@ -201,9 +204,9 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
     return status_;
   }
   try {
-    libsumo::Vehicle::moveToXY(config_.ego_id, "", -1, b.x, b.y, b.angle_deg, config_.keep_route_mode);
+    api_->MoveToXY(config_.ego_id, b.x, b.y, b.angle_deg, config_.keep_route_mode);
     UpdateSignals();
-  } catch (const libsumo::TraCIException& e) {
+  } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO rejected moving the ego: ") + e.what());
   }
   return status_;
@@ -211,12 +214,12 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
 
 void SumoBridge::UpdateSignals() {
   if (approaches_.empty()) return;
-  const double t = libsumo::Simulation::getTime();
+  const double t = api_->Time();
   using Phase = SignalApproach::Phase;
   for (auto& a : approaches_) {
     if (a.phase == Phase::kDone) continue;
     if (ego_front_s_ >= a.clear_s) {
-      if (a.phase != Phase::kIdle) libsumo::TrafficLight::setProgram(a.tls, a.program);
+      if (a.phase != Phase::kIdle) api_->TlsSetProgram(a.tls, a.program);
       a.phase = Phase::kDone;
       continue;
     }
@@ -236,24 +239,24 @@ void SumoBridge::UpdateSignals() {
     switch (a.phase) {
       case Phase::kIdle:
         if (ego_front_s_ >= a.stop_s - config_.signal_priority_distance_m) {
-          a.program = libsumo::TrafficLight::getProgram(a.tls);
-          a.entry_state = libsumo::TrafficLight::getRedYellowGreenState(a.tls);
+          a.program = api_->TlsProgram(a.tls);
+          a.entry_state = api_->TlsState(a.tls);
           a.t0 = t;
           a.phase = Phase::kYellow;
           ++preemptions_;
-          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state(0, true));
+          api_->TlsSetState(a.tls, state(0, true));
         }
         break;
       case Phase::kYellow:
         if (t - a.t0 >= config_.signal_yellow_s) {
           a.phase = Phase::kAllRed;
-          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state(0, false));
+          api_->TlsSetState(a.tls, state(0, false));
         }
         break;
       case Phase::kAllRed:
         if (t - a.t0 >= config_.signal_yellow_s + config_.signal_all_red_s) {
           a.phase = Phase::kGreen;
-          libsumo::TrafficLight::setRedYellowGreenState(a.tls, state('G', false));
+          api_->TlsSetState(a.tls, state('G', false));
         }
         break;
       case Phase::kGreen:
@@ -267,8 +270,8 @@ EgoStatus SumoBridge::Step() {
   TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
   if (sim_failed_) return status_;
   try {
-    libsumo::Simulation::step();
-  } catch (const libsumo::TraCIException& e) {
+    api_->Step();
+  } catch (const std::exception& e) {
     sim_failed_ = true;
     vehicles_.clear();
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO step failed: ") + e.what());
@@ -276,7 +279,7 @@ EgoStatus SumoBridge::Step() {
   }
   try {
     if (ego_in_sumo_) {
-      for (const std::string& id : libsumo::Simulation::getArrivedIDList()) {
+      for (const std::string& id : api_->ArrivedIDs()) {
         if (id == config_.ego_id) {
           ego_in_sumo_ = false;  // already gone: nothing to remove
           EnterRemoved(EgoStatus::kEgoRemoved, "SUMO removed the ego");
@@ -287,16 +290,16 @@ EgoStatus SumoBridge::Step() {
     if (ego_in_sumo_ && (config_.keep_route_mode & 1) == 0) {
       // keepRoute without the route bit: SUMO may have replaced the route by the current
       // edge (sumo-cosim.md, #6140); put the remaining scenario edges back.
-      const std::vector<std::string> r = libsumo::Vehicle::getRoute(config_.ego_id);
-      const std::string road = libsumo::Vehicle::getRoadID(config_.ego_id);
+      const std::vector<std::string> r = api_->VehicleRoute(config_.ego_id);
+      const std::string road = api_->VehicleRoad(config_.ego_id);
       const auto& edges = config_.route_edges;
       const auto it = std::find(edges.begin(), edges.end(), road);
       if (it != edges.end() && r.size() != static_cast<std::size_t>(edges.end() - it)) {
-        libsumo::Vehicle::setRoute(config_.ego_id, std::vector<std::string>(it, edges.end()));
+        api_->SetVehicleRoute(config_.ego_id, std::vector<std::string>(it, edges.end()));
       }
     }
     ReadVehicles();
-  } catch (const libsumo::TraCIException& e) {
+  } catch (const std::exception& e) {
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO call failed after a step: ") + e.what());
   }
   return status_;
@@ -304,19 +307,17 @@ EgoStatus SumoBridge::Step() {
 
 void SumoBridge::ReadVehicles() {
   vehicles_.clear();
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+  for (const std::string& id : api_->VehicleIDs()) {
     if (id == config_.ego_id) continue;
     auto it = sizes_.find(id);
-    if (it == sizes_.end()) {
-      it = sizes_.emplace(id, Size{libsumo::Vehicle::getLength(id), libsumo::Vehicle::getWidth(id)}).first;
-    }
-    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    if (it == sizes_.end()) it = sizes_.emplace(id, Size{api_->VehicleLength(id), api_->VehicleWidth(id)}).first;
+    const auto [px, py] = api_->VehiclePosition(id);
     BackgroundVehicle v;
     v.id = id;
     v.length_m = it->second.length_m;
     v.width_m = it->second.width_m;
-    v.pose = SumoToCg({p.x, p.y, libsumo::Vehicle::getAngle(id)}, 0.5 * v.length_m);
-    v.speed_mps = libsumo::Vehicle::getSpeed(id);
+    v.pose = SumoToCg({px, py, api_->VehicleAngle(id)}, 0.5 * v.length_m);
+    v.speed_mps = api_->VehicleSpeed(id);
     vehicles_.push_back(std::move(v));
   }
 }

@@ -55,6 +55,7 @@
 
 namespace teleopsim::sumo {
 
+class Backend;
 class SumoSession;
 
 enum class EgoStatus {
@@ -98,6 +99,11 @@ class SumoBridge {
     bool ego_signal_priority = true;
     double signal_priority_distance_m = 60.0;
     double signal_yellow_s = 3.0, signal_all_red_s = 1.0;
+    // Optional live view: run SUMO as a separate process through libtraci (same calls,
+    // sumo/backend.h) instead of libsumo in-process. traci_binary "sumo-gui" shows the run
+    // (started and closed automatically); "sumo" runs headless over TraCI. Default libsumo.
+    bool use_traci = false;
+    std::string traci_binary = "sumo-gui";
     // Throws InputError(source_file or net_file, field, ...) on a bad value.
     void Validate() const;
   };
@@ -144,6 +150,7 @@ class SumoBridge {
 
   Config config_;
   std::unique_ptr<SumoSession> session_;
+  Backend* api_ = nullptr;  // session_'s backend
   RouteCentreLine centre_line_;
   std::vector<SignalApproach> approaches_;
   std::vector<BackgroundVehicle> vehicles_;

@@ -5,18 +5,17 @@
 #include <set>
 #include <sstream>
 
-#include <libsumo/libsumo.h>
-
+#include "src/sumo/backend.h"
 #include "src/sumo/session.h"
 #include "vehicle/errors.h"
 
 namespace teleopsim::sumo {
 namespace {
 
-std::vector<Eigen::Vector2d> ToPoints(const libsumo::TraCIPositionVector& v) {
+std::vector<Eigen::Vector2d> ToPoints(const std::vector<std::pair<double, double>>& v) {
   std::vector<Eigen::Vector2d> out;
-  out.reserve(v.value.size());
-  for (const auto& p : v.value) out.emplace_back(p.x, p.y);
+  out.reserve(v.size());
+  for (const auto& [x, y] : v) out.emplace_back(x, y);
   return out;
 }
 
@@ -42,39 +41,46 @@ void Append(RouteCentreLine& line, const std::vector<Eigen::Vector2d>& shape) {
   }
 }
 
-void AddPiece(RouteCentreLine& line, const std::string& lane_id, int route_index, bool internal) {
+void AddPiece(Backend& api, RouteCentreLine& line, const std::string& lane_id, int route_index, bool internal) {
   const double s0 = line.s.empty() ? 0.0 : line.s.back();
-  Append(line, ToPoints(libsumo::Lane::getShape(lane_id)));
+  Append(line, ToPoints(api.LaneShape(lane_id)));
   line.pieces.push_back({lane_id, route_index, internal, s0, line.s.back()});
 }
 
 }  // namespace
 
-NetworkGeometry ReadNetworkGeometry() {
+NetworkGeometry ReadNetworkGeometry() { return ReadNetworkGeometry(SumoSession::Current().Api()); }
+
+NetworkGeometry ReadNetworkGeometry(Backend& api) {
   NetworkGeometry g;
-  for (const std::string& id : libsumo::Lane::getIDList()) {
+  for (const std::string& id : api.LaneIDs()) {
     LaneInfo l;
     l.id = id;
-    l.edge_id = libsumo::Lane::getEdgeID(id);
+    l.edge_id = api.LaneEdge(id);
     l.index = LaneIndexOf(id);
-    l.shape = ToPoints(libsumo::Lane::getShape(id));
-    l.width_m = libsumo::Lane::getWidth(id);
+    l.shape = ToPoints(api.LaneShape(id));
+    l.width_m = api.LaneWidth(id);
     l.internal = !l.edge_id.empty() && l.edge_id[0] == ':';
     g.lanes.push_back(std::move(l));
   }
   std::sort(g.lanes.begin(), g.lanes.end(), [](const LaneInfo& a, const LaneInfo& b) {
     return a.edge_id != b.edge_id ? a.edge_id < b.edge_id : a.index < b.index;
   });
-  for (const std::string& id : libsumo::Junction::getIDList()) {
+  for (const std::string& id : api.JunctionIDs()) {
     if (!id.empty() && id[0] == ':') continue;  // internal junctions (waiting positions) have no outline
-    g.junctions.push_back({id, ToPoints(libsumo::Junction::getShape(id))});
+    g.junctions.push_back({id, ToPoints(api.JunctionShape(id))});
   }
   return g;
 }
 
 RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane, const std::string& error_file) {
+  return ReadRouteCentreLine(SumoSession::Current().Api(), edges, lane, error_file);
+}
+
+RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>& edges, int lane,
+                                    const std::string& error_file) {
   if (edges.empty()) throw InputError(error_file, "route.edges", "the route has no edges");
-  const std::vector<std::string> all = libsumo::Edge::getIDList();
+  const std::vector<std::string> all = api.EdgeIDs();
   const std::set<std::string> known(all.begin(), all.end());
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string field = "route.edges[" + std::to_string(i) + "]";
@@ -82,7 +88,7 @@ RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int l
       throw InputError(error_file, field, "'" + edges[i] + "' is a junction-internal edge; list normal edges only");
     }
     if (!known.count(edges[i])) throw InputError(error_file, field, "edge '" + edges[i] + "' is not in the network");
-    const int n = libsumo::Edge::getLaneNumber(edges[i]);
+    const int n = api.EdgeLaneNumber(edges[i]);
     if (lane < 0 || lane >= n) {
       throw InputError(error_file, "route.lane",
                        "lane index " + std::to_string(lane) + " does not exist on edge '" + edges[i] + "' (" +
@@ -94,12 +100,12 @@ RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int l
   line.lane = lane;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string lane_id = edges[i] + "_" + std::to_string(lane);
-    AddPiece(line, lane_id, static_cast<int>(i), false);
+    AddPiece(api, line, lane_id, static_cast<int>(i), false);
     if (i + 1 == edges.size()) break;
     const std::string& next = edges[i + 1];
     std::string via;
     bool found = false;
-    for (const auto& c : libsumo::Lane::getLinks(lane_id)) {
+    for (const auto& c : api.LaneLinks(lane_id)) {
       if (EdgeOfLane(c.approachedLane) == next && LaneIndexOf(c.approachedLane) == lane) {
         via = c.approachedInternal;
         found = true;
@@ -108,9 +114,9 @@ RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int l
     }
     if (!found) {
       std::set<int> from_lanes;
-      const int n = libsumo::Edge::getLaneNumber(edges[i]);
+      const int n = api.EdgeLaneNumber(edges[i]);
       for (int k = 0; k < n; ++k) {
-        for (const auto& c : libsumo::Lane::getLinks(edges[i] + "_" + std::to_string(k))) {
+        for (const auto& c : api.LaneLinks(edges[i] + "_" + std::to_string(k))) {
           if (EdgeOfLane(c.approachedLane) == next) from_lanes.insert(k);
         }
       }
@@ -131,9 +137,9 @@ RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int l
     int guard = 0;
     while (!via.empty()) {
       TELEOPSIM_CHECK(++guard < 16, "internal lane chain does not end");
-      AddPiece(line, via, static_cast<int>(i), true);
+      AddPiece(api, line, via, static_cast<int>(i), true);
       std::string next_via;
-      for (const auto& c : libsumo::Lane::getLinks(via)) {
+      for (const auto& c : api.LaneLinks(via)) {
         if (!c.approachedLane.empty() && c.approachedLane[0] == ':') {
           next_via = c.approachedLane;
           break;

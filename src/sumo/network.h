@@ -54,8 +54,11 @@ struct RouteCentreLine {
   double Length() const { return s.empty() ? 0.0 : s.back(); }
 };
 
-// Lane and junction geometry of the loaded network.
+class Backend;
+
+// Lane and junction geometry of the loaded network (the current SumoSession, or `api`).
 NetworkGeometry ReadNetworkGeometry();
+NetworkGeometry ReadNetworkGeometry(Backend& api);
 
 // Centre line of the route on the loaded network. Validation, all as
 // InputError(error_file, field, ...): edges empty ("route.edges"), an edge not in the
@@ -63,6 +66,8 @@ NetworkGeometry ReadNetworkGeometry();
 // edge pair not connected from lane `lane` ("route.edges[i+1]", naming both edges and the
 // lanes from which they are connected, if any).
 RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane, const std::string& error_file);
+RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>& edges, int lane,
+                                    const std::string& error_file);
 
 // Convenience: open the net alone, read, close.
 NetworkGeometry LoadNetworkGeometry(const std::string& net_file);

@@ -8,14 +8,13 @@
 #include <fstream>
 #include <sstream>
 
-#include <libsumo/libsumo.h>
-
 #include "vehicle/errors.h"
 
 namespace teleopsim::sumo {
 namespace {
 
 std::atomic<bool> g_active{false};
+SumoSession* g_current = nullptr;
 
 // First element name of an XML file (skipping the declaration, comments and whitespace);
 // empty if none is found in the first 64 kB.
@@ -70,7 +69,7 @@ void CheckDemandFile(const std::string& path, const std::string& field) {
 }
 
 SumoSession::SumoSession(const std::string& net_file, const std::vector<std::string>& demand_files,
-                         const std::vector<std::string>& options) {
+                         const std::vector<std::string>& options, const SumoLaunch& launch) {
   TELEOPSIM_CHECK(!g_active.exchange(true), "a libsumo simulation is already loaded in this process");
   try {
     CheckNetFile(net_file, "net");
@@ -93,9 +92,13 @@ SumoSession::SumoSession(const std::string& net_file, const std::vector<std::str
   }
   args.insert(args.end(), {"--no-step-log", "true", "--xml-validation", "never", "--xml-validation.net", "never",
                            "--error-log", error_log_path_, "--duration-log.disable", "true"});
+  if (launch.use_traci && launch.binary.find("gui") != std::string::npos) {
+    args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
+  }
   args.insert(args.end(), options.begin(), options.end());
+  backend_ = launch.use_traci ? MakeLibtraciBackend(launch.binary) : MakeLibsumoBackend();
   try {
-    libsumo::Simulation::load(args);
+    backend_->Load(args);
   } catch (const std::exception& e) {
     const std::string log = ErrorLog();
     std::error_code ec;
@@ -103,11 +106,13 @@ SumoSession::SumoSession(const std::string& net_file, const std::vector<std::str
     g_active = false;
     throw InputError(net_file, "", "SUMO could not load the simulation: " + (log.empty() ? std::string(e.what()) : log));
   }
+  g_current = this;
 }
 
 SumoSession::~SumoSession() {
+  g_current = nullptr;
   try {
-    libsumo::Simulation::close();
+    backend_->Close();
   } catch (const std::exception&) {
     // Closing an already failed simulation: nothing more to release.
   }
@@ -117,6 +122,11 @@ SumoSession::~SumoSession() {
 }
 
 bool SumoSession::Active() { return g_active; }
+
+SumoSession& SumoSession::Current() {
+  TELEOPSIM_CHECK(g_current != nullptr, "no SUMO simulation is loaded");
+  return *g_current;
+}
 
 std::string SumoSession::ErrorLog() const {
   std::ifstream in(error_log_path_);

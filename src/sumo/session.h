@@ -8,10 +8,20 @@
 // XML root element -> InputError naming the file), and a SUMO load failure becomes an
 // InputError carrying SUMO's own message (read back from its --error-log), so no user
 // mistake reaches SUMO's fatal-error path.
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "src/sumo/backend.h"
+
 namespace teleopsim::sumo {
+
+// How SUMO runs: in-process through libsumo (default) or as a separate process through
+// libtraci (e.g. sumo-gui for a live view; "sumo" works too and is what the tests use).
+struct SumoLaunch {
+  bool use_traci = false;
+  std::string binary = "sumo-gui";  // with use_traci: the program launched
+};
 
 // Throws InputError(path, field, ...) unless path is a readable file whose first XML element
 // is <net> (a SUMO network). field names the config/scenario field the path came from.
@@ -26,19 +36,24 @@ class SumoSession {
   // (the duarouter output names a schema that SUMO would otherwise try to fetch; see
   // docs/networks.md) and --error-log to a private file. Throws InputError on bad files or
   // on any SUMO load error.
+  // With launch.use_traci and a sumo-gui binary, also adds --start and --quit-on-end.
   SumoSession(const std::string& net_file, const std::vector<std::string>& demand_files,
-              const std::vector<std::string>& options);
+              const std::vector<std::string>& options, const SumoLaunch& launch = {});
   ~SumoSession();
   SumoSession(const SumoSession&) = delete;
   SumoSession& operator=(const SumoSession&) = delete;
 
   // True while a SumoSession exists in this process.
   static bool Active();
+  // The session that exists now (programmer error if none).
+  static SumoSession& Current();
+  Backend& Api() { return *backend_; }
   // Contents of SUMO's error log so far (warnings and errors), for error messages.
   std::string ErrorLog() const;
 
  private:
   std::string error_log_path_;
+  std::unique_ptr<Backend> backend_;
 };
 
 }  // namespace teleopsim::sumo

@@ -238,6 +238,36 @@ TEST(BridgeTest, SignalPriorityTurnsTheEgosApproachGreen) {
   EXPECT_GE(ego_green, 3);  // right, straight x 2 lanes, left
 }
 
+// The optional live view runs SUMO as a separate process through libtraci. Launched with
+// the headless "sumo" binary (no display here), the same scenario gives the same traffic as
+// libsumo in-process: both are SUMO 1.15 with the same seed and the same calls.
+TEST(BridgeTest, LibtraciBackendMatchesLibsumo) {
+  std::vector<std::vector<BackgroundVehicle>> runs;
+  for (bool traci : {false, true}) {
+    SumoBridge::Config c = PaperConfig();
+    c.use_traci = traci;
+    c.traci_binary = "sumo";
+    SumoBridge bridge(c);
+    bridge.Start(StartPose(c, 5.0));
+    for (int k = 1; k <= 150; ++k) {  // 3 s
+      ASSERT_EQ(bridge.MoveEgo(OnLine(bridge.CentreLine(), 5.0 + kV * c.step_s * k)), EgoStatus::kOk)
+          << bridge.LastError();
+      ASSERT_EQ(bridge.Step(), EgoStatus::kOk) << bridge.LastError();
+    }
+    EXPECT_NEAR(bridge.Time(), 151 * c.step_s, 1e-9);
+    runs.push_back(bridge.Vehicles());
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  EXPECT_GE(runs[0].size(), 4u);  // obstacle, oncoming_l0.0, x_J1_LR.0, x_J4_LR.0 (t = 0, 0, 0, 2 s)
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i].id, runs[1][i].id);
+    // TraCI transmits doubles exactly (8-byte IEEE): identical up to round-off.
+    EXPECT_NEAR(runs[0][i].pose.x, runs[1][i].pose.x, 1e-9) << runs[0][i].id;
+    EXPECT_NEAR(runs[0][i].pose.y, runs[1][i].pose.y, 1e-9) << runs[0][i].id;
+    EXPECT_NEAR(runs[0][i].speed_mps, runs[1][i].speed_mps, 1e-9) << runs[0][i].id;
+  }
+}
+
 TEST(BridgeTest, BadInputIsAnInputError) {
   SumoBridge::Config c = PaperConfig();
   c.net_file = kDir + "paper_track/missing.net.xml";

@@ -1,0 +1,72 @@
+#pragma once
+// The subset of the TraCI API teleopsim uses, behind one interface with two implementations
+// compiled from the same source (backend_impl.inc):
+//  - libsumo: SUMO in-process (the default; fast; no GUI);
+//  - libtraci: a separate sumo / sumo-gui process driven over TraCI (for the live --gui view).
+// libsumo and libtraci share their headers and differ by namespace (LIBSUMO_NAMESPACE), so
+// each implementation lives in its own translation unit. Data types (TraCIConnection,
+// TraCILink, TraCIException) are in namespace libsumo for both.
+//
+// Every method may throw libsumo::TraCIException (recoverable) or, for libtraci, an
+// exception when the connection to the SUMO process is lost.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <libsumo/TraCIDefs.h>
+
+namespace teleopsim::sumo {
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual const char* Name() const = 0;
+  // Starts the simulation with SUMO command-line arguments (without the program name).
+  virtual void Load(const std::vector<std::string>& args) = 0;
+  virtual void Close() = 0;
+  virtual void Step() = 0;
+  virtual double Time() = 0;
+  virtual std::vector<std::string> ArrivedIDs() = 0;
+  // Network.
+  virtual std::vector<std::string> LaneIDs() = 0;
+  virtual std::string LaneEdge(const std::string& lane) = 0;
+  virtual std::vector<std::pair<double, double>> LaneShape(const std::string& lane) = 0;
+  virtual double LaneWidth(const std::string& lane) = 0;
+  virtual std::vector<libsumo::TraCIConnection> LaneLinks(const std::string& lane) = 0;
+  virtual std::vector<std::string> EdgeIDs() = 0;
+  virtual int EdgeLaneNumber(const std::string& edge) = 0;
+  virtual std::vector<std::string> JunctionIDs() = 0;
+  virtual std::vector<std::pair<double, double>> JunctionShape(const std::string& junction) = 0;
+  // Traffic lights.
+  virtual std::vector<std::string> TlsIDs() = 0;
+  virtual std::vector<std::vector<libsumo::TraCILink>> TlsLinks(const std::string& tls) = 0;
+  virtual std::string TlsProgram(const std::string& tls) = 0;
+  virtual std::string TlsState(const std::string& tls) = 0;
+  virtual void TlsSetState(const std::string& tls, const std::string& state) = 0;
+  virtual void TlsSetProgram(const std::string& tls, const std::string& program) = 0;
+  // Vehicles.
+  virtual void AddVehicleType(const std::string& type, double length_m, double width_m, double max_speed_mps) = 0;
+  virtual void AddRoute(const std::string& route, const std::vector<std::string>& edges) = 0;
+  // Adds a remote-controlled vehicle: SUMO's speed checks and lane changes off.
+  virtual void AddControlledVehicle(const std::string& id, const std::string& route, const std::string& type,
+                                    int lane, double pos_m) = 0;
+  virtual void MoveToXY(const std::string& id, double x, double y, double angle_deg, int keep_route) = 0;
+  virtual void RemoveVehicle(const std::string& id) = 0;
+  virtual std::vector<std::string> VehicleIDs() = 0;
+  virtual double VehicleLength(const std::string& id) = 0;
+  virtual double VehicleWidth(const std::string& id) = 0;
+  virtual std::pair<double, double> VehiclePosition(const std::string& id) = 0;
+  virtual double VehicleAngle(const std::string& id) = 0;
+  virtual double VehicleSpeed(const std::string& id) = 0;
+  virtual std::vector<std::string> VehicleRoute(const std::string& id) = 0;
+  virtual std::string VehicleRoad(const std::string& id) = 0;
+  virtual void SetVehicleRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
+};
+
+// libsumo in this process.
+std::unique_ptr<Backend> MakeLibsumoBackend();
+// libtraci: Load() launches `binary` (e.g. "sumo-gui") with the arguments and connects.
+std::unique_ptr<Backend> MakeLibtraciBackend(const std::string& binary);
+
+}  // namespace teleopsim::sumo
