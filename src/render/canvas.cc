@@ -164,15 +164,48 @@ void DrawTextVertical(cv::Mat& img, const std::string& s, const cv::Point& cente
   }
 }
 
-void BlendLayer(cv::Mat& dst, const cv::Mat& layer, double alpha) {
-  cv::addWeighted(layer, alpha, dst, 1.0 - alpha, 0.0, dst);
+void FillPolygonsBlended(cv::Mat& img, const std::vector<std::vector<Eigen::Vector2d>>& polygons,
+                         const std::vector<cv::Scalar>& colors, double alpha) {
+  double u0 = std::numeric_limits<double>::infinity(), v0 = u0, u1 = -u0, v1 = -u0;
+  for (const auto& poly : polygons) {
+    for (const auto& p : poly) {
+      if (!p.allFinite()) continue;
+      u0 = std::min(u0, p.x());
+      v0 = std::min(v0, p.y());
+      u1 = std::max(u1, p.x());
+      v1 = std::max(v1, p.y());
+    }
+  }
+  if (!(u0 <= u1)) return;
+  const cv::Rect image(0, 0, img.cols, img.rows);
+  const auto lo = [](double x) { return static_cast<int>(std::clamp(std::floor(x) - 2, -1e7, 1e7)); };
+  const auto hi = [](double x) { return static_cast<int>(std::clamp(std::ceil(x) + 3, -1e7, 1e7)); };
+  const cv::Rect box = cv::Rect(cv::Point(lo(u0), lo(v0)), cv::Point(hi(u1), hi(v1))) & image;
+  if (box.area() == 0) return;
+  cv::Mat roi = img(box);
+  cv::Mat layer = roi.clone();
+  const Eigen::Vector2d shift(box.x, box.y);
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    std::vector<Eigen::Vector2d> local;
+    local.reserve(polygons[i].size());
+    for (const auto& p : polygons[i]) local.push_back(p - shift);
+    FillPolygon(layer, local, colors[std::min(i, colors.size() - 1)]);
+  }
+  cv::addWeighted(layer, alpha, roi, 1.0 - alpha, 0.0, roi);
+}
+
+void FillRectBlended(cv::Mat& img, const cv::Rect& rect, const cv::Scalar& color, double alpha) {
+  const cv::Rect box = rect & cv::Rect(0, 0, img.cols, img.rows);
+  if (box.area() == 0) return;
+  cv::Mat roi = img(box);
+  cv::addWeighted(cv::Mat(roi.size(), roi.type(), color), alpha, roi, 1.0 - alpha, 0.0, roi);
 }
 
 void WritePng(const cv::Mat& img, const std::string& path) {
   bool ok = false;
   std::string reason = "cannot write the PNG (does the directory exist and is it writable?)";
   try {
-    ok = cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 3});
+    ok = cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 1});
   } catch (const cv::Exception& e) {
     reason = e.what();
   }

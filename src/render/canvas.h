@@ -42,9 +42,12 @@ cv::Rect DrawText(cv::Mat& img, const std::string& s, const cv::Point& anchor, c
 // Text turned 90 degrees counter-clockwise (reads bottom to top), centred at `center`.
 void DrawTextVertical(cv::Mat& img, const std::string& s, const cv::Point& center, const TextStyle& style);
 
-// dst = alpha * layer + (1 - alpha) * dst: draw semi-transparent things on a copy of dst,
-// then blend it back; untouched pixels are unchanged.
-void BlendLayer(cv::Mat& dst, const cv::Mat& layer, double alpha);
+// Semi-transparent fills: img = alpha * colour + (1 - alpha) * img inside the polygons
+// (anti-aliased edges), overlapping polygons of one call blended once. Only the bounding box
+// of the polygons is copied and blended, so small overlays on big images stay cheap.
+void FillPolygonsBlended(cv::Mat& img, const std::vector<std::vector<Eigen::Vector2d>>& polygons,
+                         const std::vector<cv::Scalar>& colors, double alpha);
+void FillRectBlended(cv::Mat& img, const cv::Rect& rect, const cv::Scalar& color, double alpha);
 
 // Writes a PNG; throws teleopsim::InputError(path, "", reason) when it cannot.
 void WritePng(const cv::Mat& img, const std::string& path);

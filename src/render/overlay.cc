@@ -132,15 +132,18 @@ double ScaleBarLength(double target_m) {
 // itself, so labels land on open ground next to what they name.
 class LabelPlacer {
  public:
+  // The ink map is built at half resolution (4x fewer pixels; label boxes are tens of
+  // pixels, so the lost detail does not matter).
   void Build(const cv::Mat& img, const cv::Rect& map) {
     map_ = map;
-    cv::Mat gray, grad, ink, asphalt;
-    cv::cvtColor(img, gray, cv::COLOR_BGR2GRAY);
+    cv::Mat small, gray, grad, ink, asphalt;
+    cv::resize(img, small, cv::Size(), kScale, kScale, cv::INTER_AREA);
+    cv::cvtColor(small, gray, cv::COLOR_BGR2GRAY);
     cv::morphologyEx(gray, grad, cv::MORPH_GRADIENT, cv::Mat());
-    ink = grad > 12;
-    cv::inRange(img, palette::kAsphalt - cv::Scalar::all(4), palette::kAsphalt + cv::Scalar::all(4), asphalt);
-    ink |= asphalt;
-    cv::integral(ink / 255, integral_, CV_32S);
+    cv::threshold(grad, ink, 8, 1, cv::THRESH_BINARY);
+    cv::inRange(small, palette::kAsphalt - cv::Scalar::all(4), palette::kAsphalt + cv::Scalar::all(4), asphalt);
+    ink.setTo(1, asphalt);
+    cv::integral(ink, integral_, CV_32S);
   }
   // Candidates in order of preference; returns the chosen box (size incl. padding).
   cv::Rect Place(const cv::Size& size, const std::vector<Vector2d>& centres) {
@@ -167,14 +170,19 @@ class LabelPlacer {
     return best;
   }
   void Reserve(const cv::Rect& r) { placed_.push_back(r); }
+  // Ink pixels in r (full-resolution pixels, estimated from the half-resolution map).
   double Ink(const cv::Rect& r) const {
-    const cv::Rect c = r & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
+    const cv::Rect rs(static_cast<int>(r.x * kScale), static_cast<int>(r.y * kScale),
+                      static_cast<int>(std::ceil(r.width * kScale)), static_cast<int>(std::ceil(r.height * kScale)));
+    const cv::Rect c = rs & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
     if (c.area() == 0) return 0;
-    return integral_.at<int>(c.y, c.x) + integral_.at<int>(c.br().y, c.br().x) - integral_.at<int>(c.y, c.br().x) -
-           integral_.at<int>(c.br().y, c.x);
+    const int n = integral_.at<int>(c.y, c.x) + integral_.at<int>(c.br().y, c.br().x) -
+                  integral_.at<int>(c.y, c.br().x) - integral_.at<int>(c.br().y, c.x);
+    return n / (kScale * kScale);
   }
 
  private:
+  static constexpr double kScale = 0.5;
   cv::Rect map_;
   cv::Mat integral_;
   std::vector<cv::Rect> placed_;
@@ -278,9 +286,9 @@ class OverlayPainter {
 
   void Friction() {
     if (scene_.friction.empty()) return;
-    cv::Mat layer = img_.clone();
-    for (const auto& f : scene_.friction) FillPolygon(layer, ToPixels(w2p_, f.polygon), palette::kFrictionFill);
-    BlendLayer(img_, layer, 0.6);
+    std::vector<Polyline> polys;
+    for (const auto& f : scene_.friction) polys.push_back(ToPixels(w2p_, f.polygon));
+    FillPolygonsBlended(img_, polys, {palette::kFrictionFill}, 0.6);
     for (const auto& f : scene_.friction) DrawPolygonOutline(img_, ToPixels(w2p_, f.polygon), palette::kFrictionEdge, 2);
   }
 
@@ -299,9 +307,9 @@ class OverlayPainter {
   void Wind() {
     wind_anchors_.clear();
     if (scene_.wind.empty()) return;
-    cv::Mat layer = img_.clone();
-    for (const auto& w : scene_.wind) FillPolygon(layer, ToPixels(w2p_, w.polygon), palette::kWindFill);
-    BlendLayer(img_, layer, 0.35);
+    std::vector<Polyline> polys;
+    for (const auto& w : scene_.wind) polys.push_back(ToPixels(w2p_, w.polygon));
+    FillPolygonsBlended(img_, polys, {palette::kWindFill}, 0.35);
     for (const auto& w : scene_.wind) {
       const Polyline px = ToPixels(w2p_, w.polygon);
       if (px.size() < 3) {
@@ -357,18 +365,18 @@ class OverlayPainter {
 
   void WindWash() {
     if (scene_.wind.empty()) return;
-    cv::Mat layer = img_.clone();
-    for (const auto& w : scene_.wind) FillPolygon(layer, ToPixels(w2p_, w.polygon), palette::kWindFill);
-    BlendLayer(img_, layer, 0.2);
+    std::vector<Polyline> polys;
+    for (const auto& w : scene_.wind) polys.push_back(ToPixels(w2p_, w.polygon));
+    FillPolygonsBlended(img_, polys, {palette::kWindFill}, 0.2);
   }
 
   void Traffic() {
     if (scene_.traffic.empty()) return;
-    cv::Mat layer = img_.clone();
+    // One blend per footprint: their boxes are tiny, and far-apart vehicles would otherwise
+    // make one box as large as the map.
     for (const auto& f : scene_.traffic) {
-      FillPolygon(layer, ToPixels(w2p_, Corners(f)), f.ego ? ModeColor(f.mode) : palette::kTraffic);
+      FillPolygonsBlended(img_, {ToPixels(w2p_, Corners(f))}, {f.ego ? ModeColor(f.mode) : palette::kTraffic}, 0.45);
     }
-    BlendLayer(img_, layer, 0.45);
     for (const auto& f : scene_.traffic) {
       const cv::Scalar c = f.ego ? ModeColor(f.mode) : palette::kTraffic * 0.75;
       DrawPolygonOutline(img_, ToPixels(w2p_, Corners(f)), c, 1);
@@ -474,9 +482,7 @@ class OverlayPainter {
     const int label_w = TextSize(FormatNumber(len_m, 0) + " m", text::kSmall).width;
     const cv::Rect back(x0 - 12, y0 - 44, len_px + label_w / 2 + 24 + 60, 64);
     scale_bar_ = back;
-    cv::Mat layer = img_.clone();
-    cv::rectangle(layer, back, palette::kWhite, cv::FILLED);
-    BlendLayer(img_, layer, 0.8);
+    FillRectBlended(img_, back, palette::kWhite, 0.8);
     const int half = len_px / 2;
     cv::rectangle(img_, cv::Rect(x0, y0, half, 8), palette::kText, cv::FILLED);
     cv::rectangle(img_, cv::Rect(x0 + half, y0, len_px - half, 8), palette::kWhite, cv::FILLED);
@@ -538,9 +544,7 @@ class OverlayPainter {
       }
     }
     placer_.Reserve(best);
-    cv::Mat layer = img_.clone();
-    cv::rectangle(layer, best, palette::kWhite, cv::FILLED);
-    BlendLayer(img_, layer, 0.88);
+    FillRectBlended(img_, best, palette::kWhite, 0.88);
     cv::rectangle(img_, best, palette::kTextMuted, 1);
     int y = best.y + kPadPx + kRowPx / 2;
     for (const auto& it : items) {
@@ -624,8 +628,15 @@ Bounds SectionView(const Scene& scene, const SectionMark& sec, const OverlayOpti
   const double lo = std::min(sec.start_m, sec.end_m) - o.section_margin_m;
   const double hi = std::max(sec.start_m, sec.end_m) + o.section_margin_m;
   Bounds b;
-  for (const auto& s : scene.reference.Samples()) {
-    if (s.s >= lo && s.s <= hi) b.Extend(Vector2d(s.x, s.y));
+  const double length = scene.reference.Length();
+  if (!scene.reference.Empty() && hi >= 0 && lo <= length) {
+    for (const auto& s : scene.reference.Samples()) {
+      if (s.s >= lo && s.s <= hi) b.Extend(Vector2d(s.x, s.y));
+    }
+    for (double s : {std::max(lo, 0.0), std::min(hi, length)}) {  // exact ends, between samples
+      const teleop::PathSample p = scene.reference.At(s);
+      b.Extend(Vector2d(p.x, p.y));
+    }
   }
   for (const auto& m : scene.modes) {
     const std::size_t n = std::min({m.s_m.size(), m.x_m.size(), m.y_m.size()});

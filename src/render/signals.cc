@@ -35,21 +35,21 @@ const PanelSpec kPanels[] = {
 };
 constexpr int kNumPanels = sizeof(kPanels) / sizeof(kPanels[0]);
 
-// Points of one series in pixels, keeping the first, min, max and last sample of each
-// pixel column (in sample order) so that a 10,000-sample trace becomes ~4 points per column
-// with its extremes intact.
+// Points of one series in pixels, keeping the min and max sample of each pixel column (in
+// sample order), so that a 10,000-sample trace becomes at most 2 points per column with its
+// extremes intact (the segment between columns joins their extremes, which is what a
+// 2 px line shows anyway).
 std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const std::vector<double>& y, double scale,
                                           const PlotFrame& f) {
   std::vector<Eigen::Vector2d> out;
   const std::size_t n = std::min(x.size(), y.size());
-  out.reserve(std::min<std::size_t>(n, 4 * static_cast<std::size_t>(f.rect.width) + 8));
+  out.reserve(std::min<std::size_t>(n, 2 * static_cast<std::size_t>(f.rect.width) + 8));
   long column = std::numeric_limits<long>::min();
-  std::size_t first = 0, last = 0, imin = 0, imax = 0;
+  std::size_t imin = 0, imax = 0;
   bool open = false;
   auto emit = [&] {
     if (!open) return;
-    std::size_t idx[4] = {first, imin, imax, last};
-    std::sort(idx + 1, idx + 3);
+    std::size_t idx[2] = {std::min(imin, imax), std::max(imin, imax)};
     std::size_t prev = static_cast<std::size_t>(-1);
     for (std::size_t i : idx) {
       if (i == prev) continue;
@@ -63,11 +63,10 @@ std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const st
     if (!open || c != column) {
       emit();
       column = c;
-      first = last = imin = imax = i;
+      imin = imax = i;
       open = true;
       continue;
     }
-    last = i;
     if (y[i] < y[imin]) imin = i;
     if (y[i] > y[imax]) imax = i;
   }
