@@ -306,6 +306,7 @@ class OverlayPainter {
 
   void Wind() {
     wind_anchors_.clear();
+    wind_spacing_.clear();
     if (scene_.wind.empty()) return;
     std::vector<Polyline> polys;
     for (const auto& w : scene_.wind) polys.push_back(ToPixels(w2p_, w.polygon));
@@ -314,31 +315,56 @@ class OverlayPainter {
       const Polyline px = ToPixels(w2p_, w.polygon);
       if (px.size() < 3) {
         wind_anchors_.emplace_back();
+        wind_spacing_.push_back(0);
         continue;
       }
       DrawDashedPolyline(img_, [&] { Polyline c = px; c.push_back(px.front()); return c; }(), palette::kWind, 1,
                          10, 6);
-      const double speed = w.wind_mps.norm();
       std::vector<cv::Point> poly;
       for (const auto& p : px) poly.emplace_back(int(std::lround(p.x())), int(std::lround(p.y())));
       const cv::Rect box = cv::boundingRect(poly) & map_;
+      // Arrow grid: spacing from the zone's size on screen, so a small zone still gets a few.
+      const int spacing = std::clamp(std::min(box.width, box.height) * 2 / 5, 45, 110);
       std::vector<Vector2d> anchors;
-      constexpr int kSpacingPx = 110;
-      for (int v = box.y + kSpacingPx / 2; v < box.y + box.height; v += kSpacingPx) {
-        for (int u = box.x + kSpacingPx / 2; u < box.x + box.width; u += kSpacingPx) {
+      for (int v = box.y + spacing / 2; v < box.y + box.height; v += spacing) {
+        for (int u = box.x + spacing / 2; u < box.x + box.width; u += spacing) {
           if (cv::pointPolygonTest(poly, cv::Point2f(u, v), false) > 0) anchors.emplace_back(u, v);
         }
       }
       if (anchors.empty()) anchors.push_back(Centroid(px));
-      if (speed > 1e-9) {
-        const Vector2d dir_px = Vector2d(w.wind_mps.x(), -w.wind_mps.y()) / speed;  // image v points south
-        constexpr double kArrowPx = 56;
-        for (const auto& a : anchors) {
-          const Vector2d p0 = a - 0.5 * kArrowPx * dir_px, p1 = a + 0.5 * kArrowPx * dir_px;
-          cv::arrowedLine(img_, ToFixed(p0), ToFixed(p1), palette::kWind, 2, cv::LINE_AA, kShift, 0.3);
-        }
-      }
       wind_anchors_.push_back(anchors);
+      wind_spacing_.push_back(spacing);
+    }
+  }
+
+  // Arrows pointing where the air goes, drawn after the road and only where they do not
+  // cross asphalt, so they never hide a driven path; a zone with none free keeps one.
+  void WindArrows() {
+    for (std::size_t k = 0; k < scene_.wind.size() && k < wind_anchors_.size(); ++k) {
+      const WindZone& w = scene_.wind[k];
+      const double speed = w.wind_mps.norm();
+      if (speed <= 1e-9 || wind_anchors_[k].empty()) continue;
+      const Vector2d dir_px = Vector2d(w.wind_mps.x(), -w.wind_mps.y()) / speed;  // image v points south
+      const double len = std::min(56.0, 0.55 * wind_spacing_[k]);
+      auto on_road = [&](const Vector2d& p) {
+        const cv::Point q(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+        if (!map_.contains(q)) return true;
+        const cv::Vec3b c = img_.at<cv::Vec3b>(q);
+        return std::abs(c[0] - palette::kAsphalt[0]) < 40 && std::abs(c[1] - palette::kAsphalt[1]) < 40 &&
+               std::abs(c[2] - palette::kAsphalt[2]) < 40 && std::abs(c[0] - c[2]) < 25;  // grey, not teal
+      };
+      std::vector<Vector2d> free;
+      for (const auto& a : wind_anchors_[k]) {
+        bool clear = true;
+        for (double t : {-0.5, -0.25, 0.0, 0.25, 0.5}) clear = clear && !on_road(a + t * len * dir_px);
+        if (clear) free.push_back(a);
+      }
+      if (free.empty()) free.push_back(wind_anchors_[k].front());
+      for (const auto& a : free) {
+        cv::arrowedLine(img_, ToFixed(a - 0.5 * len * dir_px), ToFixed(a + 0.5 * len * dir_px), palette::kWind, 2,
+                        cv::LINE_AA, kShift, 0.3);
+      }
+      wind_anchors_[k] = free;  // labels go next to the arrows actually drawn
     }
   }
 
@@ -431,7 +457,8 @@ class OverlayPainter {
     const teleop::PathSample ps = scene_.reference.At(s);
     const Vector2d p = w2p_.ToPixel(Vector2d(ps.x, ps.y));
     const Vector2d n_px(-std::sin(ps.heading), -std::cos(ps.heading));  // left normal, v down
-    const double half = std::max(14.0, 5.0 * w2p_.px_per_m);
+    // About a lane either side of the reference (which runs along a lane centre).
+    const double half = std::max(12.0, 2.5 * w2p_.px_per_m);
     cv::line(img_, ToFixed(p - half * n_px), ToFixed(p + half * n_px), palette::kText, strong ? 3 : 2, cv::LINE_AA,
              kShift);
     ticks_.push_back({p, n_px, half, label, strong});
@@ -464,14 +491,24 @@ class OverlayPainter {
   }
 
   void Sections(const SectionMark* focus) {
+    // A neighbour starting where the focus section starts or ends (within 1 m) shares its
+    // tick: "E end / F start 641 m" rather than two labels on one spot.
+    constexpr double kSameSpotM = 1.0;
+    std::string start_extra, end_extra;
     for (const auto& sec : scene_.sections) {
       if (focus != nullptr && sec.id == focus->id) continue;
+      if (focus != nullptr && std::abs(sec.start_m - focus->end_m) < kSameSpotM) {
+        end_extra += " / " + sec.id + " start";
+        continue;
+      }
+      if (focus != nullptr && std::abs(sec.end_m - focus->start_m) < kSameSpotM) start_extra = sec.id + " end / ";
+      if (focus != nullptr && std::abs(sec.start_m - focus->start_m) < kSameSpotM) continue;
       const std::string label = focus == nullptr ? sec.id + "  " + sec.name : sec.id;
       SectionTick(sec.start_m, label, false);
     }
     if (focus != nullptr) {
-      SectionTick(focus->start_m, focus->id + " start " + FormatNumber(focus->start_m, 0) + " m", true);
-      SectionTick(focus->end_m, focus->id + " end " + FormatNumber(focus->end_m, 0) + " m", true);
+      SectionTick(focus->start_m, start_extra + focus->id + " start " + FormatNumber(focus->start_m, 0) + " m", true);
+      SectionTick(focus->end_m, focus->id + " end" + end_extra + " " + FormatNumber(focus->end_m, 0) + " m", true);
     }
   }
 
@@ -585,6 +622,7 @@ class OverlayPainter {
   Bounds view_;
   LabelPlacer placer_;
   std::vector<std::vector<Vector2d>> wind_anchors_;
+  std::vector<int> wind_spacing_;
   struct Tick {
     Vector2d p, n_px;
     double half;
@@ -658,11 +696,12 @@ cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& t
   const WorldToPixel w2p = WorldToPixel::FitToBounds(view, map);
 
   OverlayPainter painter(scene, o, img, w2p, map);
-  // Wind zones under the road (arrows show beside it, not over the driven paths), then a
-  // light wash of the zone over the asphalt so the road reads as inside it.
+  // Wind zones under the road, then a light wash of the zone over the asphalt so the road
+  // reads as inside it, then the arrows beside the road (never over the driven paths).
   painter.Wind();
   painter.Lanes();
   painter.WindWash();
+  painter.WindArrows();
   painter.Friction();
   painter.Traffic();
   painter.Paths();

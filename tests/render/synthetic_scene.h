@@ -52,12 +52,17 @@ struct PolylineBuilder {
   }
 };
 
+// The path between s0 and s1 (both ends exact, so consecutive pieces meet) shifted d left.
 inline std::vector<Eigen::Vector2d> Offset(const teleop::ReferencePath& p, double d, double s0, double s1) {
   std::vector<Eigen::Vector2d> out;
-  for (const auto& q : p.Samples()) {
-    if (q.s < s0 || q.s > s1) continue;
+  auto add = [&](const teleop::PathSample& q) {
     out.emplace_back(q.x - d * std::sin(q.heading), q.y + d * std::cos(q.heading));
+  };
+  add(p.At(s0));
+  for (const auto& q : p.Samples()) {
+    if (q.s > s0 && q.s < s1) add(q);
   }
+  add(p.At(s1));
   return out;
 }
 
