@@ -60,6 +60,7 @@ void SumoBridge::Config::Validate() const {
   // Stay clear of the route's last metre, where SUMO would end the ego's trip by itself.
   require(end_of_route_margin_m >= 1.0, "end_of_route_margin_m", "must be >= 1 m");
   require(off_route_distance_m > 0, "off_route_distance_m", "must be > 0");
+  require(warmup_s >= 0, "warmup_s", "must be >= 0");
   require(signal_priority_distance_m >= 0 && signal_yellow_s >= 0 && signal_all_red_s >= 0, "signal priority",
           "distances and times must be >= 0");
 }
@@ -116,6 +117,25 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
       }
       std::sort(approaches_.begin(), approaches_.end(),
                 [](const SignalApproach& a, const SignalApproach& b) { return a.stop_s < b.stop_s; });
+    }
+    // Warm-up without the ego, so the background traffic is in its steady state when the run
+    // begins; then wait (at most kMaxExtraWait) until no background vehicle is near the ego's
+    // start, so inserting the ego does not place it on top of one.
+    if (config_.warmup_s > 0) {
+      constexpr double kMaxExtraWait = 60.0, kClearance = 3.0;  // [s], [m] around the footprint
+      OrientedBox clear = FootprintFromPose(ego_cg, config_.ego_length_m, config_.ego_width_m,
+                                            config_.cg_to_front_bumper_m);
+      clear.length_m += 2 * kClearance;
+      clear.width_m += 2 * kClearance;
+      const auto steps = static_cast<long>(std::llround(config_.warmup_s / config_.step_s));
+      const auto extra = static_cast<long>(std::llround(kMaxExtraWait / config_.step_s));
+      for (long k = 0; k < steps + extra; ++k) {
+        api.Step();
+        if (k + 1 < steps) continue;
+        ReadVehicles();
+        if (CollidingVehicles(clear).empty()) break;
+      }
+      vehicles_.clear();
     }
     const std::string type = config_.ego_id + "_type";
     api.AddVehicleType(type, config_.ego_length_m, config_.ego_width_m, config_.ego_max_speed_mps);

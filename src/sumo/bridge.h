@@ -96,6 +96,10 @@ class SumoBridge {
     int keep_route_mode = 3;              // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
     double end_of_route_margin_m = 10.0;  // front bumper this close to the route end -> kEgoEndOfRoute
     double off_route_distance_m = 15.0;   // front bumper farther from the centre line -> kEgoOffNetwork
+    // SUMO runs this long before the ego is added (background traffic reaches its steady
+    // state; the urban demand needs ~3 min), then until no vehicle is within 3 m of the ego's
+    // start footprint (at most 60 s more). Time() then starts at the warm-up's end.
+    double warmup_s = 0.0;
     bool ego_signal_priority = true;
     double signal_priority_distance_m = 60.0;
     double signal_yellow_s = 3.0, signal_all_red_s = 1.0;
@@ -114,8 +118,8 @@ class SumoBridge {
   SumoBridge& operator=(const SumoBridge&) = delete;
 
   // Validates the config and files, loads SUMO, builds the route centre line (throws
-  // InputError on any problem), adds the ego at `ego_cg`, and steps once so it is inserted.
-  // Time() is one step after 0 on return.
+  // InputError on any problem), runs the warm-up, adds the ego at `ego_cg`, and steps once
+  // so it is inserted. Time() is one step after the warm-up on return (0.02 s without one).
   void Start(const PlanarPose& ego_cg);
 
   // Moves the ego to the plant pose for the coming step. Returns kOk, or the event that

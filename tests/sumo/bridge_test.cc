@@ -215,6 +215,22 @@ TEST(BridgeTest, TwoBridgesOneAfterAnotherInOneProcess) {
   }
 }
 
+TEST(BridgeTest, WarmUpFillsTheUrbanGridBeforeTheEgoStarts) {
+  SumoBridge::Config c = UrbanConfig();
+  c.warmup_s = 120.0;
+  const PlanarPose start = StartPose(c, 5.0);
+  SumoBridge bridge(c);
+  bridge.Start(start);
+  // 120 s of warm-up (plus a wait of at most 60 s for a clear start) and the insertion step.
+  EXPECT_GE(bridge.Time(), 120.0 + c.step_s - 1e-9);
+  EXPECT_LE(bridge.Time(), 180.0 + 2 * c.step_s);
+  // One vehicle every 3 s, trips of a few hundred metres at up to 50 km/h with signals: after
+  // 2 min dozens are on the grid (the benchmark's mean after 300 s is 47).
+  EXPECT_GE(bridge.Vehicles().size(), 20u);
+  const OrientedBox ego = FootprintFromPose(start, c.ego_length_m, c.ego_width_m, c.cg_to_front_bumper_m);
+  EXPECT_TRUE(bridge.CollidingVehicles(ego).empty());
+}
+
 TEST(BridgeTest, SignalPriorityTurnsTheEgosApproachGreen) {
   const SumoBridge::Config c = UrbanConfig();
   SumoBridge bridge(c);
