@@ -12,7 +12,7 @@
 namespace teleopsim::render {
 namespace {
 
-constexpr int kTitleBandPx = 56, kLegendBandPx = 40, kTopGapPx = 30, kBottomPx = 100;
+constexpr int kTitleBandPx = 56, kLegendBandPx = 40, kTopGapPx = 30, kBottomPx = 124;
 constexpr int kLeftPx = 130, kRightPx = 40;
 
 double At(const std::vector<double>& v, std::size_t i) {
@@ -107,8 +107,8 @@ cv::Mat DrawRmsBars(const std::vector<std::string>& modes, const std::vector<Bar
       for (std::size_t p = name.find(' '); p != std::string::npos; p = name.find(' ', p + 1)) {
         if (std::abs(static_cast<double>(p) - name.size() / 2.0) < std::abs(static_cast<double>(cut) - name.size() / 2.0)) cut = p;
       }
-      DrawText(img, name.substr(0, cut), {gc, label_y}, text::kNormal, HAlign::kCenter, VAlign::kTop, nullptr, 0);
-      DrawText(img, name.substr(cut + 1), {gc, label_y + 24}, text::kNormal, HAlign::kCenter, VAlign::kTop, nullptr,
+      DrawText(img, name.substr(0, cut), {gc, label_y}, text::kLabel, HAlign::kCenter, VAlign::kTop, nullptr, 0);
+      DrawText(img, name.substr(cut + 1), {gc, label_y + 28}, text::kLabel, HAlign::kCenter, VAlign::kTop, nullptr,
                0);
     }
   }

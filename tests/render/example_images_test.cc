@@ -72,9 +72,11 @@ TEST(ExampleImages, WholeSetForSyntheticScene) {
   for (const auto& m : scene.modes) modes.push_back(m.mode);
   std::vector<BarGroup> groups = SectionRms(scene);
   RenderRmsBars(modes, groups, (dir / "rms_by_section.png").string(), "RMS lateral deviation by section");
-  // Sweep-style bars: the same values with a +-15 % "confidence interval".
-  for (auto& g : groups) {
-    for (double v : g.values) g.errors.push_back(0.15 * v);
+  // Sweep-style bars: the same values with a +-15 % "confidence interval", and long group
+  // labels (id and name, split over two lines where they do not fit).
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    for (double v : groups[k].values) groups[k].errors.push_back(0.15 * v);
+    groups[k].section = scene.sections[k].id + ": " + scene.sections[k].name;
   }
   RenderRmsBars(modes, groups, (dir / "rms_by_section_sweep.png").string(),
                 "RMS lateral deviation by section, 20 seeds (95 % CI)");
