@@ -1,6 +1,7 @@
 #include "src/sumo/network.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -164,6 +165,18 @@ RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vect
                                     const std::string& error_file) {
   SumoSession session(net_file, {}, {});
   return ReadRouteCentreLine(edges, lane, error_file);
+}
+
+PlanarPose PoseAt(const RouteCentreLine& line, double s) {
+  const std::size_t n = line.points.size();
+  TELEOPSIM_CHECK(n >= 2, "PoseAt on a centre line with fewer than two points");
+  s = std::clamp(s, 0.0, line.Length());
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(line.s.begin(), line.s.end(), s) - line.s.begin());
+  i = std::clamp<std::size_t>(i, 1, n - 1) - 1;  // segment [i, i + 1] with s[i] <= s < s[i + 1]
+  const Eigen::Vector2d d = line.points[i + 1] - line.points[i];
+  const double t = (s - line.s[i]) / (line.s[i + 1] - line.s[i]);
+  const Eigen::Vector2d p = line.points[i] + t * d;
+  return {p.x(), p.y(), std::atan2(d.y(), d.x())};
 }
 
 CentreLineProjection ProjectOnCentreLine(const RouteCentreLine& line, const Eigen::Vector2d& p, double s_min,

@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "src/sumo/frames.h"
+
 namespace teleopsim::sumo {
 
 struct LaneInfo {
@@ -73,6 +75,11 @@ RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>
 NetworkGeometry LoadNetworkGeometry(const std::string& net_file);
 RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges, int lane,
                                     const std::string& error_file);
+
+// Pose on the centre line at arc length s (clamped to [0, Length()]): position interpolated
+// linearly on the polyline, yaw = direction of the segment containing s (the later segment
+// at a vertex).
+PlanarPose PoseAt(const RouteCentreLine& line, double s);
 
 // Closest point of the centre line to p, searched over points with s in [s_min, s_max].
 struct CentreLineProjection {

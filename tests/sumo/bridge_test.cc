@@ -38,20 +38,9 @@ SumoBridge::Config UrbanConfig() {
   return c;
 }
 
-// CG pose on the centre line at arc length s_cg, heading along it (the lane is the
-// reference; a real run takes the pose from the plant).
-PlanarPose OnLine(const RouteCentreLine& l, double s) {
-  for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
-    if (s <= l.s[i + 1]) {
-      const double t = (s - l.s[i]) / (l.s[i + 1] - l.s[i]);
-      const Eigen::Vector2d d = l.points[i + 1] - l.points[i];
-      const Eigen::Vector2d p = l.points[i] + t * d;
-      return {p.x(), p.y(), std::atan2(d.y(), d.x())};
-    }
-  }
-  const Eigen::Vector2d d = l.points.back() - l.points[l.points.size() - 2];
-  return {l.points.back().x(), l.points.back().y(), std::atan2(d.y(), d.x())};
-}
+// CG pose on the centre line at arc length s (the lane is the reference; a real run takes
+// the pose from the plant).
+PlanarPose OnLine(const RouteCentreLine& l, double s) { return PoseAt(l, s); }
 
 // The CG pose at s_cg, computed from the centre line of a short-lived network session
 // (before the bridge starts; only one SUMO simulation may be loaded at a time).

@@ -19,15 +19,10 @@ const std::vector<std::string> kPaperRoute = {"t_start", "t_AB", "t_C", "t_DE", 
 const std::vector<std::string> kUrbanRoute = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
                                               "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
 
-// Position on the centre line at arc length s (linear between points).
+// Position on the centre line at arc length s.
 Eigen::Vector2d At(const RouteCentreLine& l, double s) {
-  for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
-    if (s <= l.s[i + 1]) {
-      const double t = (s - l.s[i]) / (l.s[i + 1] - l.s[i]);
-      return l.points[i] + t * (l.points[i + 1] - l.points[i]);
-    }
-  }
-  return l.points.back();
+  const PlanarPose p = PoseAt(l, s);
+  return {p.x, p.y};
 }
 
 // Signed radius of the circle through three points (+ = turning left, counter-clockwise).
@@ -80,6 +75,23 @@ TEST_F(PaperTrack, CentreLineIsContinuousAndHasTheDocumentedLength) {
   EXPECT_NEAR(l.pieces[8].s0, 560.12, 0.02);
   EXPECT_TRUE(l.pieces[1].internal);
   EXPECT_EQ(l.pieces[1].lane_id.substr(0, 4), ":J1_");
+}
+
+TEST_F(PaperTrack, PoseAtFollowsTheLane) {
+  // t_start lane 0 runs east at y = -5.25 from x = 0: s = 5 is (5, -5.25), yaw 0.
+  const PlanarPose a = PoseAt(*line_, 5.0);
+  EXPECT_NEAR(a.x, 5.0, 1e-9);
+  EXPECT_NEAR(a.y, -5.25, 1e-9);
+  EXPECT_NEAR(a.yaw, 0.0, 1e-9);
+  // Arc A (left, R = 25, centre (85, 19.75)) at mid-arc, s = 85 + 39.27 / 2: heading 45 deg,
+  // position centre + R (sin 45, -cos 45) = (102.68, 2.07), on the polygon within its 1 cm sag.
+  const PlanarPose m = PoseAt(*line_, 85.0 + 0.25 * M_PI * 25.0);
+  EXPECT_NEAR(m.x, 85.0 + 25.0 * std::sin(M_PI / 4), 0.02);
+  EXPECT_NEAR(m.y, 19.75 - 25.0 * std::cos(M_PI / 4), 0.02);
+  EXPECT_NEAR(m.yaw, M_PI / 4, 1.6 * M_PI / 180);  // segment direction: within half a 3-deg step
+  // Clamped at the ends.
+  EXPECT_NEAR(PoseAt(*line_, 1e6).x, 593.0, 1e-9);
+  EXPECT_NEAR(PoseAt(*line_, -3.0).x, 0.0, 1e-9);
 }
 
 TEST_F(PaperTrack, SectionGeometryMatchesTheTable) {

@@ -19,17 +19,7 @@ using teleopsim::sumo::PlanarPose;
 using teleopsim::sumo::RouteCentreLine;
 using teleopsim::sumo::SumoBridge;
 
-PlanarPose OnLine(const RouteCentreLine& l, double s) {
-  for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
-    if (s <= l.s[i + 1]) {
-      const double t = (s - l.s[i]) / (l.s[i + 1] - l.s[i]);
-      const Eigen::Vector2d d = l.points[i + 1] - l.points[i];
-      const Eigen::Vector2d p = l.points[i] + t * d;
-      return {p.x(), p.y(), std::atan2(d.y(), d.x())};
-    }
-  }
-  return {l.points.back().x(), l.points.back().y(), 0.0};
-}
+PlanarPose OnLine(const RouteCentreLine& l, double s) { return teleopsim::sumo::PoseAt(l, s); }
 
 void RunCosim(benchmark::State& state, const std::string& net, const std::string& rou,
               const std::vector<std::string>& route, double warmup_s) {
