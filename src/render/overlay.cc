@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <cctype>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -227,6 +229,12 @@ class OverlayPainter {
   bool InView(const Polyline& world) const { return Overlaps(PolylineBounds(world), view_); }
   bool InMap(const Vector2d& px) const {
     return px.x() >= map_.x && px.x() < map_.br().x && px.y() >= map_.y && px.y() < map_.br().y;
+  }
+
+  // Snapshot of what is drawn so far, for placing the labels drawn after it.
+  void BuildPlacer() {
+    placer_.Build(img_, map_);
+    placer_.Reserve(scale_bar_);
   }
 
   void Lanes() {
@@ -632,13 +640,6 @@ class OverlayPainter {
   std::vector<Tick> ticks_;
   cv::Rect scale_bar_;
 
- public:
-  void BuildPlacer() {
-    placer_.Build(img_, map_);
-    placer_.Reserve(scale_bar_);
-  }
-  void ReserveLabelArea(const cv::Rect& r) { placer_.Reserve(r); }
-  LabelPlacer& Placer() { return placer_; }
 };
 
 }  // namespace
