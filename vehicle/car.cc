@@ -1,6 +1,7 @@
 // Car: Synchronize (sample environment, actuators, cruise) then Advance (Plant14 RK4).
 #include "vehicle/car.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vehicle/actuators.h"
@@ -15,6 +16,41 @@ double CarState::beta() const {
   return speed() < kStandstill ? 0.0 : std::atan2(vy, vx);
 }
 
+namespace {
+
+// Traction control and ABS (params.h). TCS scales the engine torque by the worse front
+// wheel (open differential: equal torques) with factor 1 - (slip - threshold) / band in
+// [0, 1]. ABS modulates each wheel's brake with a pressure factor abs[i] in [0, 1] that
+// falls while |slip| > threshold and recovers otherwise; inactive (factor 1) below
+// abs_min_speed_mps so the car can stop and hold. Slip speed floored at 1 m/s.
+void ApplySlipControl(const Plant14& plant, const P14Vector& x, double delta, double dt,
+                      std::array<double, kNumWheels>* abs, WheelTorques* t) {
+  const VehicleParams& p = plant.params();
+  constexpr double kSlipFloorMps = 1.0;
+  if (t->drive[kFL] > 0.0 || t->drive[kFR] > 0.0) {
+    const double slip = std::max(plant.WheelSlip(x, kFL, delta, kSlipFloorMps),
+                                 plant.WheelSlip(x, kFR, delta, kSlipFloorMps));
+    const double f =
+        std::clamp(1.0 - (slip - p.tcs_slip_threshold) / p.tcs_slip_band, 0.0, 1.0);
+    t->drive[kFL] *= f;
+    t->drive[kFR] *= f;
+  }
+  const bool abs_active = std::abs(x[kVx]) >= p.abs_min_speed_mps;
+  for (int i = 0; i < kNumWheels; ++i) {
+    double& f = (*abs)[i];
+    if (!abs_active || t->brake[i] <= 0.0) {
+      f = 1.0;
+      continue;
+    }
+    const double slip = plant.WheelSlip(x, i, delta, kSlipFloorMps);
+    f += slip < -p.abs_slip_threshold ? -dt / p.abs_release_time_s : dt / p.abs_apply_time_s;
+    f = std::clamp(f, 0.0, 1.0);
+    t->brake[i] *= f;
+  }
+}
+
+}  // namespace
+
 struct Car::Impl {
   Impl(const VehicleParams& p, double x, double y, double yaw, double speed)
       : plant(p), state(plant.Equilibrium(x, y, yaw, speed)), steer(p),
@@ -28,6 +64,7 @@ struct Car::Impl {
   CruiseController cruise;
   PlantOutputs out;
   P14Vector scratch{};
+  std::array<double, kNumWheels> abs_factor{1.0, 1.0, 1.0, 1.0};
 };
 
 Car::Car(const VehicleParams& params, double x, double y, double yaw, double speed_mps)
@@ -67,11 +104,23 @@ bool Car::Step(double dt, const CarCommand& cmd, const Environment& env) {
     lon.drive_nm = cmd.drive_torque_nm;
     lon.brake_nm = cmd.brake_torque_nm;
   } else {
-    lon = m.cruise.Step(dt, cmd.speed_ref_mps, cmd.accel_ff_mps2, v);
+    lon = m.cruise.Command(cmd.speed_ref_mps, cmd.accel_ff_mps2, v);
   }
-  const WheelTorques t = DistributeTorques(p, lon.drive_nm, lon.brake_nm, v);
+  // The engine turns with the driven wheels (open differential: their mean), so its power
+  // limit applies at that speed, not at the body's.
+  const double wheel_speed =
+      0.5 * p.tyre_rolling_radius_m * (x[kOmega0] + x[kOmega0 + 1]);  // FL, FR
+  WheelTorques t = DistributeTorques(p, lon.drive_nm, lon.brake_nm, std::max(v, wheel_speed));
+  ApplySlipControl(m.plant, x, u.steer, dt, &m.abs_factor, &t);
   u.drive_torque = t.drive;
   u.brake_torque = t.brake;
+  // Tracking anti-windup on what is really applied (no-op unless Command ran this step).
+  double drive_sum = 0.0, brake_sum = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) {
+    drive_sum += t.drive[i];
+    brake_sum += t.brake[i];
+  }
+  m.cruise.Track(dt, drive_sum, brake_sum);
 
   // Advance.
   m.plant.Step(dt, u, &x);

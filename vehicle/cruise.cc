@@ -28,35 +28,47 @@ LongitudinalOutput CruiseController::Hold() const {
   return out;
 }
 
-LongitudinalOutput CruiseController::Step(double dt, double v_ref, double a_ff, double v) {
+LongitudinalOutput CruiseController::Command(double v_ref, double a_ff, double v) {
   v_ref = std::max(v_ref, 0.0);
   if (v_ref < kRefZeroMps && std::abs(v) < kStandstillMps && a_ff <= 0.0) {
     integral_ = 0.0;
+    active_ = false;
     return Hold();
   }
-  const double e = v_ref - v;
-  const double a = a_ff + p_.cruise_kp_per_s * e + integral_;
-  const double a_sat = std::clamp(a, -p_.cruise_max_decel_mps2, p_.cruise_max_accel_mps2);
-  const double f_res = ResistanceForce(v);
-  const double force = m_eff_ * a_sat + f_res;
+  active_ = true;
+  e_ = v_ref - v;
+  a_ = a_ff + p_.cruise_kp_per_s * e_ + integral_;
+  const double a_sat = std::clamp(a_, -p_.cruise_max_decel_mps2, p_.cruise_max_accel_mps2);
+  f_res_ = ResistanceForce(v);
+  const double force = m_eff_ * a_sat + f_res_;
   const double re = p_.tyre_rolling_radius_m;
   LongitudinalOutput out;
-  double f_ach;
   if (force >= 0.0) {
     out.drive_nm = std::min(force * re, MaxDriveTorque(p_, v));
-    f_ach = out.drive_nm / re;
   } else {
     out.brake_nm = std::min(-force * re, p_.max_brake_torque_nm);
-    f_ach = -out.brake_nm / re;
   }
-  const double a_ach = (f_ach - f_res) / m_eff_;
-  integral_ += dt * (p_.cruise_ki_per_s2 * e + (a_ach - a) / p_.cruise_tracking_time_s);
   out.accel_cmd_mps2 = a_sat;
+  return out;
+}
+
+void CruiseController::Track(double dt, double applied_drive_nm, double applied_brake_nm) {
+  if (!active_) return;
+  const double f_ach = (applied_drive_nm - applied_brake_nm) / p_.tyre_rolling_radius_m;
+  const double a_ach = (f_ach - f_res_) / m_eff_;
+  integral_ += dt * (p_.cruise_ki_per_s2 * e_ + (a_ach - a_) / p_.cruise_tracking_time_s);
+  active_ = false;
+}
+
+LongitudinalOutput CruiseController::Step(double dt, double v_ref, double a_ff, double v) {
+  const LongitudinalOutput out = Command(v_ref, a_ff, v);
+  Track(dt, out.drive_nm, out.brake_nm);
   return out;
 }
 
 LongitudinalOutput CruiseController::SafeStop(double v) {
   integral_ = 0.0;
+  active_ = false;
   if (std::abs(v) < kStandstillMps) return Hold();
   LongitudinalOutput out;
   const double force = m_eff_ * p_.safe_stop_decel_mps2 - ResistanceForce(std::abs(v));

@@ -95,6 +95,12 @@ const std::vector<ScalarField>& ScalarFields() {
       {"cruise_max_accel_mps2", &VehicleParams::cruise_max_accel_mps2, 0, false, kInf},
       {"cruise_max_decel_mps2", &VehicleParams::cruise_max_decel_mps2, 0, false, kInf},
       {"steer_servo_gain_per_s", &VehicleParams::steer_servo_gain_per_s, 0, false, kInf},
+      {"tcs_slip_threshold", &VehicleParams::tcs_slip_threshold, 0, false, 1.0},
+      {"tcs_slip_band", &VehicleParams::tcs_slip_band, 0, false, 1.0},
+      {"abs_slip_threshold", &VehicleParams::abs_slip_threshold, 0, false, 1.0},
+      {"abs_release_time_s", &VehicleParams::abs_release_time_s, 0, false, kInf},
+      {"abs_apply_time_s", &VehicleParams::abs_apply_time_s, 0, false, kInf},
+      {"abs_min_speed_mps", &VehicleParams::abs_min_speed_mps, 0, true, kInf},
   };
   return fields;
 }

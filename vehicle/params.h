@@ -82,6 +82,15 @@ struct VehicleParams {
   double cruise_max_decel_mps2 = 6.0;
   // Steering servo: delta_dot = clamp(gain (target - delta), +-rate_max).
   double steer_servo_gain_per_s = 20.0;
+  // Slip control (standard equipment: ABS, traction control), on the wheels' kinematic slip
+  // ratio. TCS: engine torque factor clamp(1 - (slip - threshold) / band, 0, 1) by the
+  // worse front wheel. ABS, per wheel above abs_min_speed_mps: a brake-pressure factor that
+  // falls to 0 in abs_release_time_s while |slip| > threshold and rises to 1 in
+  // abs_apply_time_s otherwise (release/re-apply cycling, as a real ABS modulator does).
+  double tcs_slip_threshold = 0.05, tcs_slip_band = 0.15;
+  double abs_slip_threshold = 0.05;
+  double abs_release_time_s = 0.05, abs_apply_time_s = 0.2;
+  double abs_min_speed_mps = 2.0;
 };
 
 // Throws teleopsim::InputError(path, "field.name", "what is wrong").

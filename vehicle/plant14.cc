@@ -73,6 +73,13 @@ P14Vector Plant14::Equilibrium(double x, double y, double yaw, double speed) con
   return s;
 }
 
+double Plant14::WheelSlip(const P14Vector& x, int i, double delta, double v_floor) const {
+  const double vxi = x[kVx] - x[kR] * cy_[i] - p_.cg_height_m * x[kThetaDot];
+  const double vyi = x[kVy] + x[kR] * cx_[i] + p_.cg_height_m * x[kPhiDot];
+  const double vxw = i < 2 ? std::cos(delta) * vxi + std::sin(delta) * vyi : vxi;
+  return (p_.tyre_rolling_radius_m * x[kOmega0 + i] - vxw) / std::max(std::abs(vxw), v_floor);
+}
+
 double Plant14::TyreLoad(const P14Vector& x, int i) const {
   const double defl = p_.tyre_unloaded_radius_m - x[kZu0 + i];
   if (defl <= 0.0) return 0.0;

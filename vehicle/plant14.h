@@ -98,6 +98,9 @@ class Plant14 {
   // Corner position relative to the CG in H [m].
   double corner_x(int i) const { return cx_[i]; }
   double corner_y(int i) const { return cy_[i]; }
+  // Kinematic longitudinal slip ratio of wheel i, (R_e w - vxw) / max(|vxw|, v_floor), with
+  // front steer delta [-].
+  double WheelSlip(const P14Vector& x, int i, double delta, double v_floor) const;
   // Vertical tyre force at x [N].
   double TyreLoad(const P14Vector& x, int i) const;
   double KineticEnergy(const P14Vector& x) const;

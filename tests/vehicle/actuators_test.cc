@@ -100,6 +100,19 @@ TEST(CruiseControllerTest, AntiWindupLimitsIntegralDuringSaturation) {
   EXPECT_NEAR(out.accel_cmd_mps2, 2.5, 1e-9);
 }
 
+TEST(CruiseControllerTest, TracksTheAppliedTorqueNotTheCommand) {
+  const VehicleParams p;
+  CruiseController c(p, 1226.0);
+  // Traction control lets only 100 N m through: a_ach = (100/0.295 - F_res(5))/1226 =
+  // (339.0 - 299.4)/1226 = 0.032 m/s^2 with F_res = 289.4 tanh(10) + 0.4*25. Steady state
+  // of the integral: a = a_ach + ki e Tt = 0.032 + 0.15*1*1 = 0.182 -> I = 0.182 - 0.8 = -0.618.
+  for (int k = 0; k < 20000; ++k) {
+    c.Command(6.0, 0.0, 5.0);
+    c.Track(kDt, 100.0, 0.0);
+  }
+  EXPECT_NEAR(c.integral(), -0.618, 0.002);
+}
+
 TEST(CruiseControllerTest, FeedForwardAtSteadySpeed) {
   const VehicleParams p;
   CruiseController c(p, 1226.0);

@@ -235,6 +235,59 @@ TEST(CarTest, CruiseHoldsReferenceWithoutOvershoot) {
   EXPECT_LT(vmax, cmd.speed_ref_mps + 0.15 * (5.0 / 3.6));
 }
 
+TEST(CarTest, LaunchOnIceTractionControlBoundsWheelSpin) {
+  const VehicleParams p;
+  const UniformEnvironment ice(0.3);
+  Car car(p, 0, 0, 0, 0);
+  CarCommand cmd;
+  cmd.speed_ref_mps = 20.0 / 3.6;  // asks for 2.5 m/s^2; the front axle can give ~1.4
+  double max_slip = 0.0, max_v = 0.0;
+  for (int k = 0; k < 25000; ++k) {
+    ASSERT_TRUE(car.Step(kDt, cmd, ice));
+    if (k > 500) {
+      max_slip = std::max(max_slip, car.plant().WheelSlip(car.plant_state(), kFL, 0.0, 1.0));
+    }
+    max_v = std::max(max_v, car.State().vx);
+  }
+  // TCS holds the slip near threshold + part of the band (0.05 .. 0.20) instead of the
+  // runaway spin (slip > 100) an uncontrolled 1 kN m on mu = 0.3 gives.
+  EXPECT_LT(max_slip, 0.3);
+  // Anti-windup tracks the TCS-reduced torque: no overshoot beyond the PI zero's 15 %.
+  EXPECT_LT(max_v, cmd.speed_ref_mps + 0.15 * cmd.speed_ref_mps);
+  EXPECT_NEAR(car.State().vx, cmd.speed_ref_mps, 0.05);
+}
+
+TEST(CarTest, SafeStopOnIceAbsKeepsWheelsRolling) {
+  const VehicleParams p;
+  const UniformEnvironment ice(0.2);  // mu g = 1.96 < 3 m/s^2 requested
+  Car car(p, 0, 0, 0, 50.0 / 3.6);
+  CarCommand cmd;
+  cmd.brake_to_stop = true;
+  double min_slip = 0.0;
+  int k = 0;
+  for (; k < 20000; ++k) {
+    ASSERT_TRUE(car.Step(kDt, cmd, ice));
+    const double v = car.State().vx;
+    if (v < 1e-3) break;
+    if (v > p.abs_min_speed_mps + 0.5) {
+      for (int i = 0; i < kNumWheels; ++i) {
+        min_slip = std::min(min_slip, car.plant().WheelSlip(car.plant_state(), i, 0.0, 1.0));
+      }
+    }
+  }
+  // No wheel locks (slip -1) while ABS is active: the release/apply cycle keeps the slip
+  // within a few threshold widths (release in 50 ms against a wheel that locks in ~20 ms).
+  EXPECT_GT(min_slip, -0.3);
+  // Deceleration near the friction limit: t >= v0 / (mu g) = 7.1 s, and within 20 % of it
+  // (measured 7.9 s):
+  // the fixed 5 % threshold sits past the 2.3 % peak slip on mu = 0.2 (~80 % of the peak
+  // force) and the pressure cycling spends time below the peak.
+  const double t_min = 50.0 / 3.6 / (0.2 * kG);
+  EXPECT_GT(k * kDt, t_min);
+  EXPECT_LT(k * kDt, 1.2 * t_min);
+  std::printf("safe stop on mu 0.2 from 50 km/h: %.2f s (friction limit %.2f s)\n", k * kDt, t_min);
+}
+
 TEST(CarTest, StepSteerAndSineDwellBounded) {
   const VehicleParams p;
   const UniformEnvironment env;

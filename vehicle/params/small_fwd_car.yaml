@@ -25,7 +25,7 @@ cg_to_front_bumper_m: 2.3      # [m] lf 1.515 + front overhang ~0.8 m (same clas
 # --- steering actuator, paper Section II-C ---
 steer_max_deg: 25.0            # [deg] road-wheel angle limit, paper
 steer_rate_max_deg_s: 10.0     # [deg/s] road-wheel rate limit, paper
-steer_servo_gain_per_s: 20.0   # [1/s] position-servo gain (3.2 Hz bandwidth, chosen well above the 50 Hz NMPC/30 Hz command loops' needs; rate limit dominates)
+steer_servo_gain_per_s: 20.0   # [1/s] position-servo gain: 20 rad/s = 3.2 Hz small-signal bandwidth (EPS position loops 2-5 Hz); larger errors are rate-limited
 safe_stop_decel_mps2: 3.0      # [m/s^2] comfortable emergency stop (0.3 g)
 
 # --- body ---
@@ -89,3 +89,15 @@ cruise_ki_per_s2: 0.15       # [1/s^2] integral gain; damping ratio ~1.0 with kp
 cruise_tracking_time_s: 1.0  # [s] back-calculation time constant (Astrom & Hagglund, T_t ~ sqrt(Ti Td), chosen ~ Ti/5)
 cruise_max_accel_mps2: 2.5   # [m/s^2] comfort limit
 cruise_max_decel_mps2: 6.0   # [m/s^2] comfort/brake limit of the cruise controller
+
+# --- slip control (ABS and traction control are standard equipment, EU since 2004/2014) ---
+# Fixed slip thresholds (a real ABS adapts to the surface): 5 % is past the Magic Formula
+# peak on ice (peak slip ~0.115 mu for these tyres) and below it on dry road.
+# TCS: torque factor clamp(1 - (slip - threshold)/band, 0, 1); the band keeps the loop gain
+# (T/band) R_e / (J max(V, 1 m/s)) dt < 1 so the 1 kHz update is stable (docs/vehicle.md).
+tcs_slip_threshold: 0.05   # [-] Bosch Automotive Handbook: TCS/ABS keep slip near the peak, 5-20 % depending on the surface
+tcs_slip_band: 0.15        # [-] see above
+abs_slip_threshold: 0.05   # [-] see above
+abs_release_time_s: 0.05   # [s] pressure release 0 -> full in 50 ms (ABS modulators cycle at 4-10 Hz, Bosch)
+abs_apply_time_s: 0.2      # [s] pressure re-apply, slower than release (Bosch)
+abs_min_speed_mps: 2.0     # [m/s] ABS inactive below ~7 km/h so the car can stop and hold (Bosch)
