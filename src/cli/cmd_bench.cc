@@ -1,0 +1,112 @@
+// `teleopsim bench`: JSON benchmarks. `bench nmpc --problems FILE` replays recorded NMPC
+// problems (JSON lines written by SrptConfig::record_path, teleop/nmpc.h NmpcProblem) in
+// order through one warm-started Nmpc and prints the solve-time distribution, iterations and
+// failures as JSON on stdout (docs/nmpc.md). Thin: the solver lives in teleop/nmpc.
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "src/cli/commands.h"
+#include "teleop/nmpc.h"
+#include "teleop/srpt_controller.h"
+#include "vehicle/errors.h"
+
+namespace teleopsim::cli {
+namespace {
+
+constexpr const char* kCmdLine = "command line";
+
+struct BenchNmpcOptions {
+  std::string problems;
+  std::string hessian = "euler-exact";
+  double deadline_ms = 0.0;  // 0: measure the natural solve time
+  int repeat = 1;
+};
+
+teleop::NmpcHessian ParseHessian(const std::string& s) {
+  static const std::map<std::string, teleop::NmpcHessian> kModes = {
+      {"gauss-newton", teleop::NmpcHessian::kGaussNewton},
+      {"gn-kinematic", teleop::NmpcHessian::kGaussNewtonKinematic},
+      {"euler-exact", teleop::NmpcHessian::kEulerExact},
+      {"limited-memory", teleop::NmpcHessian::kLimitedMemory}};
+  const auto it = kModes.find(s);
+  if (it == kModes.end())
+    throw InputError(kCmdLine, "--hessian",
+                     "'" + s + "' is not one of gauss-newton, gn-kinematic, euler-exact, limited-memory");
+  return it->second;
+}
+
+void RunBenchNmpc(const BenchNmpcOptions& o) {
+  if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
+  if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
+  const std::vector<teleop::NmpcProblem> problems = teleop::ReadNmpcProblems(o.problems);
+  if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
+  teleop::NmpcConfig cfg;
+  cfg.hessian = ParseHessian(o.hessian);
+  cfg.deadline_ms = o.deadline_ms;
+  teleop::NmpcStats st;
+  int max_it = 0;
+  double eval_ms = 0, kkt_ms = 0;
+  for (int rep = 0; rep < o.repeat; ++rep) {
+    teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
+    for (const teleop::NmpcProblem& p : problems) {
+      const teleop::NmpcResult r = nmpc.Solve(p);
+      ++st.solves;
+      st.total_iterations += r.iterations;
+      ++st.status_counts[static_cast<int>(r.status)];
+      st.solve_ms.push_back(r.wall_ms);
+      if (!teleop::IsUsable(r.status)) ++st.failures;
+      max_it = std::max(max_it, r.iterations);
+      eval_ms += r.eval_ms;
+      kkt_ms += r.linear_solver_ms;
+    }
+  }
+  nlohmann::json status;
+  for (int s = 0; s < static_cast<int>(st.status_counts.size()); ++s)
+    status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
+  const nlohmann::json out = {{"problems", o.problems},
+                              {"hessian", o.hessian},
+                              {"deadline_ms", o.deadline_ms},
+                              {"solves", st.solves},
+                              {"mean_ms", st.MeanMs()},
+                              {"p50_ms", st.PercentileMs(50)},
+                              {"p99_ms", st.PercentileMs(99)},
+                              {"max_ms", st.MaxMs()},
+                              {"mean_iterations", st.MeanIterations()},
+                              {"max_iterations", max_it},
+                              {"failures", st.failures},
+                              {"status", status},
+                              {"mean_eval_ms", eval_ms / st.solves},
+                              {"mean_kkt_cpu_ms", kkt_ms / st.solves}};
+  std::printf("%s\n", out.dump(2).c_str());
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "JSON benchmarks (NMPC solve times)");
+  bench->require_subcommand(1);
+
+  auto o = std::make_shared<BenchNmpcOptions>();
+  CLI::App* nmpc = bench->add_subcommand(
+      "nmpc",
+      "Replay recorded NMPC problems (JSON lines from a srpt run) through one warm-started\n"
+      "NMPC and print solve time mean/p50/p99/max [ms], iterations and failures as JSON.\n"
+      "Run on one idle core for meaningful times: taskset -c 1 teleopsim bench nmpc ...");
+  nmpc->add_option("--problems", o->problems, "JSON-lines file of NmpcProblem records")->required();
+  nmpc->add_option("--hessian", o->hessian,
+                   "Hessian: gauss-newton, gn-kinematic, euler-exact (default), limited-memory");
+  nmpc->add_option("--deadline-ms", o->deadline_ms,
+                   "wall-clock stop per solve [ms], 0 = none (default)");
+  nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");
+  nmpc->callback([o] { RunBenchNmpc(*o); });
+}
+
+}  // namespace teleopsim::cli
