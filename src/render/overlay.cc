@@ -639,7 +639,6 @@ class OverlayPainter {
   };
   std::vector<Tick> ticks_;
   cv::Rect scale_bar_;
-
 };
 
 }  // namespace

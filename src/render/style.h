@@ -39,7 +39,7 @@ inline const cv::Scalar kWhite{255, 255, 255};
 inline const cv::Scalar kPlotBackground{255, 255, 255};
 inline const cv::Scalar kGrid{225, 225, 225};
 inline const cv::Scalar kAxis{60, 60, 60};
-inline const cv::Scalar kSectionBand{246, 238, 228};     // section shading in plots, two
+inline const cv::Scalar kSectionBand{226, 240, 250};     // section shading in plots, two
 inline const cv::Scalar kSectionBandAlt{238, 238, 238};  // alternating shades (sand, grey)
 }  // namespace palette
 
