@@ -46,7 +46,7 @@ std::vector<BarGroup> SectionRms(const Scene& scene) {
 }
 
 TEST(ExampleImages, WholeSetForSyntheticScene) {
-  const Scene scene = testing::MakeSyntheticScene(4000, 4);
+  const Scene scene = testing::MakeSyntheticScene(2000, 4);
   const std::filesystem::path dir = ExampleDir();
 
   const OverlayResult all = RenderOverlayAll(scene, (dir / "overlay_all.png").string());
