@@ -15,7 +15,8 @@ SteerActuator::SteerActuator(const VehicleParams& p)
       gain_(p.steer_servo_gain_per_s) {}
 
 double SteerActuator::StepAngle(double dt, double target_rad) {
-  const double target = std::clamp(target_rad, -max_, max_);
+  // A non-finite target holds the current angle (the limits must hold whatever arrives).
+  const double target = std::isfinite(target_rad) ? std::clamp(target_rad, -max_, max_) : delta_;
   const double err = target - delta_;
   double rate = std::clamp(gain_ * err, -rate_max_, rate_max_);
   // No overshoot: never go past the target within the step.

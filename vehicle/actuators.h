@@ -7,7 +7,8 @@
 //   kAngle: delta_dot = clamp(k_servo (clamp(target, +-max) - delta), +-rate_max), and never
 //           more than reaches the target in one step (no overshoot).
 //   kRate:  delta_dot = clamp(rate_cmd, +-rate_max).
-//   Both: delta_dot is cut so delta + delta_dot dt stays within +-max. Hence |delta| <= max
+//   Both: delta_dot is cut so delta + delta_dot dt stays within +-max; a non-finite command
+//   holds the angle. Hence |delta| <= max
 //   and |delta_dot| <= rate_max at every step, whatever the command.
 //
 // DistributeTorques: front-axle drive through an open differential (equal split) and the

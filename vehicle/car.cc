@@ -74,7 +74,9 @@ Car::Car(Car&&) noexcept = default;
 Car& Car::operator=(Car&&) noexcept = default;
 
 bool Car::Step(double dt, const CarCommand& cmd, const Environment& env) {
-  TELEOPSIM_CHECK(dt > 0.0 && dt <= 0.01, "Car::Step: dt must be in (0, 10 ms]");
+  // 2 ms at most: the stability argument (docs/vehicle.md) covers h <= 2 ms with margin
+  // (RK4 |lambda| h <= 0.38; the traction-control loop gain stays < 1 at 1 ms, < 2 at 2 ms).
+  TELEOPSIM_CHECK(dt > 0.0 && dt <= 0.002, "Car::Step: dt must be in (0, 2 ms]");
   Impl& m = *impl_;
   P14Vector& x = m.state;
   const VehicleParams& p = m.plant.params();

@@ -51,7 +51,8 @@ class Car {
   Car(Car&&) noexcept;
   Car& operator=(Car&&) noexcept;
 
-  // Advance by dt (normally 1 ms). Returns false if the state became non-finite (the
+  // Advance by dt (normally 1 ms; at most 2 ms, else a programmer-error abort). Returns
+  // false if the state became non-finite (the
   // caller records outcome "non_finite_state" and stops the run).
   bool Step(double dt, const CarCommand& cmd, const Environment& env);
 

@@ -2,6 +2,7 @@
 #include "vehicle/actuators.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -64,6 +65,17 @@ TEST(SteerActuatorTest, TracksTargetWithoutOvershoot) {
   // ln(0.5/0.01)/20 = 0.196 s -> 0.45 + 0.196 = 0.646 s (ramp ends at err = 0.5 deg, 0.45 s).
   EXPECT_NEAR(t_reach, 0.646, 0.01);
   EXPECT_NEAR(act.angle(), target, 1e-9);
+}
+
+TEST(SteerActuatorTest, NonFiniteCommandHoldsAngle) {
+  const VehicleParams p;
+  SteerActuator act(p);
+  for (int k = 0; k < 100; ++k) act.StepAngle(kDt, 0.1);
+  const double held = act.angle();
+  act.StepAngle(kDt, std::nan(""));
+  EXPECT_EQ(act.angle(), held);
+  act.StepRate(kDt, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(act.angle(), held);
 }
 
 TEST(SteerActuatorTest, RateModeClampsAtAngleLimit) {
