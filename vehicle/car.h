@@ -1,11 +1,16 @@
 #pragma once
 // Car: the 14-dof plant with its steering actuator, FWD powertrain, brakes and PI cruise
 // control, stepped at 1 kHz. This is the contract the simulation loop (src/) drives; the
-// plant internals live in plant14.h, tyre.h, actuators.h, cruise.h (helper-owned).
+// plant internals live in plant14.h, tyre.h, actuators.h, cruise.h (docs/vehicle.md).
 //
-// Inputs (held constant over a step): CarCommand.
-// Outputs: CarState (CG pose in the world frame, velocities, accelerations, steer).
-// Per tick: Car::Step(dt, cmd, env) = actuators/cruise read cmd -> plant integrates (RK4).
+// Inputs (held constant over a step): CarCommand; the Environment's friction at the four
+//   contact patches and wind at the CG, sampled once at the start of the step.
+// State: Plant14's 32 states, the steer angle, the cruise integral, the ABS factors.
+// Outputs: CarState (CG pose in the world frame, heading-frame velocities and
+//   accelerations, road-wheel steer angle and rate).
+// Per tick, Car::Step(dt, cmd, env): Synchronize (environment, SteerActuator, cruise or
+//   safe stop or open-loop torques, drive/brake split, traction control/ABS, cruise
+//   anti-windup on the applied torques) then Advance (Plant14 RK4 + brake projection).
 #include <memory>
 #include <string>
 
@@ -52,8 +57,8 @@ class Car {
   Car& operator=(Car&&) noexcept;
 
   // Advance by dt (normally 1 ms; at most 2 ms, else a programmer-error abort). Returns
-  // false if the state became non-finite (the
-  // caller records outcome "non_finite_state" and stops the run).
+  // false if the state became non-finite (the caller records outcome "non_finite_state"
+  // and stops the run).
   bool Step(double dt, const CarCommand& cmd, const Environment& env);
 
   CarState State() const;
