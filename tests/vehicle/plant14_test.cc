@@ -95,10 +95,10 @@ TEST(Plant14Test, LateralLoadTransferMatchesStaticMomentBalance) {
     roll_moment += plant.corner_y(i) * out.fz[i];
   }
   ASSERT_GT(sum_fy, 1500.0);  // a real turn (a_y ~ 1.5 m/s^2)
-  // Moment about the CG's ground projection: sum y_i Fz_i = -h sum Fy + unsprung/roll
-  // inertia terms (zero in steady state). 2 %: the unsprung masses' own weight moment as
-  // the body rolls and the small-angle roll/pitch kinematics.
-  EXPECT_NEAR(roll_moment, -p.cg_height_m * sum_fy, 0.02 * p.cg_height_m * sum_fy);
+  // Moment about the CG's ground projection: sum y_i Fz_i = -h sum Fy + roll/heave inertia
+  // terms, which vanish in the steady turn. 0.2 %: what is left of the roll transient
+  // after 6 s (measured: < 0.01 %).
+  EXPECT_NEAR(roll_moment, -p.cg_height_m * sum_fy, 0.002 * p.cg_height_m * sum_fy);
 }
 
 TEST(Plant14Test, TyreCurveStiffnessAndPeak) {
