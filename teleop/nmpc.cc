@@ -82,12 +82,14 @@ constexpr bool kDep[kNx][kNz] = {
 constexpr std::array<int, 5> kEllipseDeps = {kBeta, kYawRate, kDelta, kSpeed, kNx + kAccel};
 
 using AdInterval = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNz, 1>>;
-// Second order over (x_k, u_k) for the Euler-level Lagrangian Hessian (forward over forward).
-using AdInner = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNz, 1>>;
-using AdOuter = Eigen::AutoDiffScalar<Eigen::Matrix<AdInner, kNz, 1>>;
 // (x_k, u_k) components that enter eq. (statesDot) nonlinearly (x, y do not enter it at all).
-constexpr std::array<int, 9> kCurvedVars = {kBeta, kYawRate, kYaw, kFyF, kFyR, kDelta, kSpeed,
-                                            kNx + kSteerRate, kNx + kAccel};
+constexpr int kNc = 9;
+constexpr std::array<int, kNc> kCurvedVars = {kBeta, kYawRate, kYaw, kFyF, kFyR, kDelta, kSpeed,
+                                              kNx + kSteerRate, kNx + kAccel};
+// Second order over kCurvedVars for the Euler-level Lagrangian Hessian (forward over forward;
+// 9 instead of 11 directions costs (9/11)^2 = 0.67 of the full nested evaluation).
+using AdInner = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNc, 1>>;
+using AdOuter = Eigen::AutoDiffScalar<Eigen::Matrix<AdInner, kNc, 1>>;
 using AdEllipse = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
 
 // Variable and constraint indices (docs/nmpc.md, "Variables layout").
@@ -460,28 +462,31 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   // eq. statesDot) and g_j = z_{k+1,j} - F_j / S_j, lambda' d2g = -h S (d2 sum_j (lambda_j /
   // S_j) f_j) S. The RK4 step's exact Hessian differs by O(h). 45 entries over kCurvedVars.
   int DynamicsCurvature(const double* w, int k, const double* lambda, double* v) const {
-    AdOuter x[kNx], u[kNu], f[kNx];
-    const auto seed = [&](AdOuter& q, double value, int dir, double scale) {
-      q.value() = AdInner(value);
-      q.value().derivatives().setZero();
-      q.value().derivatives()[dir] = scale;
-      q.derivatives().setConstant(AdInner(0.0));
-      for (int c = 0; c < kNz; ++c) q.derivatives()[c].derivatives().setZero();
-      q.derivatives()[dir] = AdInner(scale);
-      q.derivatives()[dir].derivatives().setZero();
-    };
-    for (int j = 0; j < kNx; ++j) seed(x[j], w[L_.X(k, j)] * kScale[j], j, kScale[j]);
-    for (int j = 0; j < kNu; ++j) seed(u[j], w[L_.U(k, j)], kNx + j, 1.0);
-    vehicle::SingleTrack9Derivative<AdOuter>(p_, prob_.mu_cons, x, u, f);
-    Eigen::Matrix<double, kNz, kNz> H = Eigen::Matrix<double, kNz, kNz>::Zero();
+    AdOuter z[kNz], f[kNx];
+    for (int c = 0; c < kNz; ++c) {
+      const double scale = c < kNx ? kScale[c] : 1.0;
+      z[c].value() = AdInner(w[L_.X(k, 0) + c] * scale);
+      z[c].value().derivatives().setZero();
+      z[c].derivatives().setConstant(AdInner(0.0));
+      for (int q = 0; q < kNc; ++q) z[c].derivatives()[q].derivatives().setZero();
+    }
+    for (int q = 0; q < kNc; ++q) {  // seed d/dz_q (physical = scale * NLP variable)
+      const int c = kCurvedVars[q];
+      const double scale = c < kNx ? kScale[c] : 1.0;
+      z[c].value().derivatives()[q] = scale;
+      z[c].derivatives()[q] = AdInner(scale);
+      z[c].derivatives()[q].derivatives().setZero();
+    }
+    vehicle::SingleTrack9Derivative<AdOuter>(p_, prob_.mu_cons, z, z + kNx, f);
+    Eigen::Matrix<double, kNc, kNc> H = Eigen::Matrix<double, kNc, kNc>::Zero();
     for (int j = 0; j < kNx; ++j) {
       const double mu = -c_.dt() * lambda[L_.RowNode(k + 1, j)] / kScale[j];
       if (mu == 0.0) continue;
-      for (int a = 0; a < kNz; ++a) H.row(a) += mu * f[j].derivatives()[a].derivatives().transpose();
+      for (int a = 0; a < kNc; ++a) H.row(a) += mu * f[j].derivatives()[a].derivatives().transpose();
     }
     int e = 0;
-    for (int a = 0; a < static_cast<int>(kCurvedVars.size()); ++a)
-      for (int b = 0; b <= a; ++b) v[e++] = H(kCurvedVars[a], kCurvedVars[b]);
+    for (int a = 0; a < kNc; ++a)
+      for (int b = 0; b <= a; ++b) v[e++] = H(a, b);
     return e;
   }
 
@@ -673,7 +678,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
         add(L_.X(k, kSpeed), L_.X(k, kYaw));
       }
       if (c_.hessian == NmpcHessian::kEulerExact)
-        for (int a = 0; a < static_cast<int>(kCurvedVars.size()); ++a)
+        for (int a = 0; a < kNc; ++a)
           for (int b = 0; b <= a; ++b)
             add(L_.X(k, 0) + kCurvedVars[a], L_.X(k, 0) + kCurvedVars[b]);
       if (c_.hessian != NmpcHessian::kGaussNewton)

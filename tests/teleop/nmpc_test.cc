@@ -173,6 +173,73 @@ TEST(NmpcNlp, KinematicCurvatureApproximatesPositionRows) {
   }
 }
 
+// kEulerExact: the dynamics block equals -h S (sum_j lambda_j / S_j d2 f_j) S with f the
+// continuous eq. (statesDot), checked against second central differences of f (step 1e-4:
+// truncation ~1e-8 relative, round-off eps |f| / step^2 ~ 1e-6 N-scale, hence the tolerance);
+// and it approximates the exact curvature of the RK4 step (finite differences of J' lambda)
+// only to the O(h) error of the Euler-level model: measured 51 % worst entrywise on the
+// entries above 10 % of the largest (h V / lambda = 0.37 for the tyre lag at 5.5 m/s, so
+// the RK4 stages' higher-order terms are not small); 60 % is asserted. It is a Hessian
+// approximation for Ipopt's Newton steps, not a derivative Ipopt relies on for feasibility.
+TEST(NmpcNlp, EulerExactCurvatureMatchesContinuousModel) {
+  const SingleTrackParams p = SingleTrackParams::Paper();
+  const NmpcProblem prob = Cornering();
+  NmpcConfig config = TestConfig();
+  config.hessian = NmpcHessian::kEulerExact;
+  const NmpcNlpProbe probe(p, config, prob);
+  const Eigen::VectorXd w = probe.Rollout(0.05, -0.3);
+  constexpr int kNx = vs::kSt9Size, kNz = vs::kSt9Size + vs::kStInputSize;
+  const int k = 7;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(probe.num_constraints());
+  const double lam_node[kNx] = {3.0, -2.0, 1.5, 0.7, -0.4, 20.0, -15.0, 0.5, 2.0};
+  for (int j = 0; j < kNx; ++j) lambda[(k + 1) * kNx + j] = lam_node[j];
+  const Eigen::MatrixXd H = probe.Hessian(w, lambda) - probe.Hessian(w, 0 * lambda);
+  const double scale[kNz] = {1, 1, 1, 1000, 1000, 1, 1, 1, 1, 1, 1};
+  const int base = k * kNz;
+  // phi(z) = sum_j (lambda_j / S_j) f_j(S z)
+  const auto phi = [&](const Eigen::VectorXd& ww) {
+    double x[kNx], u[2], fx[kNx];
+    for (int j = 0; j < kNx; ++j) x[j] = ww[base + j] * scale[j];
+    u[0] = ww[base + kNx];
+    u[1] = ww[base + kNx + 1];
+    vs::SingleTrack9Derivative(p, prob.mu_cons, x, u, fx);
+    double s = 0;
+    for (int j = 0; j < kNx; ++j) s += lam_node[j] / scale[j] * fx[j];
+    return s;
+  };
+  const double h = config.dt(), st = 1e-4;
+  const int curved[9] = {vs::kBeta, vs::kYawRate, vs::kYaw, vs::kFyF, vs::kFyR, vs::kDelta,
+                         vs::kSpeed, kNx + vs::kSteerRate, kNx + vs::kAccel};
+  double worst_rk4 = 0;
+  for (int a : curved)
+    for (int b : curved) {
+      Eigen::VectorXd pp = w, pm = w, mp = w, mm = w;
+      pp[base + a] += st, pp[base + b] += st;
+      pm[base + a] += st, pm[base + b] -= st;
+      mp[base + a] -= st, mp[base + b] += st;
+      mm[base + a] -= st, mm[base + b] -= st;
+      const double d2 = (phi(pp) - phi(pm) - phi(mp) + phi(mm)) / (4 * st * st);
+      EXPECT_NEAR(H(base + a, base + b), -h * d2, 1e-6 + 1e-4 * std::abs(h * d2)) << a << "," << b;
+    }
+  // Against the RK4 step's exact curvature on the dominant (largest) entries.
+  Eigen::MatrixXd exact(kNz, kNz);
+  for (int a = 0; a < kNz; ++a) {
+    Eigen::VectorXd pa = w, ma = w;
+    pa[base + a] += kFdStep;
+    ma[base + a] -= kFdStep;
+    const Eigen::VectorXd g = (probe.ConstraintJacobian(pa).transpose() * lambda -
+                               probe.ConstraintJacobian(ma).transpose() * lambda) / (2 * kFdStep);
+    exact.col(a) = g.segment(base, kNz);
+  }
+  const double big = exact.cwiseAbs().maxCoeff();
+  for (int a = 0; a < kNz; ++a)
+    for (int b = 0; b < kNz; ++b)
+      if (std::abs(exact(a, b)) > 0.1 * big)
+        worst_rk4 = std::max(worst_rk4, std::abs(H(base + a, base + b) - exact(a, b)) / std::abs(exact(a, b)));
+  EXPECT_LT(worst_rk4, 0.6);
+  RecordProperty("worst_relative_vs_rk4", std::to_string(worst_rk4));
+}
+
 // Reference pose straight ahead at the distance covered in the horizon at the current speed,
 // V_ref = V: the optimum is zero steer and zero acceleration (cost exactly 0 there; the
 // problem is symmetric in y). Tolerance: Ipopt's tol 1e-6 on the scaled KKT conditions.
