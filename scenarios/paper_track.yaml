@@ -12,7 +12,7 @@ sumo:
   net: ../sumo_net/paper_track/paper_track.net.xml
   demand: [../sumo_net/paper_track/paper_track.rou.xml]
   step_s: 0.02                  # [s] 50 Hz
-  options: ["--collision.action", "warn"]
+  options: ["--no-warnings"]    # extra SUMO options (the bridge sets --collision.action warn itself)
 
 ego:
   vehicle: ../vehicle/params/small_fwd_car.yaml
@@ -34,7 +34,9 @@ sections:                       # ranges along the lane-0 centre line [m]
     kind: double_lane_change
     start_m: 242.54
     end_m: 327.54
-    maneuver: {type: double_lane_change, begin_m: 10.0, offset_m: 3.5, ramp_m: 15.0, hold_m: 25.0}
+    # 3.5 m shift over 16 m: needs L y''' V = 12.7 deg/s > 10 deg/s at 20 km/h. With 15 m
+    # (15.5 deg/s) Stanley + rate saturation oscillates into the parked car even undelayed.
+    maneuver: {type: double_lane_change, begin_m: 10.0, offset_m: 3.5, ramp_m: 16.0, hold_m: 25.0}
   - id: D
     name: low adhesion cornering R30
     kind: low_adhesion
@@ -47,7 +49,9 @@ sections:                       # ranges along the lane-0 centre line [m]
     kind: slalom
     start_m: 568.92
     end_m: 686.92
-    maneuver: {type: slalom, begin_m: 10.0, amplitude_m: 1.25, wavelength_m: 22.0, cycles: 4}
+    # A (1 - cos) with A = 1.25 m, 30 m wavelength: needs L A (2 pi/30)^3 V = 11 deg/s; at
+    # 28 m (13.6 deg/s) even the undelayed Stanley loop diverges under the rate limit.
+    maneuver: {type: slalom, begin_m: 10.0, amplitude_m: 1.25, wavelength_m: 30.0, cycles: 3}
 
 road: {mu: 1.0}                 # dry asphalt elsewhere
 friction:
@@ -63,4 +67,4 @@ network:                        # paper Section II-A
 
 operator: {stanley_k: 0.7}
 srpt: {horizon_s: 1.0, pose_timeout_s: 1.0}
-end: {left_road_m: 4.0, stop_on_collision: true}
+end: {left_road_m: 4.0, stop_on_collision: false}   # collisions are recorded, the run goes on

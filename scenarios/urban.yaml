@@ -11,7 +11,7 @@ sumo:
   net: ../sumo_net/urban/urban.net.xml
   demand: [../sumo_net/urban/urban.rou.xml]
   step_s: 0.02
-  options: ["--collision.action", "warn"]
+  options: ["--no-warnings"]    # extra SUMO options (the bridge sets --collision.action warn itself)
 
 ego:
   vehicle: ../vehicle/params/small_fwd_car.yaml

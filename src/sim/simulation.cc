@@ -105,22 +105,22 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
 
   // --- SUMO with the ego inserted at its pose.
   sumo::SumoBridge::Config bc;
+  bc.source_file = sc.file;
   bc.net_file = sc.net_file;
   bc.demand_files = sc.demand_files;
   bc.step_s = sc.sumo_step_s;
-  bc.seed = static_cast<int>(sc.seed % 100000);
+  bc.seed = sc.seed;
   bc.extra_options = sc.sumo_options;
-  bc.ego_route_edges = sc.route_edges;
-  bc.ego_lane = sc.route_lane;
+  bc.route_edges = sc.route_edges;
+  bc.route_lane = sc.route_lane;
   bc.ego_length_m = vp.length_m;
   bc.ego_width_m = vp.width_m;
-  bc.ego_cg_to_front_m = vp.cg_to_front_bumper_m;
+  bc.cg_to_front_bumper_m = vp.cg_to_front_bumper_m;
   bc.ego_max_speed_mps = std::max(30.0, 2 * v_ref);
-  bc.scenario_file = sc.file;
   sumo::SumoBridge bridge(bc);
   {
     const auto s0 = car.State();
-    bridge.InsertEgo(s0.x, s0.y, s0.yaw, s0.speed());
+    bridge.Start(sumo::PlanarPose{s0.x, s0.y, s0.yaw});
   }
   const SimTime sumo_period = FromSeconds(sc.sumo_step_s);
 
@@ -149,21 +149,29 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   teleop::StanleyOperator stanley(&world.reference, sp);
   const vehicle::SingleTrackParams stp;  // paper Table I: the station's and NMPC's model
   teleop::SmithConfig smith_cfg;
-  smith_cfg.tau1_s = tau1_s;
-  smith_cfg.steer_rate_max_radps = vp.steer_rate_max_deg_s * M_PI / 180.0;
-  smith_cfg.steer_max_rad = sp.steer_max_rad;
-  teleop::SmithPredictor smith(stp, smith_cfg);
-  teleop::PoseSelector selector(&world.reference, tau1_s, sc.srpt_horizon_s);
+  smith_cfg.tau1 = FromSeconds(tau1_s);
+  smith_cfg.initial_speed_mps = v_ref;  // P' starts in the same steady state as the car
+  teleop::SmithPredictor smith(stp, vp, smith_cfg);
+  teleop::PoseSelectorConfig psc;
+  psc.tau1 = FromSeconds(tau1_s);
+  psc.horizon_s = sc.srpt_horizon_s;
+  teleop::LookAheadPoseSelector selector(&world.reference, psc);
   std::unique_ptr<teleop::SrptController> srpt;
   if (mode == Mode::kSrpt) {
     teleop::NmpcConfig nc;
     nc.horizon_s = sc.srpt_horizon_s;
-    nc.steer_rate_max_radps = vp.steer_rate_max_deg_s * M_PI / 180.0;
-    nc.steer_max_rad = sp.steer_max_rad;
+    nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
+    nc.steer_max_deg = vp.steer_max_deg;
+    // Reproducibility: a wall-clock deadline would make the applied plan depend on the
+    // machine's load, and the metrics with it. In simulation each solve is bounded by
+    // Ipopt's iteration limit instead; its wall time is measured and reported (nmpc block),
+    // and `bench nmpc` checks the real-time budget. docs/nmpc.md.
+    nc.deadline_ms = 0.0;
     teleop::SrptConfig rc;
     rc.pose_timeout_s = sc.srpt_pose_timeout_s;
+    rc.time_budget_ms = 0.0;
+    rc.record_path = options.nmpc_record_path;
     srpt = std::make_unique<teleop::SrptController>(stp, nc, rc);
-    if (!options.nmpc_record_path.empty()) srpt->RecordProblems(options.nmpc_record_path);
   }
   std::optional<teleop::StateFrame> latest_frame;
 
@@ -175,7 +183,6 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   SimTime last_snapshot = -kTrafficSnapshotPeriod;
   std::string outcome;
   auto last_progress = Clock::now();
-  std::vector<sumo::BackgroundVehicle> traffic;
   bool in_collision = false;
 
   auto event = [&](const std::string& kind, const std::string& detail, const vehicle::CarState& s, double s_ref) {
@@ -187,31 +194,31 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     if (t % sumo_period == 0) {
       const auto c0 = Clock::now();
       const auto s = car.State();
-      const sumo::StepStatus st = bridge.MoveEgoAndStep(s.x, s.y, s.yaw, s.speed(), s_hint);
-      traffic = bridge.Vehicles();
+      sumo::EgoStatus st = bridge.MoveEgo(sumo::PlanarPose{s.x, s.y, s.yaw});
+      if (st == sumo::EgoStatus::kOk) st = bridge.Step();
       res.time.sumo_s += Seconds(Clock::now() - c0);
-      if (st != sumo::StepStatus::kOk) {
-        event("end_of_route", sumo::StepStatusName(st), s, s_hint);
+      if (st != sumo::EgoStatus::kOk) {
+        event("end_of_route", std::string(sumo::EgoStatusName(st)) + (bridge.LastError().empty() ? "" : ": " + bridge.LastError()), s, s_hint);
         outcome = "end_of_route";
         break;
       }
       // Collision: ego footprint (rectangle about its geometric centre) against traffic.
-      const double centre_offset = vp.cg_to_front_bumper_m - 0.5 * vp.length_m;
-      const sumo::Footprint ego{s.x + centre_offset * std::cos(s.yaw), s.y + centre_offset * std::sin(s.yaw), s.yaw,
-                                vp.length_m, vp.width_m};
-      bool hit = false;
-      for (const auto& v : traffic) {
-        if (sumo::Overlap(ego, sumo::Footprint{v.x, v.y, v.yaw, v.length, v.width})) {
-          hit = true;
-          if (!in_collision) {
-            ++res.collisions;
-            event("collision", v.id, s, s_hint);
-          }
-          break;
+      const auto ego = sumo::FootprintFromPose(sumo::PlanarPose{s.x, s.y, s.yaw}, vp.length_m, vp.width_m,
+                                               vp.cg_to_front_bumper_m);
+      const auto hits = bridge.CollidingVehicles(ego);
+      if (!hits.empty() && !in_collision) {
+        ++res.collisions;
+        std::string who = hits.front();
+        for (const auto& v : bridge.Vehicles()) {
+          if (v.id != who) continue;
+          char buf[96];
+          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, v.pose.yaw * 180 / M_PI);
+          who += buf;
         }
+        event("collision", who, s, s_hint);
       }
-      in_collision = hit;
-      if (hit && sc.stop_on_collision) {
+      in_collision = !hits.empty();
+      if (in_collision && sc.stop_on_collision) {
         outcome = "collision";
         break;
       }
@@ -219,7 +226,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
         last_snapshot = t;
         TrafficSnapshot snap;
         snap.t_s = ToSeconds(t);
-        for (const auto& v : traffic) snap.vehicles.push_back({v.id, v.x, v.y, v.yaw, v.length, v.width});
+        for (const auto& v : bridge.Vehicles())
+          snap.vehicles.push_back({v.id, v.pose.x, v.pose.y, v.pose.yaw, v.length_m, v.width_m});
         res.traffic.push_back(std::move(snap));
       }
     }
@@ -253,8 +261,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
         case Mode::kSmith:
           if (latest_frame) {
             smith.Advance(t);
-            const teleop::StateFrame p = smith.Predict(t);
-            const double steer = stanley.Steer(p.x, p.y, p.yaw, p.speed);
+            const auto p = smith.Predict(t);
+            const double steer = p ? stanley.Steer(*p) : stanley.Steer(*latest_frame);
             smith.OnCommand(t, steer);
             if (uplink_steer.Send(t, teleop::SteerCommand{t, steer, v_cmd})) ++res.commands_sent;
           }
