@@ -10,7 +10,7 @@
 //                  response time is measured from the 50 % steer point), peak overshoot.
 //   steady-circle  ISO 4138 constant radius (default 40 m): speed raised in steps, a closed-loop
 //                  steer (integral action on path curvature r/V) holds the radius; each level
-//                  held 8 s, the last 2 s averaged. understeer_gradient_rad_per_mps2 is the
+//                  held 12 s, the last 3 s averaged. understeer_gradient_rad_per_mps2 is the
 //                  least-squares slope d delta / d a_y over the levels with a_y <= 4 m/s^2
 //                  (delta = L/R + K a_y for the linear bicycle).
 //   sine-dwell     FMVSS 126 / UN R140 shape: 0.7 Hz sine of amplitude --steer-deg (default

@@ -16,7 +16,7 @@ namespace {
 
 struct ManeuverCliOptions {
   std::string type, model = "14dof", params_file, out = "maneuver_out";
-  double speed_kmh = -1.0, mu = 1.0, steer_deg = -1.0;
+  double speed_kmh = -1.0, mu = 1.0, steer_deg = -1.0, radius_m = 40.0;
 };
 
 void RunManeuverCommand(const ManeuverCliOptions& c) {
@@ -26,6 +26,7 @@ void RunManeuverCommand(const ManeuverCliOptions& c) {
   o.speed_kmh = c.speed_kmh;
   o.mu = c.mu;
   o.steer_deg = c.steer_deg;
+  o.circle_radius_m = c.radius_m;
   if (!c.params_file.empty()) o.params = vehicle::LoadVehicleParams(c.params_file);
   const vehicle::ManeuverResult r = vehicle::RunManeuver(o);
   vehicle::WriteManeuverResult(r, o.params.name, c.out);
@@ -45,7 +46,7 @@ void AddManeuverCommand(CLI::App& app) {
       "single-track model and write DIR/maneuver.csv (time series) and DIR/maneuver.json.");
   sub->add_option("--type", opts->type,
                   "step-steer (ISO 7401: yaw_rate_gain_per_s, response_time_s), steady-circle\n"
-                  "(ISO 4138, R = 40 m: understeer_gradient_rad_per_mps2), sine-dwell, coast-down\n"
+                  "(ISO 4138, --radius-m: understeer_gradient_rad_per_mps2), sine-dwell, coast-down\n"
                   "(stop_time_s, stop_distance_m), standstill (max_drift_m), crosswind")
       ->required();
   sub->add_option("--model", opts->model, "14dof (default) or single-track (paper eq. statesDot)");
@@ -56,6 +57,7 @@ void AddManeuverCommand(CLI::App& app) {
   sub->add_option("--steer-deg", opts->steer_deg,
                   "road-wheel steer amplitude [deg] (step-steer default: a_y ~ 4 m/s^2;\n"
                   "sine-dwell default: 2)");
+  sub->add_option("--radius-m", opts->radius_m, "steady-circle radius [m] (default 40, ISO 4138)");
   sub->add_option("--params", opts->params_file,
                   "vehicle parameter YAML (default: the built-in small_fwd_car, equal to\n"
                   "vehicle/params/small_fwd_car.yaml)");
