@@ -2,7 +2,9 @@
 # Regenerates the urban network and its background traffic (docs/networks.md).
 #  - netgenerate: 5x5 grid, 120 m blocks, 2 lanes per direction (3.2 m), 50 km/h, 60 m
 #    dead-end arms on the fringe; the 25 inner junctions are fixed-time traffic lights
-#    (42 s green / 3 s yellow per axis); no turnarounds.
+#    (42 s green / 3 s yellow per axis); no turnarounds; junction corner radius 12 m, so
+#    the right turns of lane 0 have a 13.6 m radius (the default 4 m gives 5.6 m, tighter
+#    than the car's minimum turning radius L / tan(25 deg) = 6.5 m).
 #  - randomTrips.py with a fixed seed (42): one trip every 3 s for 1800 s, fringe factor 5
 #    (most trips start and end on the fringe), at least 300 m straight-line distance, routed
 #    by duarouter into urban.rou.xml. Deterministic: same seed, same file.
@@ -13,7 +15,7 @@ TLS=A0,A1,A2,A3,A4,B0,B1,B2,B3,B4,C0,C1,C2,C3,C4,D0,D1,D2,D3,D4,E0,E1,E2,E3,E4
 netgenerate --grid --grid.number 5 --grid.length 120 --grid.attach-length 60 \
   --default.lanenumber 2 --default.lanewidth 3.2 --default.speed 13.89 \
   --tls.set $TLS --tls.default-type static --no-turnarounds true \
-  --junctions.corner-detail 5 --output-file urban.net.xml
+  --junctions.corner-detail 5 --default.junctions.radius 12 --output-file urban.net.xml
 python3 "$SUMO_HOME/tools/randomTrips.py" -n urban.net.xml -o urban.trips.xml -r urban.rou.xml \
   --seed 42 -b 0 -e 1800 -p 3 --fringe-factor 5 --min-distance 300 --prefix bg \
   --trip-attributes 'departLane="best" departSpeed="max"'

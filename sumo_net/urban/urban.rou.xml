@@ -77,10 +77,10 @@
         <route edges="right4E4 E4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg11" depart="33.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0D1 D1D2 D2D3 D3D4 D4E4 E4top4"/>
+        <route edges="bottom3D0 D0D1 D1E1 E1E2 E2E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg12" depart="36.00" departLane="best" departSpeed="max">
-        <route edges="E0E1 E1E2 E2E3 E3E4 E4D4 D4C4 C4top2"/>
+        <route edges="E0E1 E1D1 D1C1 C1C2 C2C3 C3C4 C4top2"/>
     </vehicle>
     <vehicle id="bg13" depart="39.00" departLane="best" departSpeed="max">
         <route edges="right3E3 E3D3 D3D2 D2D1 D1D0 D0bottom3"/>
@@ -98,10 +98,10 @@
         <route edges="left2A2 A2B2 B2C2 C2D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg18" depart="54.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2D2 D2D1 D1E1"/>
+        <route edges="top4E4 E4E3 E3D3 D3D2 D2D1 D1E1"/>
     </vehicle>
     <vehicle id="bg19" depart="57.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0D0 D0D1 D1D2 D2D3 D3E3"/>
+        <route edges="bottom4E0 E0E1 E1D1 D1D2 D2D3 D3E3"/>
     </vehicle>
     <vehicle id="bg20" depart="60.00" departLane="best" departSpeed="max">
         <route edges="right4E4 E4E3 E3E2 E2E1 E1E0 E0right0"/>
@@ -116,13 +116,13 @@
         <route edges="C1D1 D1D2 D2D3 D3D4 D4E4 E4E3"/>
     </vehicle>
     <vehicle id="bg24" depart="72.00" departLane="best" departSpeed="max">
-        <route edges="top0A4 A4B4 B4B3 B3B2 B2B1 B1A1"/>
+        <route edges="top0A4 A4A3 A3B3 B3B2 B2B1 B1A1"/>
     </vehicle>
     <vehicle id="bg25" depart="75.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg26" depart="78.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0bottom2"/>
+        <route edges="top1B4 B4B3 B3C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg27" depart="81.00" departLane="best" departSpeed="max">
         <route edges="bottom4E0 E0D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3A4 A4top0"/>
@@ -134,7 +134,7 @@
         <route edges="E1E2 E2E3 E3E4 E4D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg30" depart="90.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3D3 D3C3 C3C2 C2D2"/>
+        <route edges="top4E4 E4D4 D4C4 C4C3 C3C2 C2D2"/>
     </vehicle>
     <vehicle id="bg31" depart="93.00" departLane="best" departSpeed="max">
         <route edges="right2E2 E2D2 D2C2 C2B2 B2B3 B3B4 B4top1"/>
@@ -176,7 +176,7 @@
         <route edges="A4B4 B4C4 C4D4 D4E4 E4E3 E3E2 E2E1 E1E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg44" depart="132.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1B1 B1A1 A1A2 A2left2"/>
+        <route edges="right1E1 E1D1 D1D2 D2C2 C2B2 B2A2 A2left2"/>
     </vehicle>
     <vehicle id="bg45" depart="135.00" departLane="best" departSpeed="max">
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4C4 C4D4"/>
@@ -236,7 +236,7 @@
         <route edges="E3D3 D3C3 C3B3 B3B2 B2B1 B1B0 B0C0"/>
     </vehicle>
     <vehicle id="bg64" depart="192.00" departLane="best" departSpeed="max">
-        <route edges="C3C4 C4D4 D4E4 E4E3 E3right3"/>
+        <route edges="C3C4 C4D4 D4D3 D3E3 E3right3"/>
     </vehicle>
     <vehicle id="bg65" depart="195.00" departLane="best" departSpeed="max">
         <route edges="bottom3D0 D0C0 C0B0 B0A0 A0left0"/>
@@ -245,13 +245,13 @@
         <route edges="top4E4 E4E3 E3E2 E2E1 E1right1"/>
     </vehicle>
     <vehicle id="bg67" depart="201.00" departLane="best" departSpeed="max">
-        <route edges="right4E4 E4E3 E3D3 D3C3 C3B3 B3A3 A3A4"/>
+        <route edges="right4E4 E4D4 D4D3 D3C3 C3B3 B3A3 A3A4"/>
     </vehicle>
     <vehicle id="bg68" depart="204.00" departLane="best" departSpeed="max">
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg69" depart="207.00" departLane="best" departSpeed="max">
-        <route edges="E2D2 D2C2 C2B2 B2A2 A2A1 A1A0 A0left0"/>
+        <route edges="E2D2 D2D1 D1D0 D0C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg70" depart="210.00" departLane="best" departSpeed="max">
         <route edges="E0E1 E1E2 E2E3 E3E4 E4top4"/>
@@ -260,10 +260,10 @@
         <route edges="C4C3 C3C2 C2C1 C1C0 C0D0 D0E0 E0right0"/>
     </vehicle>
     <vehicle id="bg72" depart="216.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4top3"/>
+        <route edges="bottom4E0 E0E1 E1D1 D1D2 D2D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg73" depart="219.00" departLane="best" departSpeed="max">
-        <route edges="B3C3 C3C2 C2C1 C1C0 C0B0 B0bottom1"/>
+        <route edges="B3C3 C3C2 C2B2 B2B1 B1B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg74" depart="222.00" departLane="best" departSpeed="max">
         <route edges="top3D4 D4D3 D3D2 D2D1 D1D0 D0C0"/>
@@ -275,7 +275,7 @@
         <route edges="bottom2C0 C0C1 C1C2 C2D2 D2E2 E2E1"/>
     </vehicle>
     <vehicle id="bg77" depart="231.00" departLane="best" departSpeed="max">
-        <route edges="B4A4 A4A3 A3B3 B3C3 C3C4 C4D4 D4E4 E4right4"/>
+        <route edges="B4A4 A4A3 A3B3 B3B4 B4C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg78" depart="234.00" departLane="best" departSpeed="max">
         <route edges="B0B1 B1B2 B2B3 B3A3 A3left3"/>
@@ -287,10 +287,10 @@
         <route edges="left0A0 A0B0 B0C0 C0D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg81" depart="243.00" departLane="best" departSpeed="max">
-        <route edges="bottom2C0 C0C1 C1C2 C2C3 C3D3 D3E3 E3E4 E4D4"/>
+        <route edges="bottom2C0 C0D0 D0E0 E0E1 E1E2 E2E3 E3E4 E4D4"/>
     </vehicle>
     <vehicle id="bg82" depart="246.00" departLane="best" departSpeed="max">
-        <route edges="C1C2 C2C3 C3C4 C4D4 D4top3"/>
+        <route edges="C1C2 C2C3 C3D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg83" depart="249.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3B3 B3B2 B2B1 B1B0 B0bottom1"/>
@@ -374,16 +374,16 @@
         <route edges="right3E3 E3E2 E2E1 E1E0 E0D0 D0C0 C0B0 B0A0"/>
     </vehicle>
     <vehicle id="bg110" depart="330.00" departLane="best" departSpeed="max">
-        <route edges="right2E2 E2D2 D2C2 C2B2 B2A2 A2A1 A1left1"/>
+        <route edges="right2E2 E2D2 D2D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg111" depart="333.00" departLane="best" departSpeed="max">
         <route edges="top0A4 A4A3 A3A2 A2B2 B2C2 C2D2 D2E2 E2E3"/>
     </vehicle>
     <vehicle id="bg112" depart="336.00" departLane="best" departSpeed="max">
-        <route edges="right2E2 E2D2 D2C2 C2B2 B2A2 A2A3 A3A4 A4left4"/>
+        <route edges="right2E2 E2E3 E3E4 E4D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg113" depart="339.00" departLane="best" departSpeed="max">
-        <route edges="top3D4 D4D3 D3D2 D2D1 D1C1 C1B1 B1B0 B0C0"/>
+        <route edges="top3D4 D4C4 C4B4 B4B3 B3B2 B2B1 B1B0 B0C0"/>
     </vehicle>
     <vehicle id="bg114" depart="342.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2B3 B3B4 B4top1"/>
@@ -392,7 +392,7 @@
         <route edges="top4E4 E4D4 D4C4 C4B4"/>
     </vehicle>
     <vehicle id="bg116" depart="348.00" departLane="best" departSpeed="max">
-        <route edges="top2C4 C4C3 C3C2 C2B2 B2A2 A2A1"/>
+        <route edges="top2C4 C4B4 B4A4 A4A3 A3A2 A2A1"/>
     </vehicle>
     <vehicle id="bg117" depart="351.00" departLane="best" departSpeed="max">
         <route edges="top3D4 D4D3 D3C3 C3B3 B3A3 A3left3"/>
@@ -401,7 +401,7 @@
         <route edges="top3D4 D4C4 C4B4 B4A4 A4top0"/>
     </vehicle>
     <vehicle id="bg119" depart="357.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0D0 D0C0 C0B0 B0B1 B1A1"/>
+        <route edges="right0E0 E0D0 D0D1 D1C1 C1B1 B1A1"/>
     </vehicle>
     <vehicle id="bg120" depart="360.00" departLane="best" departSpeed="max">
         <route edges="left0A0 A0B0 B0C0 C0C1 C1C2 C2C3 C3B3"/>
@@ -422,7 +422,7 @@
         <route edges="D4D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1A0"/>
     </vehicle>
     <vehicle id="bg126" depart="378.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2A1 A1B1 B1C1"/>
+        <route edges="left2A2 A2B2 B2B1 B1C1"/>
     </vehicle>
     <vehicle id="bg127" depart="381.00" departLane="best" departSpeed="max">
         <route edges="left4A4 A4B4 B4B3 B3B2 B2B1 B1B0 B0bottom1"/>
@@ -437,10 +437,10 @@
         <route edges="B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg131" depart="393.00" departLane="best" departSpeed="max">
-        <route edges="top2C4 C4D4 D4D3 D3D2"/>
+        <route edges="top2C4 C4C3 C3D3 D3D2"/>
     </vehicle>
     <vehicle id="bg132" depart="396.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0bottom3"/>
+        <route edges="top1B4 B4C4 C4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg133" depart="399.00" departLane="best" departSpeed="max">
         <route edges="D1D2 D2C2 C2C3 C3C4 C4D4"/>
@@ -452,7 +452,7 @@
         <route edges="left2A2 A2B2 B2C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg136" depart="408.00" departLane="best" departSpeed="max">
-        <route edges="E4E3 E3D3 D3C3 C3B3 B3A3 A3A4 A4left4"/>
+        <route edges="E4E3 E3D3 D3D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg137" depart="411.00" departLane="best" departSpeed="max">
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3C3 C3D3 D3E3 E3E4"/>
@@ -470,13 +470,13 @@
         <route edges="C1C0 C0B0 B0A0 A0bottom0"/>
     </vehicle>
     <vehicle id="bg142" depart="426.00" departLane="best" departSpeed="max">
-        <route edges="C3C4 C4D4 D4D3 D3D2 D2D1 D1C1 C1C0"/>
+        <route edges="C3C4 C4D4 D4D3 D3C3 C3C2 C2C1 C1C0"/>
     </vehicle>
     <vehicle id="bg143" depart="429.00" departLane="best" departSpeed="max">
         <route edges="right4E4 E4E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1A1 A1A2"/>
     </vehicle>
     <vehicle id="bg144" depart="432.00" departLane="best" departSpeed="max">
-        <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4A4 A4top0"/>
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2A3 A3A4 A4top0"/>
     </vehicle>
     <vehicle id="bg145" depart="435.00" departLane="best" departSpeed="max">
         <route edges="C0B0 B0B1 B1B2 B2B3 B3B4 B4C4 C4D4 D4E4 E4right4"/>
@@ -494,19 +494,19 @@
         <route edges="left0A0 A0A1 A1A2 A2A3 A3A4 A4B4 B4C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg150" depart="450.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0bottom3"/>
+        <route edges="top1B4 B4C4 C4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg151" depart="453.00" departLane="best" departSpeed="max">
-        <route edges="left4A4 A4B4 B4B3 B3B2 B2C2 C2C3"/>
+        <route edges="left4A4 A4A3 A3A2 A2B2 B2C2 C2C3"/>
     </vehicle>
     <vehicle id="bg152" depart="456.00" departLane="best" departSpeed="max">
         <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0E0 E0E1"/>
     </vehicle>
     <vehicle id="bg153" depart="459.00" departLane="best" departSpeed="max">
-        <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4A4 A4top0"/>
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2A3 A3A4 A4top0"/>
     </vehicle>
     <vehicle id="bg154" depart="462.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1D2 D2D3 D3C3 C3C2"/>
+        <route edges="right1E1 E1E2 E2E3 E3D3 D3C3 C3C2"/>
     </vehicle>
     <vehicle id="bg155" depart="465.00" departLane="best" departSpeed="max">
         <route edges="C4D4 D4D3 D3D2 D2D1 D1C1 C1B1 B1B0"/>
@@ -533,7 +533,7 @@
         <route edges="D3E3 E3E2 E2E1 E1E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg163" depart="489.00" departLane="best" departSpeed="max">
-        <route edges="E3D3 D3D2 D2D1 D1D0 D0E0 E0bottom4"/>
+        <route edges="E3D3 D3D2 D2E2 E2E1 E1E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg164" depart="492.00" departLane="best" departSpeed="max">
         <route edges="C2C1 C1B1 B1A1 A1A2 A2A3 A3A4 A4left4"/>
@@ -554,7 +554,7 @@
         <route edges="A1B1 B1C1 C1D1 D1E1"/>
     </vehicle>
     <vehicle id="bg170" depart="510.00" departLane="best" departSpeed="max">
-        <route edges="B3A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0bottom2"/>
+        <route edges="B3A3 A3A2 A2B2 B2C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg171" depart="513.00" departLane="best" departSpeed="max">
         <route edges="right1E1 E1D1 D1C1 C1B1 B1B2 B2B3 B3B4 B4A4"/>
@@ -566,7 +566,7 @@
         <route edges="top4E4 E4E3 E3E2 E2D2 D2C2 C2B2 B2B3"/>
     </vehicle>
     <vehicle id="bg174" depart="522.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E1 E1E0 E0right0"/>
+        <route edges="left2A2 A2A1 A1A0 A0B0 B0C0 C0D0 D0E0 E0right0"/>
     </vehicle>
     <vehicle id="bg175" depart="525.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E1 E1E0 E0bottom4"/>
@@ -584,7 +584,7 @@
         <route edges="B4C4 C4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg180" depart="540.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0D0 D0C0 C0B0 B0B1 B1B2 B2A2 A2A1"/>
+        <route edges="right0E0 E0E1 E1E2 E2D2 D2C2 C2B2 B2A2 A2A1"/>
     </vehicle>
     <vehicle id="bg181" depart="543.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3B3 B3C3 C3D3 D3D2 D2D1 D1C1"/>
@@ -614,7 +614,7 @@
         <route edges="left1A1 A1B1 B1C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg190" depart="570.00" departLane="best" departSpeed="max">
-        <route edges="left4A4 A4A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0D0"/>
+        <route edges="left4A4 A4B4 B4C4 C4C3 C3C2 C2C1 C1C0 C0D0"/>
     </vehicle>
     <vehicle id="bg191" depart="573.00" departLane="best" departSpeed="max">
         <route edges="right0E0 E0E1 E1E2 E2E3 E3E4 E4right4"/>
@@ -626,7 +626,7 @@
         <route edges="C4D4 D4E4 E4E3 E3E2 E2E1"/>
     </vehicle>
     <vehicle id="bg194" depart="582.00" departLane="best" departSpeed="max">
-        <route edges="right3E3 E3D3 D3C3 C3B3 B3A3 A3A2 A2A1 A1left1"/>
+        <route edges="right3E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg195" depart="585.00" departLane="best" departSpeed="max">
         <route edges="bottom0A0 A0B0 B0C0 C0D0 D0bottom3"/>
@@ -635,7 +635,7 @@
         <route edges="E0E1 E1D1 D1C1 C1B1 B1A1 A1A0 A0bottom0"/>
     </vehicle>
     <vehicle id="bg197" depart="591.00" departLane="best" departSpeed="max">
-        <route edges="right4E4 E4D4 D4C4 C4B4 B4A4 A4A3 A3left3"/>
+        <route edges="right4E4 E4D4 D4D3 D3C3 C3B3 B3A3 A3left3"/>
     </vehicle>
     <vehicle id="bg198" depart="594.00" departLane="best" departSpeed="max">
         <route edges="C2B2 B2B1 B1B0 B0C0 C0D0 D0E0 E0right0"/>
@@ -677,7 +677,7 @@
         <route edges="C0D0 D0D1 D1D2 D2D3 D3D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg211" depart="633.00" departLane="best" departSpeed="max">
-        <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4C4 C4D4 D4top3"/>
+        <route edges="bottom1B0 B0C0 C0D0 D0D1 D1D2 D2D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg212" depart="636.00" departLane="best" departSpeed="max">
         <route edges="D0D1 D1C1 C1B1 B1A1 A1left1"/>
@@ -695,7 +695,7 @@
         <route edges="top0A4 A4B4 B4C4 C4C3 C3C2 C2B2"/>
     </vehicle>
     <vehicle id="bg217" depart="651.00" departLane="best" departSpeed="max">
-        <route edges="C0D0 D0D1 D1C1 C1B1 B1B0 B0A0 A0left0"/>
+        <route edges="C0D0 D0D1 D1C1 C1C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg218" depart="654.00" departLane="best" departSpeed="max">
         <route edges="top2C4 C4C3 C3C2 C2C1 C1C0"/>
@@ -710,10 +710,10 @@
         <route edges="top4E4 E4E3 E3E2 E2D2 D2C2 C2B2 B2A2 A2A3"/>
     </vehicle>
     <vehicle id="bg222" depart="666.00" departLane="best" departSpeed="max">
-        <route edges="right2E2 E2D2 D2C2 C2B2 B2A2 A2A3 A3A4 A4left4"/>
+        <route edges="right2E2 E2E3 E3E4 E4D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg223" depart="669.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1B0 B0bottom1"/>
+        <route edges="top4E4 E4E3 E3E2 E2E1 E1E0 E0D0 D0C0 C0B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg224" depart="672.00" departLane="best" departSpeed="max">
         <route edges="left1A1 A1B1 B1C1 C1D1 D1D0 D0bottom3"/>
@@ -737,13 +737,13 @@
         <route edges="left3A3 A3B3 B3C3 C3D3 D3E3 E3right3"/>
     </vehicle>
     <vehicle id="bg231" depart="693.00" departLane="best" departSpeed="max">
-        <route edges="right2E2 E2E1 E1D1 D1C1"/>
+        <route edges="right2E2 E2D2 D2D1 D1C1"/>
     </vehicle>
     <vehicle id="bg232" depart="696.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E3 E3E4 E4D4"/>
     </vehicle>
     <vehicle id="bg233" depart="699.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E3 E3right3"/>
+        <route edges="left2A2 A2B2 B2B3 B3C3 C3D3 D3E3 E3right3"/>
     </vehicle>
     <vehicle id="bg234" depart="702.00" departLane="best" departSpeed="max">
         <route edges="right3E3 E3D3 D3C3 C3B3 B3A3 A3A2 A2A1 A1A0"/>
@@ -758,7 +758,7 @@
         <route edges="D0E0 E0E1 E1D1 D1C1 C1B1 B1A1 A1A2 A2B2"/>
     </vehicle>
     <vehicle id="bg238" depart="714.00" departLane="best" departSpeed="max">
-        <route edges="left3A3 A3A4 A4B4 B4C4 C4D4 D4D3"/>
+        <route edges="left3A3 A3B3 B3B4 B4C4 C4D4 D4D3"/>
     </vehicle>
     <vehicle id="bg239" depart="717.00" departLane="best" departSpeed="max">
         <route edges="D2D3 D3C3 C3B3 B3A3 A3A4 A4top0"/>
@@ -782,7 +782,7 @@
         <route edges="left0A0 A0B0 B0C0 C0D0 D0D1 D1D2"/>
     </vehicle>
     <vehicle id="bg246" depart="738.00" departLane="best" departSpeed="max">
-        <route edges="left3A3 A3B3 B3C3 C3D3 D3D2 D2E2 E2E3"/>
+        <route edges="left3A3 A3B3 B3B2 B2C2 C2D2 D2E2 E2E3"/>
     </vehicle>
     <vehicle id="bg247" depart="741.00" departLane="best" departSpeed="max">
         <route edges="D0E0 E0E1 E1E2 E2E3 E3E4 E4right4"/>
@@ -797,7 +797,7 @@
         <route edges="E2D2 D2C2 C2C3 C3B3"/>
     </vehicle>
     <vehicle id="bg251" depart="753.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0D1 D1D2 D2D3 D3D4 D4C4 C4B4 B4top1"/>
+        <route edges="bottom3D0 D0C0 C0B0 B0B1 B1B2 B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg252" depart="756.00" departLane="best" departSpeed="max">
         <route edges="right1E1 E1D1 D1C1"/>
@@ -824,7 +824,7 @@
         <route edges="right3E3 E3D3 D3C3 C3C2 C2C1"/>
     </vehicle>
     <vehicle id="bg260" depart="780.00" departLane="best" departSpeed="max">
-        <route edges="left4A4 A4B4 B4C4 C4C3 C3C2 C2D2"/>
+        <route edges="left4A4 A4A3 A3A2 A2B2 B2C2 C2D2"/>
     </vehicle>
     <vehicle id="bg261" depart="783.00" departLane="best" departSpeed="max">
         <route edges="top4E4 E4D4 D4C4 C4B4 B4A4 A4top0"/>
@@ -854,31 +854,31 @@
         <route edges="bottom3D0 D0D1 D1D2 D2D3 D3D4 D4C4 C4C3"/>
     </vehicle>
     <vehicle id="bg270" depart="810.00" departLane="best" departSpeed="max">
-        <route edges="C0D0 D0D1 D1D2 D2D3 D3C3 C3C4 C4D4 D4D3"/>
+        <route edges="C0D0 D0D1 D1C1 C1C2 C2C3 C3C4 C4D4 D4D3"/>
     </vehicle>
     <vehicle id="bg271" depart="813.00" departLane="best" departSpeed="max">
         <route edges="bottom4E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg272" depart="816.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1B1 B1A1 A1A0 A0left0"/>
+        <route edges="right1E1 E1D1 D1D0 D0C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg273" depart="819.00" departLane="best" departSpeed="max">
         <route edges="right0E0 E0D0 D0D1 D1D2 D2D3 D3D4 D4E4"/>
     </vehicle>
     <vehicle id="bg274" depart="822.00" departLane="best" departSpeed="max">
-        <route edges="right3E3 E3D3 D3C3 C3C4 C4B4 B4B3"/>
+        <route edges="right3E3 E3D3 D3D4 D4C4 C4B4 B4B3"/>
     </vehicle>
     <vehicle id="bg275" depart="825.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E1 E1right1"/>
+        <route edges="left2A2 A2B2 B2B1 B1C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg276" depart="828.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2D2 D2C2 C2C1"/>
+        <route edges="top4E4 E4D4 D4C4 C4C3 C3C2 C2C1"/>
     </vehicle>
     <vehicle id="bg277" depart="831.00" departLane="best" departSpeed="max">
-        <route edges="left0A0 A0B0 B0C0 C0D0 D0E0 E0E1 E1E2 E2right2"/>
+        <route edges="left0A0 A0A1 A1A2 A2B2 B2C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg278" depart="834.00" departLane="best" departSpeed="max">
-        <route edges="top0A4 A4A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0bottom2"/>
+        <route edges="top0A4 A4B4 B4C4 C4C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg279" depart="837.00" departLane="best" departSpeed="max">
         <route edges="right0E0 E0D0 D0C0 C0B0 B0B1 B1B2 B2B3 B3B4 B4top1"/>
@@ -902,7 +902,7 @@
         <route edges="A4B4 B4C4 C4D4 D4D3 D3D2 D2D1 D1D0"/>
     </vehicle>
     <vehicle id="bg286" depart="858.00" departLane="best" departSpeed="max">
-        <route edges="top0A4 A4A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0bottom2"/>
+        <route edges="top0A4 A4B4 B4C4 C4C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg287" depart="861.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3B3 B3C3 C3D3 D3E3 E3E4"/>
@@ -932,7 +932,7 @@
         <route edges="top1B4 B4C4 C4D4 D4D3 D3D2"/>
     </vehicle>
     <vehicle id="bg296" depart="888.00" departLane="best" departSpeed="max">
-        <route edges="B4A4 A4A3 A3A2 A2A1 A1B1 B1C1 C1C0 C0bottom2"/>
+        <route edges="B4A4 A4A3 A3B3 B3C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg297" depart="891.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2C2 C2C1 C1C0 C0B0"/>
@@ -941,10 +941,10 @@
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg299" depart="897.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4C4 C4top2"/>
+        <route edges="bottom4E0 E0D0 D0C0 C0C1 C1C2 C2C3 C3C4 C4top2"/>
     </vehicle>
     <vehicle id="bg300" depart="900.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1B0 B0bottom1"/>
+        <route edges="top4E4 E4E3 E3E2 E2E1 E1E0 E0D0 D0C0 C0B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg301" depart="903.00" departLane="best" departSpeed="max">
         <route edges="D0C0 C0C1 C1C2 C2C3 C3C4 C4top2"/>
@@ -968,7 +968,7 @@
         <route edges="left3A3 A3B3 B3C3 C3D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg308" depart="924.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E1 E1right1"/>
+        <route edges="left2A2 A2B2 B2B1 B1C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg309" depart="927.00" departLane="best" departSpeed="max">
         <route edges="left1A1 A1B1 B1C1 C1D1 D1E1 E1E2 E2E3 E3E4"/>
@@ -980,7 +980,7 @@
         <route edges="E4E3 E3E2 E2E1 E1E0 E0D0 D0C0"/>
     </vehicle>
     <vehicle id="bg312" depart="936.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0D0 D0C0 C0B0 B0A0 A0A1 A1left1"/>
+        <route edges="right0E0 E0D0 D0D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg313" depart="939.00" departLane="best" departSpeed="max">
         <route edges="C0B0 B0A0 A0A1 A1A2 A2left2"/>
@@ -1010,7 +1010,7 @@
         <route edges="right0E0 E0E1 E1E2 E2E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg322" depart="966.00" departLane="best" departSpeed="max">
-        <route edges="top3D4 D4E4 E4E3 E3E2 E2E1 E1D1"/>
+        <route edges="top3D4 D4D3 D3E3 E3E2 E2E1 E1D1"/>
     </vehicle>
     <vehicle id="bg323" depart="969.00" departLane="best" departSpeed="max">
         <route edges="D4D3 D3D2 D2D1 D1D0 D0E0 E0right0"/>
@@ -1028,7 +1028,7 @@
         <route edges="B1C1 C1C2 C2C3 C3C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg328" depart="984.00" departLane="best" departSpeed="max">
-        <route edges="A1B1 B1C1 C1D1 D1E1 E1E2 E2right2"/>
+        <route edges="A1B1 B1B2 B2C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg329" depart="987.00" departLane="best" departSpeed="max">
         <route edges="bottom4E0 E0E1 E1E2 E2E3 E3right3"/>
@@ -1040,40 +1040,40 @@
         <route edges="D1D2 D2C2 C2B2 B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg332" depart="996.00" departLane="best" departSpeed="max">
-        <route edges="B3B2 B2C2 C2D2 D2E2 E2E3 E3E4 E4right4"/>
+        <route edges="B3B2 B2C2 C2C3 C3C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg333" depart="999.00" departLane="best" departSpeed="max">
-        <route edges="B1B0 B0C0 C0D0 D0E0 E0E1 E1E2 E2right2"/>
+        <route edges="B1B0 B0C0 C0C1 C1C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg334" depart="1002.00" departLane="best" departSpeed="max">
-        <route edges="B3A3 A3A2 A2A1 A1A0 A0B0 B0C0 C0bottom2"/>
+        <route edges="B3A3 A3A2 A2B2 B2C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg335" depart="1005.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3B3 B3C3 C3D3 D3D2 D2D1 D1D0 D0E0 E0E1"/>
     </vehicle>
     <vehicle id="bg336" depart="1008.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2left2"/>
+        <route edges="right0E0 E0E1 E1E2 E2D2 D2C2 C2B2 B2A2 A2left2"/>
     </vehicle>
     <vehicle id="bg337" depart="1011.00" departLane="best" departSpeed="max">
-        <route edges="E2E3 E3D3 D3C3 C3B3 B3B2 B2B1 B1A1 A1left1"/>
+        <route edges="E2E3 E3D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg338" depart="1014.00" departLane="best" departSpeed="max">
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg339" depart="1017.00" departLane="best" departSpeed="max">
-        <route edges="top3D4 D4D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1A0 A0bottom0"/>
+        <route edges="top3D4 D4D3 D3D2 D2D1 D1D0 D0C0 C0B0 B0A0 A0bottom0"/>
     </vehicle>
     <vehicle id="bg340" depart="1020.00" departLane="best" departSpeed="max">
         <route edges="D4E4 E4E3 E3E2 E2E1 E1E0 E0D0 D0C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg341" depart="1023.00" departLane="best" departSpeed="max">
-        <route edges="top3D4 D4E4 E4E3 E3E2 E2E1"/>
+        <route edges="top3D4 D4D3 D3E3 E3E2 E2E1"/>
     </vehicle>
     <vehicle id="bg342" depart="1026.00" departLane="best" departSpeed="max">
         <route edges="B1B0 B0C0 C0C1 C1C2 C2C3 C3D3 D3E3"/>
     </vehicle>
     <vehicle id="bg343" depart="1029.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0D1 D1D2 D2D3 D3D4 D4E4 E4top4"/>
+        <route edges="bottom3D0 D0D1 D1E1 E1E2 E2E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg344" depart="1032.00" departLane="best" departSpeed="max">
         <route edges="C1B1 B1A1 A1A2 A2A3"/>
@@ -1082,7 +1082,7 @@
         <route edges="right4E4 E4D4 D4C4 C4C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg346" depart="1038.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2D1 D1E1"/>
+        <route edges="left2A2 A2B2 B2B1 B1C1 C1D1 D1E1"/>
     </vehicle>
     <vehicle id="bg347" depart="1041.00" departLane="best" departSpeed="max">
         <route edges="right2E2 E2D2 D2C2 C2B2 B2A2 A2A3 A3A4 A4top0"/>
@@ -1100,13 +1100,13 @@
         <route edges="top0A4 A4A3 A3A2 A2A1 A1B1 B1C1"/>
     </vehicle>
     <vehicle id="bg352" depart="1056.00" departLane="best" departSpeed="max">
-        <route edges="B3B4 B4C4 C4D4 D4D3 D3E3 E3E4"/>
+        <route edges="B3B4 B4C4 C4C3 C3D3 D3E3 E3E4"/>
     </vehicle>
     <vehicle id="bg353" depart="1059.00" departLane="best" departSpeed="max">
         <route edges="A0A1 A1A2 A2B2 B2C2 C2D2 D2E2 E2E3"/>
     </vehicle>
     <vehicle id="bg354" depart="1062.00" departLane="best" departSpeed="max">
-        <route edges="C3D3 D3D2 D2C2 C2B2 B2A2 A2A3 A3left3"/>
+        <route edges="C3D3 D3D2 D2C2 C2C3 C3B3 B3A3 A3left3"/>
     </vehicle>
     <vehicle id="bg355" depart="1065.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2A1 A1A0 A0bottom0"/>
@@ -1121,10 +1121,10 @@
         <route edges="right0E0 E0D0 D0C0 C0C1 C1C2 C2C3 C3C4"/>
     </vehicle>
     <vehicle id="bg359" depart="1077.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0E1 E1D1 D1C1 C1C0"/>
+        <route edges="right0E0 E0D0 D0D1 D1C1 C1C0"/>
     </vehicle>
     <vehicle id="bg360" depart="1080.00" departLane="best" departSpeed="max">
-        <route edges="right2E2 E2D2 D2C2 C2C3 C3B3"/>
+        <route edges="right2E2 E2D2 D2D3 D3C3 C3B3"/>
     </vehicle>
     <vehicle id="bg361" depart="1083.00" departLane="best" departSpeed="max">
         <route edges="top3D4 D4D3 D3D2 D2D1 D1D0 D0C0 C0B0 B0A0 A0left0"/>
@@ -1157,19 +1157,19 @@
         <route edges="bottom0A0 A0A1 A1A2 A2A3 A3A4 A4left4"/>
     </vehicle>
     <vehicle id="bg371" depart="1113.00" departLane="best" departSpeed="max">
-        <route edges="D3D2 D2D1 D1D0 D0C0 C0bottom2"/>
+        <route edges="D3D2 D2D1 D1C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg372" depart="1116.00" departLane="best" departSpeed="max">
-        <route edges="E2E3 E3D3 D3C3 C3B3 B3B2 B2B1 B1A1 A1left1"/>
+        <route edges="E2E3 E3D3 D3D2 D2D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg373" depart="1119.00" departLane="best" departSpeed="max">
         <route edges="E0D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2left2"/>
     </vehicle>
     <vehicle id="bg374" depart="1122.00" departLane="best" departSpeed="max">
-        <route edges="top2C4 C4C3 C3C2 C2C1 C1B1 B1A1 A1A0"/>
+        <route edges="top2C4 C4B4 B4A4 A4A3 A3A2 A2A1 A1A0"/>
     </vehicle>
     <vehicle id="bg375" depart="1125.00" departLane="best" departSpeed="max">
-        <route edges="right3E3 E3D3 D3C3 C3B3 B3A3 A3A2 A2A1 A1left1"/>
+        <route edges="right3E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1A1 A1left1"/>
     </vehicle>
     <vehicle id="bg376" depart="1128.00" departLane="best" departSpeed="max">
         <route edges="right3E3 E3D3 D3C3 C3C4 C4top2"/>
@@ -1211,7 +1211,7 @@
         <route edges="E2D2 D2C2 C2B2 B2A2 A2left2"/>
     </vehicle>
     <vehicle id="bg389" depart="1167.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4C4 C4B4 B4A4 A4left4"/>
+        <route edges="right0E0 E0D0 D0C0 C0B0 B0B1 B1B2 B2B3 B3B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg390" depart="1170.00" departLane="best" departSpeed="max">
         <route edges="E3D3 D3C3 C3B3 B3B2 B2B1"/>
@@ -1226,19 +1226,19 @@
         <route edges="left3A3 A3B3 B3B2 B2B1 B1B0 B0A0"/>
     </vehicle>
     <vehicle id="bg394" depart="1182.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2C1 C1D1"/>
+        <route edges="left2A2 A2B2 B2B1 B1C1 C1D1"/>
     </vehicle>
     <vehicle id="bg395" depart="1185.00" departLane="best" departSpeed="max">
         <route edges="E4E3 E3E2 E2E1 E1E0 E0D0 D0C0 C0B0 B0B1"/>
     </vehicle>
     <vehicle id="bg396" depart="1188.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1B1 B1B2 B2A2 A2A1"/>
+        <route edges="right1E1 E1D1 D1D2 D2C2 C2B2 B2A2 A2A1"/>
     </vehicle>
     <vehicle id="bg397" depart="1191.00" departLane="best" departSpeed="max">
         <route edges="E3E4 E4D4 D4C4 C4B4 B4B3 B3B2 B2B1 B1B0 B0C0"/>
     </vehicle>
     <vehicle id="bg398" depart="1194.00" departLane="best" departSpeed="max">
-        <route edges="left3A3 A3B3 B3C3 C3C2 C2C1 C1D1"/>
+        <route edges="left3A3 A3A2 A2A1 A1B1 B1C1 C1D1"/>
     </vehicle>
     <vehicle id="bg399" depart="1197.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3A2 A2A1 A1A0 A0left0"/>
@@ -1253,7 +1253,7 @@
         <route edges="C0B0 B0B1 B1B2 B2B3 B3B4 B4A4"/>
     </vehicle>
     <vehicle id="bg403" depart="1209.00" departLane="best" departSpeed="max">
-        <route edges="left4A4 A4B4 B4B3 B3B2 B2C2 C2C3"/>
+        <route edges="left4A4 A4A3 A3A2 A2B2 B2C2 C2C3"/>
     </vehicle>
     <vehicle id="bg404" depart="1212.00" departLane="best" departSpeed="max">
         <route edges="right4E4 E4E3 E3E2 E2E1 E1E0"/>
@@ -1262,13 +1262,13 @@
         <route edges="A4B4 B4C4 C4D4 D4E4 E4E3 E3E2 E2right2"/>
     </vehicle>
     <vehicle id="bg406" depart="1218.00" departLane="best" departSpeed="max">
-        <route edges="A2B2 B2B1 B1B0 B0A0 A0bottom0"/>
+        <route edges="A2B2 B2B1 B1A1 A1A0 A0bottom0"/>
     </vehicle>
     <vehicle id="bg407" depart="1221.00" departLane="best" departSpeed="max">
         <route edges="top2C4 C4C3 C3C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg408" depart="1224.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4C4 C4top2"/>
+        <route edges="bottom4E0 E0D0 D0C0 C0C1 C1C2 C2C3 C3C4 C4top2"/>
     </vehicle>
     <vehicle id="bg409" depart="1227.00" departLane="best" departSpeed="max">
         <route edges="B2A2 A2A1 A1A0 A0bottom0"/>
@@ -1292,22 +1292,22 @@
         <route edges="B4C4 C4C3 C3C2 C2D2"/>
     </vehicle>
     <vehicle id="bg416" depart="1248.00" departLane="best" departSpeed="max">
-        <route edges="right3E3 E3D3 D3C3 C3B3 B3A3 A3A4 A4left4"/>
+        <route edges="right3E3 E3D3 D3D4 D4C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg417" depart="1251.00" departLane="best" departSpeed="max">
         <route edges="left0A0 A0B0 B0C0 C0D0 D0E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg418" depart="1254.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1C2 C2B2"/>
+        <route edges="right1E1 E1D1 D1D2 D2C2 C2B2"/>
     </vehicle>
     <vehicle id="bg419" depart="1257.00" departLane="best" departSpeed="max">
         <route edges="bottom0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3E3 E3right3"/>
     </vehicle>
     <vehicle id="bg420" depart="1260.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0D0 D0D1 D1D2"/>
+        <route edges="bottom4E0 E0E1 E1D1 D1D2"/>
     </vehicle>
     <vehicle id="bg421" depart="1263.00" departLane="best" departSpeed="max">
-        <route edges="left1A1 A1B1 B1C1 C1D1 D1E1 E1E2 E2right2"/>
+        <route edges="left1A1 A1B1 B1B2 B2C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg422" depart="1266.00" departLane="best" departSpeed="max">
         <route edges="A4B4 B4C4 C4C3 C3C2 C2C1 C1C0 C0bottom2"/>
@@ -1325,7 +1325,7 @@
         <route edges="right4E4 E4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg427" depart="1281.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0bottom2"/>
+        <route edges="top1B4 B4B3 B3C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg428" depart="1284.00" departLane="best" departSpeed="max">
         <route edges="right3E3 E3D3 D3D2 D2D1"/>
@@ -1340,13 +1340,13 @@
         <route edges="bottom2C0 C0C1 C1C2 C2C3 C3B3 B3A3 A3left3"/>
     </vehicle>
     <vehicle id="bg432" depart="1296.00" departLane="best" departSpeed="max">
-        <route edges="C3C4 C4D4 D4D3 D3D2 D2D1 D1C1 C1C0 C0D0"/>
+        <route edges="C3C4 C4D4 D4D3 D3C3 C3C2 C2C1 C1C0 C0D0"/>
     </vehicle>
     <vehicle id="bg433" depart="1299.00" departLane="best" departSpeed="max">
-        <route edges="D0D1 D1D2 D2D3 D3D4 D4C4 C4B4 B4top1"/>
+        <route edges="D0D1 D1C1 C1B1 B1B2 B2B3 B3B4 B4top1"/>
     </vehicle>
     <vehicle id="bg434" depart="1302.00" departLane="best" departSpeed="max">
-        <route edges="D3C3 C3C2 C2C1 C1C0 C0D0 D0bottom3"/>
+        <route edges="D3C3 C3C2 C2D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg435" depart="1305.00" departLane="best" departSpeed="max">
         <route edges="right2E2 E2D2 D2C2"/>
@@ -1367,7 +1367,7 @@
         <route edges="D3C3 C3C2 C2D2 D2D1 D1D0 D0C0"/>
     </vehicle>
     <vehicle id="bg441" depart="1323.00" departLane="best" departSpeed="max">
-        <route edges="top2C4 C4C3 C3C2 C2C1 C1C0 C0B0 B0bottom1"/>
+        <route edges="top2C4 C4C3 C3B3 B3B2 B2B1 B1B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg442" depart="1326.00" departLane="best" departSpeed="max">
         <route edges="right3E3 E3D3 D3C3"/>
@@ -1388,7 +1388,7 @@
         <route edges="C0C1 C1C2 C2C3 C3C4 C4B4 B4A4 A4left4"/>
     </vehicle>
     <vehicle id="bg448" depart="1344.00" departLane="best" departSpeed="max">
-        <route edges="top3D4 D4D3 D3D2 D2C2 C2C1 C1D1"/>
+        <route edges="top3D4 D4D3 D3C3 C3C2 C2C1 C1D1"/>
     </vehicle>
     <vehicle id="bg449" depart="1347.00" departLane="best" departSpeed="max">
         <route edges="C2C3 C3B3 B3B2 B2A2 A2left2"/>
@@ -1400,7 +1400,7 @@
         <route edges="B1B2 B2C2 C2D2 D2E2 E2E1 E1E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg452" depart="1356.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1B1 B1A1 A1A2 A2left2"/>
+        <route edges="right1E1 E1D1 D1D2 D2C2 C2B2 B2A2 A2left2"/>
     </vehicle>
     <vehicle id="bg453" depart="1359.00" departLane="best" departSpeed="max">
         <route edges="E0D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3A4"/>
@@ -1424,7 +1424,7 @@
         <route edges="right3E3 E3E2 E2E1 E1D1 D1C1 C1B1"/>
     </vehicle>
     <vehicle id="bg460" depart="1380.00" departLane="best" departSpeed="max">
-        <route edges="right4E4 E4E3 E3D3 D3C3 C3B3 B3B4"/>
+        <route edges="right4E4 E4D4 D4D3 D3C3 C3B3 B3B4"/>
     </vehicle>
     <vehicle id="bg461" depart="1383.00" departLane="best" departSpeed="max">
         <route edges="E0E1 E1D1 D1C1 C1C2 C2C3 C3C4"/>
@@ -1442,7 +1442,7 @@
         <route edges="right4E4 E4D4 D4C4 C4B4 B4B3 B3B2 B2B1 B1B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg466" depart="1398.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1E0 E0D0 D0C0 C0B0 B0B1"/>
+        <route edges="right1E1 E1D1 D1D0 D0C0 C0B0 B0B1"/>
     </vehicle>
     <vehicle id="bg467" depart="1401.00" departLane="best" departSpeed="max">
         <route edges="top1B4 B4B3 B3B2 B2A2 A2left2"/>
@@ -1463,16 +1463,16 @@
         <route edges="top2C4 C4C3 C3C2 C2C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg473" depart="1419.00" departLane="best" departSpeed="max">
-        <route edges="left2A2 A2B2 B2C2 C2D2 D2E2 E2E1 E1E0 E0right0"/>
+        <route edges="left2A2 A2A1 A1A0 A0B0 B0C0 C0D0 D0E0 E0right0"/>
     </vehicle>
     <vehicle id="bg474" depart="1422.00" departLane="best" departSpeed="max">
-        <route edges="B3A3 A3A2 A2A1 A1A0 A0B0 B0bottom1"/>
+        <route edges="B3A3 A3A2 A2B2 B2B1 B1B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg475" depart="1425.00" departLane="best" departSpeed="max">
         <route edges="B3A3 A3A4 A4B4 B4C4 C4D4 D4E4"/>
     </vehicle>
     <vehicle id="bg476" depart="1428.00" departLane="best" departSpeed="max">
-        <route edges="B0B1 B1B2 B2B3 B3B4 B4A4 A4top0"/>
+        <route edges="B0B1 B1A1 A1A2 A2A3 A3A4 A4top0"/>
     </vehicle>
     <vehicle id="bg477" depart="1431.00" departLane="best" departSpeed="max">
         <route edges="right0E0 E0D0 D0C0 C0C1 C1C2 C2C3 C3C4"/>
@@ -1481,13 +1481,13 @@
         <route edges="B2A2 A2A1 A1B1 B1B0 B0bottom1"/>
     </vehicle>
     <vehicle id="bg479" depart="1437.00" departLane="best" departSpeed="max">
-        <route edges="D1D2 D2C2 C2B2 B2A2 A2A1 A1A0 A0left0"/>
+        <route edges="D1D2 D2C2 C2C1 C1C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg480" depart="1440.00" departLane="best" departSpeed="max">
         <route edges="E3D3 D3D2 D2D1 D1D0 D0E0 E0right0"/>
     </vehicle>
     <vehicle id="bg481" depart="1443.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0bottom3"/>
+        <route edges="top1B4 B4C4 C4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg482" depart="1446.00" departLane="best" departSpeed="max">
         <route edges="C3C2 C2B2 B2A2 A2left2"/>
@@ -1496,13 +1496,13 @@
         <route edges="E3E4 E4D4 D4D3 D3D2 D2D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg484" depart="1452.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4D4 D4C4 C4B4 B4A4 A4A3 A3A2 A2A1 A1A0"/>
+        <route edges="top4E4 E4E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1A1 A1A0"/>
     </vehicle>
     <vehicle id="bg485" depart="1455.00" departLane="best" departSpeed="max">
         <route edges="bottom2C0 C0C1 C1C2 C2D2"/>
     </vehicle>
     <vehicle id="bg486" depart="1458.00" departLane="best" departSpeed="max">
-        <route edges="E1E0 E0D0 D0C0 C0C1 C1B1"/>
+        <route edges="E1E0 E0D0 D0D1 D1C1 C1B1"/>
     </vehicle>
     <vehicle id="bg487" depart="1461.00" departLane="best" departSpeed="max">
         <route edges="left1A1 A1B1 B1C1 C1D1 D1E1 E1E2 E2E3 E3E4 E4top4"/>
@@ -1517,10 +1517,10 @@
         <route edges="D2E2 E2E1 E1E0 E0D0 D0C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg491" depart="1473.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0E0 E0E1 E1E2"/>
+        <route edges="bottom3D0 D0D1 D1E1 E1E2"/>
     </vehicle>
     <vehicle id="bg492" depart="1476.00" departLane="best" departSpeed="max">
-        <route edges="C0B0 B0B1 B1C1 C1D1 D1E1 E1E0 E0right0"/>
+        <route edges="C0B0 B0B1 B1C1 C1C0 C0D0 D0E0 E0right0"/>
     </vehicle>
     <vehicle id="bg493" depart="1479.00" departLane="best" departSpeed="max">
         <route edges="bottom0A0 A0A1 A1A2 A2A3 A3A4 A4B4 B4C4 C4D4 D4D3"/>
@@ -1535,13 +1535,13 @@
         <route edges="A2B2 B2C2 C2D2 D2E2 E2E3 E3E4 E4D4"/>
     </vehicle>
     <vehicle id="bg497" depart="1491.00" departLane="best" departSpeed="max">
-        <route edges="bottom2C0 C0C1 C1C2 C2C3 C3C4 C4D4 D4E4 E4top4"/>
+        <route edges="bottom2C0 C0D0 D0E0 E0E1 E1E2 E2E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg498" depart="1494.00" departLane="best" departSpeed="max">
         <route edges="bottom3D0 D0C0 C0B0 B0A0 A0A1 A1A2 A2A3 A3A4 A4top0"/>
     </vehicle>
     <vehicle id="bg499" depart="1497.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1D1 D1C1 C1B1 B1A1 A1A2 A2A3 A3left3"/>
+        <route edges="right1E1 E1E2 E2E3 E3D3 D3C3 C3B3 B3A3 A3left3"/>
     </vehicle>
     <vehicle id="bg500" depart="1500.00" departLane="best" departSpeed="max">
         <route edges="D4C4 C4C3 C3C2 C2C1 C1C0 C0D0 D0E0 E0right0"/>
@@ -1553,7 +1553,7 @@
         <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0D0 D0E0 E0E1"/>
     </vehicle>
     <vehicle id="bg503" depart="1509.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2D2 D2C2 C2C1"/>
+        <route edges="top4E4 E4D4 D4C4 C4C3 C3C2 C2C1"/>
     </vehicle>
     <vehicle id="bg504" depart="1512.00" departLane="best" departSpeed="max">
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3C3 C3D3 D3E3 E3right3"/>
@@ -1562,7 +1562,7 @@
         <route edges="right0E0 E0D0 D0C0 C0B0 B0A0 A0A1 A1B1"/>
     </vehicle>
     <vehicle id="bg506" depart="1518.00" departLane="best" departSpeed="max">
-        <route edges="left0A0 A0B0 B0C0 C0D0 D0E0 E0E1 E1right1"/>
+        <route edges="left0A0 A0B0 B0B1 B1C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg507" depart="1521.00" departLane="best" departSpeed="max">
         <route edges="B0B1 B1B2 B2C2 C2D2 D2D3"/>
@@ -1583,7 +1583,7 @@
         <route edges="D4D3 D3E3 E3E2 E2E1 E1D1"/>
     </vehicle>
     <vehicle id="bg513" depart="1539.00" departLane="best" departSpeed="max">
-        <route edges="left3A3 A3B3 B3C3 C3D3 D3E3 E3E4 E4right4"/>
+        <route edges="left3A3 A3B3 B3B4 B4C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg514" depart="1542.00" departLane="best" departSpeed="max">
         <route edges="B3B2 B2C2 C2D2 D2D1 D1D0 D0bottom3"/>
@@ -1592,13 +1592,13 @@
         <route edges="right2E2 E2D2 D2C2 C2B2 B2A2 A2A1 A1A0 A0bottom0"/>
     </vehicle>
     <vehicle id="bg516" depart="1548.00" departLane="best" departSpeed="max">
-        <route edges="A4B4 B4C4 C4D4 D4D3 D3D2 D2D1 D1D0 D0E0 E0right0"/>
+        <route edges="A4B4 B4C4 C4D4 D4E4 E4E3 E3E2 E2E1 E1E0 E0right0"/>
     </vehicle>
     <vehicle id="bg517" depart="1551.00" departLane="best" departSpeed="max">
-        <route edges="D4D3 D3C3 C3B3 B3B4 B4A4"/>
+        <route edges="D4D3 D3C3 C3C4 C4B4 B4A4"/>
     </vehicle>
     <vehicle id="bg518" depart="1554.00" departLane="best" departSpeed="max">
-        <route edges="left3A3 A3B3 B3C3 C3D3 D3E3 E3E4 E4right4"/>
+        <route edges="left3A3 A3B3 B3B4 B4C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg519" depart="1557.00" departLane="best" departSpeed="max">
         <route edges="D4E4 E4E3 E3E2 E2E1 E1E0 E0bottom4"/>
@@ -1610,25 +1610,25 @@
         <route edges="C3C4 C4B4 B4A4 A4A3 A3A2 A2A1"/>
     </vehicle>
     <vehicle id="bg522" depart="1566.00" departLane="best" departSpeed="max">
-        <route edges="right0E0 E0D0 D0D1 D1D2 D2C2 C2C1"/>
+        <route edges="right0E0 E0E1 E1E2 E2D2 D2C2 C2C1"/>
     </vehicle>
     <vehicle id="bg523" depart="1569.00" departLane="best" departSpeed="max">
         <route edges="E1D1 D1C1 C1C2 C2C3 C3C4 C4top2"/>
     </vehicle>
     <vehicle id="bg524" depart="1572.00" departLane="best" departSpeed="max">
-        <route edges="bottom0A0 A0B0 B0C0 C0D0 D0E0 E0E1 E1E2 E2E3 E3E4 E4top4"/>
+        <route edges="bottom0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg525" depart="1575.00" departLane="best" departSpeed="max">
         <route edges="D0E0 E0E1 E1E2 E2E3 E3right3"/>
     </vehicle>
     <vehicle id="bg526" depart="1578.00" departLane="best" departSpeed="max">
-        <route edges="bottom1B0 B0A0 A0A1 A1A2 A2B2"/>
+        <route edges="bottom1B0 B0B1 B1A1 A1A2 A2B2"/>
     </vehicle>
     <vehicle id="bg527" depart="1581.00" departLane="best" departSpeed="max">
         <route edges="right4E4 E4D4 D4C4 C4C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg528" depart="1584.00" departLane="best" departSpeed="max">
-        <route edges="top1B4 B4B3 B3B2 B2B1 B1B0 B0C0 C0bottom2"/>
+        <route edges="top1B4 B4B3 B3C3 C3C2 C2C1 C1C0 C0bottom2"/>
     </vehicle>
     <vehicle id="bg529" depart="1587.00" departLane="best" departSpeed="max">
         <route edges="B0C0 C0D0 D0D1 D1D2 D2D3 D3D4"/>
@@ -1640,7 +1640,7 @@
         <route edges="D3D4 D4C4 C4C3 C3C2 C2C1 C1C0 C0B0 B0A0 A0left0"/>
     </vehicle>
     <vehicle id="bg532" depart="1596.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0D1 D1D2 D2E2 E2E3 E3D3"/>
+        <route edges="bottom3D0 D0D1 D1E1 E1E2 E2E3 E3D3"/>
     </vehicle>
     <vehicle id="bg533" depart="1599.00" departLane="best" departSpeed="max">
         <route edges="top2C4 C4C3 C3C2 C2C1 C1D1 D1D2"/>
@@ -1658,7 +1658,7 @@
         <route edges="right3E3 E3E2 E2E1 E1D1 D1C1 C1B1 B1A1 A1A2"/>
     </vehicle>
     <vehicle id="bg538" depart="1614.00" departLane="best" departSpeed="max">
-        <route edges="top4E4 E4E3 E3E2 E2D2 D2D1 D1E1"/>
+        <route edges="top4E4 E4E3 E3D3 D3D2 D2D1 D1E1"/>
     </vehicle>
     <vehicle id="bg539" depart="1617.00" departLane="best" departSpeed="max">
         <route edges="bottom0A0 A0A1 A1A2 A2A3 A3B3 B3C3 C3D3 D3D4"/>
@@ -1688,7 +1688,7 @@
         <route edges="left2A2 A2B2 B2C2 C2D2 D2D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg548" depart="1644.00" departLane="best" departSpeed="max">
-        <route edges="left0A0 A0B0 B0C0 C0D0 D0E0 E0E1 E1right1"/>
+        <route edges="left0A0 A0B0 B0B1 B1C1 C1D1 D1E1 E1right1"/>
     </vehicle>
     <vehicle id="bg549" depart="1647.00" departLane="best" departSpeed="max">
         <route edges="left2A2 A2B2 B2C2 C2C3 C3C4 C4top2"/>
@@ -1709,7 +1709,7 @@
         <route edges="E4E3 E3E2 E2D2 D2C2 C2C1 C1D1"/>
     </vehicle>
     <vehicle id="bg555" depart="1665.00" departLane="best" departSpeed="max">
-        <route edges="D2C2 C2C3 C3C4 C4D4 D4top3"/>
+        <route edges="D2C2 C2C3 C3D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg556" depart="1668.00" departLane="best" departSpeed="max">
         <route edges="right0E0 E0E1 E1E2 E2E3"/>
@@ -1727,7 +1727,7 @@
         <route edges="bottom4E0 E0E1 E1D1 D1C1 C1B1 B1A1"/>
     </vehicle>
     <vehicle id="bg561" depart="1683.00" departLane="best" departSpeed="max">
-        <route edges="right1E1 E1E2 E2D2 D2C2 C2C1"/>
+        <route edges="right1E1 E1D1 D1D2 D2C2 C2C1"/>
     </vehicle>
     <vehicle id="bg562" depart="1686.00" departLane="best" departSpeed="max">
         <route edges="D1E1 E1E0 E0D0 D0C0 C0B0 B0A0 A0bottom0"/>
@@ -1742,7 +1742,7 @@
         <route edges="bottom1B0 B0B1 B1B2 B2C2 C2D2 D2E2 E2right2"/>
     </vehicle>
     <vehicle id="bg566" depart="1698.00" departLane="best" departSpeed="max">
-        <route edges="bottom3D0 D0E0 E0E1 E1E2 E2D2"/>
+        <route edges="bottom3D0 D0D1 D1E1 E1E2 E2D2"/>
     </vehicle>
     <vehicle id="bg567" depart="1701.00" departLane="best" departSpeed="max">
         <route edges="bottom4E0 E0E1 E1E2 E2E3 E3D3 D3C3 C3B3 B3A3 A3left3"/>
@@ -1751,13 +1751,13 @@
         <route edges="bottom3D0 D0C0 C0B0 B0A0 A0A1 A1A2"/>
     </vehicle>
     <vehicle id="bg569" depart="1707.00" departLane="best" departSpeed="max">
-        <route edges="D0D1 D1D2 D2D3 D3D4 D4E4 E4top4"/>
+        <route edges="D0D1 D1D2 D2E2 E2E3 E3E4 E4top4"/>
     </vehicle>
     <vehicle id="bg570" depart="1710.00" departLane="best" departSpeed="max">
         <route edges="right2E2 E2D2 D2C2 C2B2 B2B1"/>
     </vehicle>
     <vehicle id="bg571" depart="1713.00" departLane="best" departSpeed="max">
-        <route edges="top2C4 C4C3 C3C2 C2C1 C1C0 C0D0 D0E0 E0bottom4"/>
+        <route edges="top2C4 C4D4 D4E4 E4E3 E3E2 E2E1 E1E0 E0bottom4"/>
     </vehicle>
     <vehicle id="bg572" depart="1716.00" departLane="best" departSpeed="max">
         <route edges="bottom2C0 C0B0 B0A0 A0left0"/>
@@ -1766,7 +1766,7 @@
         <route edges="left0A0 A0B0 B0C0 C0C1 C1C2 C2C3 C3B3"/>
     </vehicle>
     <vehicle id="bg574" depart="1722.00" departLane="best" departSpeed="max">
-        <route edges="D2E2 E2E1 E1E0 E0D0 D0bottom3"/>
+        <route edges="D2E2 E2E1 E1D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg575" depart="1725.00" departLane="best" departSpeed="max">
         <route edges="B4B3 B3C3 C3D3 D3E3 E3E4 E4top4"/>
@@ -1793,7 +1793,7 @@
         <route edges="bottom1B0 B0B1 B1B2 B2B3 B3B4 B4C4 C4D4 D4E4 E4right4"/>
     </vehicle>
     <vehicle id="bg583" depart="1749.00" departLane="best" departSpeed="max">
-        <route edges="bottom4E0 E0E1 E1E2 E2E3 E3E4 E4D4 D4top3"/>
+        <route edges="bottom4E0 E0E1 E1D1 D1D2 D2D3 D3D4 D4top3"/>
     </vehicle>
     <vehicle id="bg584" depart="1752.00" departLane="best" departSpeed="max">
         <route edges="left0A0 A0A1 A1A2 A2A3 A3B3"/>
@@ -1802,7 +1802,7 @@
         <route edges="left1A1 A1B1 B1C1 C1D1 D1D0 D0bottom3"/>
     </vehicle>
     <vehicle id="bg586" depart="1758.00" departLane="best" departSpeed="max">
-        <route edges="right4E4 E4D4 D4C4 C4B4 B4A4 A4A3 A3A2 A2left2"/>
+        <route edges="right4E4 E4E3 E3E2 E2D2 D2C2 C2B2 B2A2 A2left2"/>
     </vehicle>
     <vehicle id="bg587" depart="1761.00" departLane="best" departSpeed="max">
         <route edges="left3A3 A3A2 A2A1 A1A0 A0bottom0"/>

@@ -224,14 +224,14 @@ TEST(BridgeTest, SignalPriorityTurnsTheEgosApproachGreen) {
   const SumoBridge::Config c = UrbanConfig();
   SumoBridge bridge(c);
   bridge.Start(StartPose(c, 5.0));
-  // Junction A1 is 60 m from the start (stop line at s ~ 53): pre-empted at once. After
+  // Junction A1 is close to the start (stop line at s = 41.6): pre-empted at once. After
   // yellow (3 s) + all red (1 s) the links from left1A1 are green and all others red.
   const auto links = libsumo::TrafficLight::getControlledLinks("A1");
   for (int k = 1; k <= 250; ++k) {  // 5 s
     ASSERT_EQ(bridge.MoveEgo(OnLine(bridge.CentreLine(), 5.0 + kV * c.step_s * k)), EgoStatus::kOk);
     ASSERT_EQ(bridge.Step(), EgoStatus::kOk);
   }
-  EXPECT_EQ(bridge.SignalPreemptions(), 1);  // B1's stop line is ~117 m ahead, beyond 60 m
+  EXPECT_EQ(bridge.SignalPreemptions(), 1);  // B1's stop line (s = 161.6) is 126 m ahead, beyond 60 m
   const std::string state = libsumo::TrafficLight::getRedYellowGreenState("A1");
   ASSERT_EQ(state.size(), links.size());
   int ego_green = 0;

@@ -123,8 +123,8 @@ TEST_F(PaperTrack, SectionGeometryMatchesTheTable) {
 
 TEST(NetworkTest, UrbanRouteWithFourRightTurns) {
   const RouteCentreLine l = LoadRouteCentreLine(kUrbanNet, kUrbanRoute, 0, "urban.yaml");
-  // docs/networks.md: 1152.93 m; 11 edges + 10 junction internal lanes.
-  EXPECT_NEAR(l.Length(), 1152.93, 0.05);
+  // docs/networks.md: 1140.53 m; 11 edges + 10 junction internal lanes.
+  EXPECT_NEAR(l.Length(), 1140.53, 0.05);
   EXPECT_EQ(l.pieces.size(), 21u);
   // Net heading change: four right turns (-4 x 90 deg) from east back to east, i.e. the sum
   // of segment turns is -2 pi.
