@@ -1,5 +1,6 @@
 #pragma once
-// SumoBridge: the co-simulation with SUMO through libsumo, in-process.
+// SumoBridge: the co-simulation with SUMO through libsumo, in-process (or, for a live view,
+// through libtraci with a separate sumo-gui process: Config::use_traci; sumo/backend.h).
 //
 // Inputs per SUMO step:  the plant's CG pose (x, y, yaw) in the world frame.
 // Outputs per SUMO step: the ego's status (EgoStatus), the background vehicles (pose of the
@@ -32,8 +33,11 @@
 //    off_route_distance_m from the centre line -> kEgoOffNetwork. In both cases the ego is
 //    removed from SUMO once and never moved again; Step() keeps the background running.
 //  - the ego disappearing from SUMO for any other reason -> kEgoRemoved.
-//  - every libsumo::TraCIException is caught: at start it becomes an InputError, during the
-//    run it becomes kEgoRemoved with the message in LastError().
+//  - every libsumo::TraCIException (and, with libtraci, a lost connection) is caught: at
+//    start it becomes an InputError, during the run kEgoRemoved with the message in
+//    LastError().
+//  - the process-wide singleton: a second simulation while one is loaded is a programmer
+//    error (checked, sumo/session.h); bridges one after another are fine.
 //
 // Red lights (docs/networks.md "Red lights and the ego"): with ego_signal_priority, a
 // signalised junction the ego approaches (front bumper within signal_priority_distance_m of
