@@ -838,7 +838,10 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     nlp.eval_ms_ = 0;
     nlp.deadline_hit_ = false;
     nlp.have_solution_ = false;
-    nlp.deadline_ = t0 + std::chrono::microseconds(static_cast<long>(config_.deadline_ms * 1000));
+    // The deadline applies to warm-started solves; a cold solve is the initialisation (first
+    // call, or after N/2 intervals without a solution) and may take several times longer.
+    nlp.deadline_ = warm ? t0 + std::chrono::microseconds(static_cast<long>(config_.deadline_ms * 1000))
+                         : std::chrono::steady_clock::time_point::max();
     double lin_before = 0;
     if (ipopt_->initialized && Ipopt::IsValid(ipopt_->app->IpoptDataObject()))
       lin_before = ipopt_->app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalCpuTime();

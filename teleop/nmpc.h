@@ -89,7 +89,7 @@ struct NmpcConfig {
   NmpcHessian hessian = NmpcHessian::kEulerExact;
   // Ipopt settings (docs/nmpc.md and /work/shared/notes/ipopt-3.11.md for the reasons).
   int max_iter = 50;
-  double tol = 1e-6;
+  double tol = 1e-4;           // scaled NLP error; 1e-6 cost 2.4x the iterations (docs/nmpc.md)
   double mu_init_warm = 1e-6;  // barrier start with a warm start (monotone strategy)
   double mu_init_cold = 1e-1;  // first solve / after a reset
   bool warm_start = true;      // shifted primal and duals from the previous solve

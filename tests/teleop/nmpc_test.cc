@@ -242,7 +242,8 @@ TEST(NmpcNlp, EulerExactCurvatureMatchesContinuousModel) {
 
 // Reference pose straight ahead at the distance covered in the horizon at the current speed,
 // V_ref = V: the optimum is zero steer and zero acceleration (cost exactly 0 there; the
-// problem is symmetric in y). Tolerance: Ipopt's tol 1e-6 on the scaled KKT conditions.
+// problem is symmetric in y, so steer is zero to round-off). Speed and acceleration: Ipopt's
+// tol = 1e-4 on the scaled KKT error leaves V within ~2e-5 m/s (measured); 1e-4 asserted.
 TEST(Nmpc, StraightAheadGivesZeroSteerAndHoldsSpeed) {
   Nmpc nmpc(SingleTrackParams::Paper(), TestConfig());
   const double V = 20.0 / 3.6;
@@ -250,11 +251,11 @@ TEST(Nmpc, StraightAheadGivesZeroSteerAndHoldsSpeed) {
     const NmpcResult r = nmpc.Solve(Straight(V, Pose2{V * 1.0, 0.0, 0.0}, V));
     ASSERT_TRUE(IsUsable(r.status)) << r.reason;
     EXPECT_NEAR(r.steer_rate_radps, 0.0, 1e-6);
-    EXPECT_NEAR(r.accel_mps2, 0.0, 1e-5);
+    EXPECT_NEAR(r.accel_mps2, 0.0, 1e-4);
     ASSERT_EQ(r.states.size(), 51u);
     for (const auto& x : r.states) {
       EXPECT_NEAR(x[vs::kDelta], 0.0, 1e-6);
-      EXPECT_NEAR(x[vs::kSpeed], V, 1e-5);
+      EXPECT_NEAR(x[vs::kSpeed], V, 1e-4);
     }
     EXPECT_NEAR(r.states.back()[vs::kPosX], V * 1.0, 1e-4);
   }
@@ -268,7 +269,8 @@ TEST(Nmpc, LateralTargetSteersTowardsItAtTheRateLimit) {
   Nmpc nmpc(SingleTrackParams::Paper(), TestConfig());
   const NmpcResult r = nmpc.Solve(Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56));
   ASSERT_TRUE(IsUsable(r.status)) << r.reason;
-  EXPECT_NEAR(r.steer_rate_radps, 10.0 * kDeg, 1e-6);
+  // At the bound up to the interior-point offset (barrier mu 1e-6 / bound multiplier): 1e-5.
+  EXPECT_NEAR(r.steer_rate_radps, 10.0 * kDeg, 1e-5);
   EXPECT_GT(r.states.back()[vs::kPosY], 0.3);
   EXPECT_LT(r.states.back()[vs::kPosY], 0.6);
 }
@@ -373,6 +375,17 @@ TEST(Nmpc, NanInStateIsNumericalFailureAndRecovers) {
   const NmpcResult again = nmpc.Solve(good);
   EXPECT_TRUE(IsUsable(again.status)) << again.reason;
   EXPECT_TRUE(std::isfinite(again.steer_rate_radps));
+}
+
+// The wall-clock deadline (intermediate_callback) stops a warm-started solve with kTimeLimit;
+// the cold first solve is exempt (initialisation). 1 us is always exceeded by one iteration.
+TEST(Nmpc, DeadlineGivesTimeLimitOnWarmSolves) {
+  NmpcConfig c = TestConfig();
+  c.deadline_ms = 1e-3;
+  Nmpc nmpc(SingleTrackParams::Paper(), c);
+  EXPECT_TRUE(IsUsable(nmpc.Solve(Straight(5.56, Pose2{5.6, 0.0, 0.0}, 5.56)).status));
+  const NmpcResult r = nmpc.Solve(Straight(5.56, Pose2{5.6, 0.8, 0.2}, 5.56));
+  EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << r.reason;
 }
 
 TEST(NmpcProblemJson, RoundTripsExactly) {

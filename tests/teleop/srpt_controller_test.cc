@@ -81,8 +81,8 @@ TEST(SrptController, StraightAheadHoldsSpeedAndWheel) {
   EXPECT_EQ(c.steer_mode, vs::CarCommand::SteerMode::kRate);
   EXPECT_FALSE(c.brake_to_stop);
   EXPECT_NEAR(c.steer_rate_radps, 0.0, 1e-6);
-  EXPECT_NEAR(c.accel_ff_mps2, 0.0, 1e-5);
-  EXPECT_NEAR(c.speed_ref_mps, V, 1e-5);
+  EXPECT_NEAR(c.accel_ff_mps2, 0.0, 1e-4);  // NMPC tol 1e-4 (nmpc_test.cc StraightAhead...)
+  EXPECT_NEAR(c.speed_ref_mps, V, 1e-4);
   EXPECT_EQ(ctl.Stats().solves, 1);
   EXPECT_EQ(ctl.Stats().failures, 0);
 }
