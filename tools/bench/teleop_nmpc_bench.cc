@@ -176,6 +176,10 @@ void Report(benchmark::State& state, const NmpcStats& st, double eval_ms, double
   state.counters["p50_ms"] = st.PercentileMs(50);
   state.counters["p99_ms"] = st.PercentileMs(99);
   state.counters["max_ms"] = st.MaxMs();
+  // The first solve starts cold (initialisation, no deadline in real use): max of the rest.
+  state.counters["max_warm_ms"] =
+      st.solve_ms.size() > 1 ? *std::max_element(st.solve_ms.begin() + 1, st.solve_ms.end()) : 0.0;
+  state.counters["first_ms"] = st.solve_ms.empty() ? 0.0 : st.solve_ms.front();
   state.counters["mean_it"] = st.MeanIterations();
   state.counters["max_it"] = max_it;
   state.counters["failures"] = st.failures;
