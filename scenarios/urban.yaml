@@ -11,6 +11,7 @@ sumo:
   net: ../sumo_net/urban/urban.net.xml
   demand: [../sumo_net/urban/urban.rou.xml]
   step_s: 0.02
+  warmup_s: 120.0               # fill the empty grid with traffic before the ego starts
   options: ["--no-warnings"]    # extra SUMO options (the bridge sets --collision.action warn itself)
 
 ego:
@@ -19,20 +20,20 @@ ego:
     edges: [left1A1, A1B1, B1C1, C1C0, C0B0, B0B1, B1B2, B2C2, C2D2, D2E2, E2right2]
     lane: 0                     # right turns leave from lane 0
   start_m: 5.0
-  end_m: 1130.0                 # route centre line is 1152.9 m
+  end_m: 1120.0                 # route centre line is 1140.5 m; SUMO's end-of-route margin
 
 speed_kmh: 20.0
 mode_speed_kmh:
   delayed: 12.0
 
-sections:                       # ranges along the lane-0 centre line [m]; edges start at
-                                # 190.4 (B1C1), 298.6 (C1C0), 406.9 (C0B0), 515.1 (B0B1),
-                                # 635.1 (B1B2), 743.3 (B2C2)
-  - {id: T1, name: right turn at C1, kind: urban, start_m: 260.0, end_m: 330.0}
-  - {id: T2, name: right turn at C0, kind: urban, start_m: 370.0, end_m: 440.0}
-  - {id: T3, name: right turn at B0, kind: urban, start_m: 478.0, end_m: 548.0}
-  - {id: X1, name: straight through B1, kind: straight, start_m: 598.0, end_m: 668.0}
-  - {id: T4, name: right turn at B2, kind: urban, start_m: 706.0, end_m: 776.0}
+sections:                       # ranges along the lane-0 centre line [m] (docs/networks.md:
+                                # right turns on 21.9 m internal lanes at 281.6 (C1), 386.7 (C0),
+                                # 491.9 (B0), 717.0 (B2); B1 crossed northbound at 597-634)
+  - {id: T1, name: right turn at C1, kind: urban, start_m: 270.0, end_m: 320.0}
+  - {id: T2, name: right turn at C0, kind: urban, start_m: 375.0, end_m: 425.0}
+  - {id: T3, name: right turn at B0, kind: urban, start_m: 480.0, end_m: 530.0}
+  - {id: X1, name: straight through B1, kind: straight, start_m: 590.0, end_m: 645.0}
+  - {id: T4, name: right turn at B2, kind: urban, start_m: 705.0, end_m: 755.0}
 
 network:
   uplink: {model: constant, ms: 60}

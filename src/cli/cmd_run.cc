@@ -21,6 +21,7 @@ struct RunArgs {
   double speed_kmh = -1;
   bool quiet = false;
   bool no_images = false;
+  bool gui = false;
   std::string record_nmpc;
 };
 
@@ -54,6 +55,7 @@ void Run(const RunArgs& a) {
     sim::RunOptions opt;
     if (a.speed_kmh > 0) opt.speed_kmh = a.speed_kmh;
     opt.quiet = a.quiet;
+    opt.gui = a.gui;
     if (m == sim::Mode::kSrpt) opt.nmpc_record_path = a.record_nmpc;
     if (!a.quiet) opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
     runs.push_back(sim::RunMode(world, m, opt));
@@ -87,6 +89,7 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--speed-kmh", args->speed_kmh, "override the reference speed of every mode [km/h]");
   run->add_flag("--quiet,-q", args->quiet, "no progress or summary output");
   run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
+  run->add_flag("--gui", args->gui, "show the run live in sumo-gui (needs a display; SUMO over libtraci)");
   run->add_option("--record-nmpc", args->record_nmpc,
                   "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
   run->callback([args] { Run(*args); });

@@ -151,7 +151,7 @@ Scenario LoadScenario(const std::string& path) {
   sc.seed = root.UInt64("seed", 1);
 
   const YamlReader sumo = root.Child("sumo");
-  sumo.AllowOnly({"net", "demand", "step_s", "options"});
+  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options"});
   sc.net_file = RequireFile(sumo, "net");
   if (sumo.Has("demand")) {
     const auto files = sumo.Strings("demand");
@@ -166,6 +166,7 @@ Scenario LoadScenario(const std::string& path) {
   // The plant ticks at 1 ms: the SUMO step must be a whole number of ticks.
   const double ticks = sc.sumo_step_s * 1000.0;
   if (std::abs(ticks - std::round(ticks)) > 1e-9) sumo.Fail("step_s", "must be a multiple of 0.001 s");
+  sc.sumo_warmup_s = sumo.InRange("warmup_s", 0.0, 3600.0, 0.0);
   if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
 
   const YamlReader ego = root.Child("ego");

@@ -73,6 +73,7 @@ struct Scenario {
   std::string net_file;
   std::vector<std::string> demand_files;
   double sumo_step_s = 0.02;
+  double sumo_warmup_s = 0.0;  // SUMO runs this long without the ego first (fills the network)
   std::vector<std::string> sumo_options;
   // Ego
   std::string vehicle_file;

@@ -117,6 +117,11 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   bc.ego_width_m = vp.width_m;
   bc.cg_to_front_bumper_m = vp.cg_to_front_bumper_m;
   bc.ego_max_speed_mps = std::max(30.0, 2 * v_ref);
+  bc.warmup_s = sc.sumo_warmup_s;
+  if (options.gui) {
+    bc.use_traci = true;
+    bc.traci_binary = "sumo-gui";
+  }
   sumo::SumoBridge bridge(bc);
   {
     const auto s0 = car.State();
@@ -198,8 +203,11 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
       if (st == sumo::EgoStatus::kOk) st = bridge.Step();
       res.time.sumo_s += Seconds(Clock::now() - c0);
       if (st != sumo::EgoStatus::kOk) {
-        event("end_of_route", std::string(sumo::EgoStatusName(st)) + (bridge.LastError().empty() ? "" : ": " + bridge.LastError()), s, s_hint);
-        outcome = "end_of_route";
+        // Off the network is a road departure; the end of the route or a removal by SUMO
+        // ends the run as end_of_route. Either way the ego is already out of SUMO.
+        const std::string kind = st == sumo::EgoStatus::kEgoOffNetwork ? "left_road" : "end_of_route";
+        outcome = kind;
+        event(kind, std::string(sumo::EgoStatusName(st)) + (bridge.LastError().empty() ? "" : ": " + bridge.LastError()), s, s_hint);
         break;
       }
       // Collision: ego footprint (rectangle about its geometric centre) against traffic.

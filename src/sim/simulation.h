@@ -99,6 +99,7 @@ struct RunResult {
 struct RunOptions {
   std::optional<double> speed_kmh;  // overrides the scenario's speed for this mode
   bool quiet = false;
+  bool gui = false;                 // show the run live in sumo-gui (libtraci)
   std::string nmpc_record_path;     // SRPT: write every NMPC problem here (JSON lines)
   // Progress callback (mode, section name, percent of route, real-time factor).
   std::function<void(const std::string&)> progress;
