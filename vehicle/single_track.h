@@ -180,37 +180,40 @@ void SingleTrack7Derivative(const SingleTrackParams& p, double mu_cons, const T*
   for (int i = 0; i < kSt7Size; ++i) xdot[i] = f9[i];
 }
 
-// One classical RK4 step of the 9-state model with u held over [t, t + h]: x_next = x + h/6
-// (k1 + 2 k2 + 2 k3 + k4). x and x_next may not alias.
+namespace single_track_detail {
+
+// One classical RK4 step x_next = x + h/6 (k1 + 2 k2 + 2 k3 + k4) of xdot = f(x) (inputs held),
+// n states; x and x_next may not alias.
+template <int n, class T, class F>
+void Rk4(const F& f, const T* x, double h, T* x_next) {
+  T k1[n], k2[n], k3[n], k4[n], xs[n];
+  f(x, k1);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + (0.5 * h) * k1[i];
+  f(xs, k2);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + (0.5 * h) * k2[i];
+  f(xs, k3);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
+  f(xs, k4);
+  for (int i = 0; i < n; ++i) x_next[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+}  // namespace single_track_detail
+
+// One RK4 step of the 9-state model with u held over [t, t + h].
 template <class T>
 void SingleTrack9Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, const T* u,
                          double h, T* x_next) {
-  T k1[kSt9Size], k2[kSt9Size], k3[kSt9Size], k4[kSt9Size], xs[kSt9Size];
-  SingleTrack9Derivative<T>(p, mu_cons, x, u, k1);
-  for (int i = 0; i < kSt9Size; ++i) xs[i] = x[i] + (0.5 * h) * k1[i];
-  SingleTrack9Derivative<T>(p, mu_cons, xs, u, k2);
-  for (int i = 0; i < kSt9Size; ++i) xs[i] = x[i] + (0.5 * h) * k2[i];
-  SingleTrack9Derivative<T>(p, mu_cons, xs, u, k3);
-  for (int i = 0; i < kSt9Size; ++i) xs[i] = x[i] + h * k3[i];
-  SingleTrack9Derivative<T>(p, mu_cons, xs, u, k4);
-  for (int i = 0; i < kSt9Size; ++i)
-    x_next[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  single_track_detail::Rk4<kSt9Size>(
+      [&](const T* xs, T* f) { SingleTrack9Derivative<T>(p, mu_cons, xs, u, f); }, x, h, x_next);
 }
 
 // One RK4 step of the 7-state P' with delta and V held over the step.
 template <class T>
 void SingleTrack7Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, T delta, T V,
                          double h, T* x_next) {
-  T k1[kSt7Size], k2[kSt7Size], k3[kSt7Size], k4[kSt7Size], xs[kSt7Size];
-  SingleTrack7Derivative<T>(p, mu_cons, x, delta, V, k1);
-  for (int i = 0; i < kSt7Size; ++i) xs[i] = x[i] + (0.5 * h) * k1[i];
-  SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, k2);
-  for (int i = 0; i < kSt7Size; ++i) xs[i] = x[i] + (0.5 * h) * k2[i];
-  SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, k3);
-  for (int i = 0; i < kSt7Size; ++i) xs[i] = x[i] + h * k3[i];
-  SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, k4);
-  for (int i = 0; i < kSt7Size; ++i)
-    x_next[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  single_track_detail::Rk4<kSt7Size>(
+      [&](const T* xs, T* f) { SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, f); }, x, h,
+      x_next);
 }
 
 }  // namespace teleopsim::vehicle
