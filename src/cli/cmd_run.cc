@@ -1,4 +1,5 @@
 // teleopsim run: closed-loop runs of one scenario in one or more modes; results in --out.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -65,6 +66,15 @@ void Run(const RunArgs& a) {
                    sim::ModeName(m), r.outcome.c_str(), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
                    r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
   }
+  // Modes already in --out from earlier runs of the same scenario join the summary and the
+  // images, so `run --mode smith --out DIR` after `run --mode nodelay --out DIR` compares both.
+  for (sim::Mode m : sim::kAllModes) {
+    bool present = false;
+    for (const auto& r : runs) present |= r.mode == m;
+    if (present) continue;
+    if (auto earlier = sim::LoadRunResult(world, a.out, m)) runs.push_back(std::move(*earlier));
+  }
+  std::sort(runs.begin(), runs.end(), [](const sim::RunResult& x, const sim::RunResult& y) { return x.mode < y.mode; });
   sim::WriteResults(world, runs, a.out);
   if (!a.no_images) {
     const double t = sim::RenderResults(world, runs, a.out);

@@ -1,4 +1,5 @@
 // RenderResults: fills a render::Scene from the world and the runs, writes the images.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,9 +29,11 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
   for (const auto& s : world.sections) scene.sections.push_back({s.id, s.name, s.kind, s.start_m, s.end_m});
   for (const auto& f : world.environment->FrictionOutlines()) scene.friction.push_back({f.polygon, f.mu});
   for (const auto& z : world.environment->WindOutlines()) scene.wind.push_back({z.polygon, z.wind});
-  // Background traffic from the first run (the same demand in every mode): a few instants.
-  if (!runs.empty()) {
-    for (const auto& snap : runs.front().traffic)
+  // Background traffic from the first run that recorded it (runs read back from an earlier
+  // invocation carry none); the demand is the same in every mode. A few instants.
+  const auto with_traffic = std::find_if(runs.begin(), runs.end(), [](const RunResult& r) { return !r.traffic.empty(); });
+  if (with_traffic != runs.end()) {
+    for (const auto& snap : with_traffic->traffic)
       for (const auto& v : snap.vehicles)
         scene.traffic.push_back(render::Footprint{v.x, v.y, v.yaw, v.length, v.width, snap.t_s, false, ""});
   }

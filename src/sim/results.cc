@@ -181,6 +181,58 @@ void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::strin
   WriteText(path, os.str());
 }
 
+std::optional<RunResult> LoadRunResult(const World& world, const std::string& dir, Mode mode) {
+  const fs::path md = fs::path(dir) / ModeName(mode);
+  std::ifstream mj(md / "metrics.json");
+  std::ifstream tj(md / "trajectory.csv");
+  if (!mj || !tj) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(mj, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.contains("sections") || j["sections"].size() != world.sections.size()) return std::nullopt;
+  RunResult r;
+  try {
+    r.mode = mode;
+    r.completed = j.at("completed").get<bool>();
+    r.outcome = j.at("outcome").get<std::string>();
+    r.speed_kmh = j.at("speed_kmh").get<double>();
+    r.sim_s = j.at("sim_s").get<double>();
+    r.wall_s = j.at("wall_s").get<double>();
+    r.collisions = j.at("collisions").get<int>();
+    for (std::size_t i = 0; i < world.sections.size(); ++i) {
+      const auto& sj = j["sections"][i];
+      if (sj.at("id").get<std::string>() != world.sections[i].id) return std::nullopt;
+      SectionResult sr;
+      sr.range = world.sections[i];
+      sr.metrics.rms_lateral_m = sj.at("rms_lateral_m").get<double>();
+      sr.metrics.max_abs_lateral_m = sj.at("max_abs_lateral_m").get<double>();
+      sr.metrics.covered_m = sj.at("covered_m").get<double>();
+      sr.metrics.complete = sj.at("complete").get<bool>();
+      r.sections.push_back(sr);
+    }
+    r.overall.rms_lateral_m = j.at("overall_rms_lateral_m").get<double>();
+    r.overall.max_abs_lateral_m = j.at("overall_max_abs_lateral_m").get<double>();
+    r.overall.covered_m = j.at("distance_m").get<double>();
+    for (const auto& e : j.at("events"))
+      r.events.push_back(Event{e.at("t_s").get<double>(), e.at("s_m").get<double>(), e.at("x_m").get<double>(),
+                               e.at("y_m").get<double>(), e.at("kind").get<std::string>(),
+                               e.at("detail").get<std::string>()});
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+  std::string line;
+  std::getline(tj, line);  // header
+  while (std::getline(tj, line)) {
+    TrajectorySample q;
+    char sec[32] = "";
+    const int n = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%31s", &q.t_s, &q.s_m, &q.x_m,
+                              &q.y_m, &q.yaw_rad, &q.speed_mps, &q.lateral_m, &q.steer_rad, &q.steer_rate_radps,
+                              &q.ay_mps2, sec);
+    if (n < 10) return std::nullopt;
+    q.section = world.SectionAt(q.s_m);
+    r.trajectory.push_back(q);
+  }
+  return r;
+}
+
 void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);

@@ -6,6 +6,7 @@
 //   overlay_<section>.png, signals.png, rms_by_section.png).
 // JSON numbers are rounded to fixed decimals so that the same scenario and seed give
 // byte-identical files (wall-time fields excepted).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::strin
 void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
 // Renders the images for the runs; returns the wall time spent [s].
 double RenderResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
+
+// Reads back a mode written earlier into dir (DIR/<mode>/metrics.json and trajectory.csv),
+// so that a later `run --mode X --out DIR` shows every mode present in DIR. Returns nullopt
+// when the files are missing or belong to another scenario layout (different sections).
+std::optional<RunResult> LoadRunResult(const World& world, const std::string& dir, Mode mode);
 
 // Rounds to `decimals` places (for deterministic JSON text).
 double Round(double v, int decimals);

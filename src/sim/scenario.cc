@@ -49,6 +49,9 @@ teleop::DelaySpec ParseDelay(const YamlReader& r) {
   } else {
     d.kind = teleop::DelaySpec::Kind::kTrace;
     d.trace_path = RequireFile(r, "file");
+    // Read and validate the trace now (errors name the trace file, line and column): a bad
+    // trace must fail while loading, not after SUMO has started in the first mode's run.
+    (void)teleop::LoadDelayTrace(d.trace_path);
     d.trace_loop = r.Enum("at_end", {"loop", "stop"}, "loop") == "loop";
   }
   return d;
