@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include <time.h>
+
 #include <unsupported/Eigen/AutoDiff>
 
 // Eigen 3.4's AutoDiffScalar has atan2 (returning a heap-allocated dynamic derivative) but no
@@ -107,6 +109,12 @@ struct Layout {
 double Wrap(double a) {
   a = std::remainder(a, 2.0 * M_PI);
   return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
@@ -794,6 +802,7 @@ void Nmpc::ShiftStoredSolution() {
 
 NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = ThreadCpuMs();
   NmpcResult r;
   Nlp& nlp = *ipopt_->nlp;
   const Layout& L = nlp.layout();
@@ -810,6 +819,7 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     r.status = st;
     r.reason = std::move(why);
     r.wall_ms = MsSince(t0);
+    r.cpu_ms = ThreadCpuMs() - cpu0;
     return r;
   };
   bool finite = std::isfinite(problem.v_ref_mps) && std::isfinite(problem.mu_cons) &&
@@ -906,6 +916,7 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     nlp.sol_lam_ = nlp.lam_;
   }
   r.wall_ms = MsSince(t0);
+  r.cpu_ms = ThreadCpuMs() - cpu0;
   return r;
 }
 

@@ -128,6 +128,7 @@ struct NmpcResult {
   std::string reason;      // Ipopt's return status or our check that failed
   int iterations = 0;
   double wall_ms = 0;      // whole Solve() call
+  double cpu_ms = 0;       // its thread CPU time (what an idle core would take; robust to load)
   double eval_ms = 0;      // of which in our function/derivative evaluations
   double linear_solver_ms = 0;  // of which in Ipopt's KKT factorisation + back-solves (CPU)
   double steer_rate_radps = 0;  // u_0

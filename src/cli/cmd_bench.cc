@@ -1,7 +1,9 @@
 // `teleopsim bench`: JSON benchmarks. `bench nmpc --problems FILE` replays recorded NMPC
 // problems (JSON lines written by SrptConfig::record_path, teleop/nmpc.h NmpcProblem) in
 // order through one warm-started Nmpc and prints the solve-time distribution, iterations and
-// failures as JSON on stdout (docs/nmpc.md). Thin: the solver lives in teleop/nmpc.
+// failures as JSON on stdout (docs/nmpc.md), over wall time and over thread CPU time (the
+// latter is what an idle core would take: robust to other load). Thin: the solver lives in
+// teleop/nmpc.
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -51,7 +53,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   teleop::NmpcConfig cfg;
   cfg.hessian = ParseHessian(o.hessian);
   cfg.deadline_ms = o.deadline_ms;
-  teleop::NmpcStats st;
+  teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
   double eval_ms = 0, kkt_ms = 0;
   for (int rep = 0; rep < o.repeat; ++rep) {
@@ -62,12 +64,20 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
       st.total_iterations += r.iterations;
       ++st.status_counts[static_cast<int>(r.status)];
       st.solve_ms.push_back(r.wall_ms);
+      cpu.solve_ms.push_back(r.cpu_ms);
       if (!teleop::IsUsable(r.status)) ++st.failures;
       max_it = std::max(max_it, r.iterations);
       eval_ms += r.eval_ms;
       kkt_ms += r.linear_solver_ms;
     }
   }
+  // The first solve of each repeat starts cold (initialisation; exempt from the deadline).
+  const auto max_warm = [&](const std::vector<double>& v) {
+    double m = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (i % problems.size() != 0) m = std::max(m, v[i]);
+    return m;
+  };
   nlohmann::json status;
   for (int s = 0; s < static_cast<int>(st.status_counts.size()); ++s)
     status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
@@ -79,6 +89,13 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
                               {"p50_ms", st.PercentileMs(50)},
                               {"p99_ms", st.PercentileMs(99)},
                               {"max_ms", st.MaxMs()},
+                              {"cpu_mean_ms", cpu.MeanMs()},
+                              {"cpu_p50_ms", cpu.PercentileMs(50)},
+                              {"cpu_p99_ms", cpu.PercentileMs(99)},
+                              {"cpu_max_ms", cpu.MaxMs()},
+                              {"max_warm_ms", max_warm(st.solve_ms)},
+                              {"cpu_max_warm_ms", max_warm(cpu.solve_ms)},
+                              {"first_ms", st.solve_ms.front()},
                               {"mean_iterations", st.MeanIterations()},
                               {"max_iterations", max_it},
                               {"failures", st.failures},
@@ -93,6 +110,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
 void AddBenchCommand(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "JSON benchmarks (NMPC solve times)");
   bench->require_subcommand(1);
+  AddBenchRunSubcommand(bench);  // cmd_bench_run.cc: `bench run`
 
   auto o = std::make_shared<BenchNmpcOptions>();
   CLI::App* nmpc = bench->add_subcommand(

@@ -74,7 +74,7 @@ struct LoopResult {
   double rms_lateral_m = 0, max_lateral_m = 0, min_speed_mps = 1e9;
   double eval_ms = 0, linear_ms = 0, wall_ms = 0;
   int max_iterations = 0;
-  std::vector<NmpcProblem> problems;
+  std::vector<double> cpu_ms;
 };
 
 // The closed loop: plant at 1 kHz (RK4), controller at 50 Hz, frames at 30 fps.
@@ -136,6 +136,7 @@ LoopResult RunClosedLoop(const Scenario& sc, const NmpcConfig& nmpc_cfg,
       out.eval_ms += r.eval_ms;
       out.linear_ms += r.linear_solver_ms;
       out.max_iterations = std::max(out.max_iterations, r.iterations);
+      if (ctl.Stats().solves > static_cast<int>(out.cpu_ms.size())) out.cpu_ms.push_back(r.cpu_ms);
     }
     // Actuators: steer rate limited to 10 deg/s, angle to 25 deg; longitudinal a = a_ff +
     // k_p (v_ref - V) (the cruise PI's proportional part, k_p = 1 1/s), brake_to_stop 3 m/s^2.
@@ -169,8 +170,14 @@ NmpcConfig BenchConfig(NmpcHessian h) {
   return c;
 }
 
-void Report(benchmark::State& state, const NmpcStats& st, double eval_ms, double linear_ms,
-            double wall_ms, int max_it) {
+void Report(benchmark::State& state, const NmpcStats& st, const std::vector<double>& cpu_ms,
+            double eval_ms, double linear_ms, double wall_ms, int max_it) {
+  NmpcStats cpu;  // the same distribution over thread CPU time (robust to other load)
+  cpu.solve_ms = cpu_ms;
+  state.counters["cpu_mean_ms"] = cpu.MeanMs();
+  state.counters["cpu_p99_ms"] = cpu.PercentileMs(99);
+  state.counters["cpu_max_warm_ms"] =
+      cpu_ms.size() > 1 ? *std::max_element(cpu_ms.begin() + 1, cpu_ms.end()) : 0.0;
   state.counters["solves"] = st.solves;
   state.counters["mean_ms"] = st.MeanMs();
   state.counters["p50_ms"] = st.PercentileMs(50);
@@ -192,7 +199,7 @@ void BM_ClosedLoop(benchmark::State& state, Scenario sc) {
   const NmpcConfig cfg = BenchConfig(NmpcHessian::kEulerExact);
   LoopResult r;
   for (auto _ : state) r = RunClosedLoop(sc, cfg);
-  Report(state, r.stats, r.eval_ms, r.linear_ms, r.wall_ms, r.max_iterations);
+  Report(state, r.stats, r.cpu_ms, r.eval_ms, r.linear_ms, r.wall_ms, r.max_iterations);
   state.counters["rms_lat_m"] = r.rms_lateral_m;
   state.counters["max_lat_m"] = r.max_lateral_m;
   state.counters["min_v_mps"] = r.min_speed_mps;
@@ -216,6 +223,7 @@ void BM_Replay(benchmark::State& state) {
   const std::vector<NmpcProblem>& problems = RecordedDlc();
   const auto mode = static_cast<NmpcHessian>(state.range(0));
   NmpcStats st;
+  std::vector<double> cpu;
   double eval = 0, lin = 0, wall = 0;
   int max_it = 0;
   for (auto _ : state) {
@@ -225,12 +233,13 @@ void BM_Replay(benchmark::State& state) {
       ++st.solves;
       st.total_iterations += r.iterations;
       st.solve_ms.push_back(r.wall_ms);
+      cpu.push_back(r.cpu_ms);
       if (!IsUsable(r.status)) ++st.failures;
       eval += r.eval_ms, lin += r.linear_solver_ms, wall += r.wall_ms;
       max_it = std::max(max_it, r.iterations);
     }
   }
-  Report(state, st, eval, lin, wall, max_it);
+  Report(state, st, cpu, eval, lin, wall, max_it);
 }
 BENCHMARK(BM_Replay)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
