@@ -178,6 +178,8 @@ void Report(benchmark::State& state, const NmpcStats& st, const std::vector<doub
   state.counters["cpu_p99_ms"] = cpu.PercentileMs(99);
   state.counters["cpu_max_warm_ms"] =
       cpu_ms.size() > 1 ? *std::max_element(cpu_ms.begin() + 1, cpu_ms.end()) : 0.0;
+  state.counters["cpu_argmax_warm"] =
+      cpu_ms.size() > 1 ? std::max_element(cpu_ms.begin() + 1, cpu_ms.end()) - cpu_ms.begin() : 0;
   state.counters["solves"] = st.solves;
   state.counters["mean_ms"] = st.MeanMs();
   state.counters["p50_ms"] = st.PercentileMs(50);
