@@ -1,0 +1,81 @@
+# Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
+# numbers are measurements, do not edit them by hand: change the code or the scenario, then
+# re-baseline deliberately and commit this file with the reason.
+# Last re-baselined 2026-12-13 12:11 UTC at commit c6b3ead.
+margin:
+  factor: 1.25
+  offset_m: 0.01
+  reason: >
+    bound = measured x 1.25 + 0.01 m, rounded up to 1 mm. Runs are deterministic for a seed, so the margin is not for noise: it admits small, harmless changes (e.g. solver tolerance, plant refinements) while a 25 % loss of tracking, or 1 cm on a section that is tracked to a few cm, fails and asks for a deliberate re-baseline.
+runs:
+  - key: paper_nodelay
+    scenario: scenarios/paper_track.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 3: nodelay (Stanley on the true state) completes every section, no collision.
+    outcome: finished
+    measured_rms_m: {A: 0.0455, B: 0.0564, C: 0.213, D: 0.0382, E: 0.1363, F: 0.0409, overall: 0.0918}
+    max_rms_m: {A: 0.067, B: 0.081, C: 0.277, D: 0.058, E: 0.181, F: 0.062, overall: 0.125}
+    min_speed_ratio: {A: 0.9986, B: 0.9974, C: 0.9951, D: 0.9991, E: 0.973, F: 0.9926}
+  - key: paper_delayed
+    scenario: scenarios/paper_track.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 4: delayed at the scenario's 12 km/h (the paper's speed for this mode) completes.
+    outcome: finished
+    measured_rms_m: {A: 0.0838, B: 0.1035, C: 0.0668, D: 0.0739, E: 0.1434, F: 0.0658, overall: 0.0738}
+    max_rms_m: {A: 0.115, B: 0.14, C: 0.094, D: 0.103, E: 0.19, F: 0.093, overall: 0.103}
+    min_speed_ratio: {A: 0.9993, B: 0.9981, C: 0.9965, D: 0.9995, E: 0.9497, F: 0.9954}
+  - key: paper_delayed_20
+    scenario: scenarios/paper_track.yaml
+    mode: delayed
+    speed_kmh: 20.0
+    seed: 1
+    check_rms: false
+    reason: >
+      issue 4: delayed at 20 km/h is unstable (paper); expected to leave the road, so no RMS bound, only the measurement.
+    outcome: left_road
+    measured_rms_m: {A: 0.0723, B: 0.1588, C: 1.1244, D: 0.0, E: 0.0, F: 0.0, overall: 0.375}
+    min_speed_ratio: {A: 0.9965, B: 0.9907, C: 0.9926}
+  - key: paper_smith
+    scenario: scenarios/paper_track.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 4: smith completes all sections at 20 km/h under bounds.
+    outcome: finished
+    measured_rms_m: {A: 0.0521, B: 0.0639, C: 0.2774, D: 0.0438, E: 0.1739, F: 0.049, overall: 0.1171}
+    max_rms_m: {A: 0.076, B: 0.09, C: 0.357, D: 0.065, E: 0.228, F: 0.072, overall: 0.157}
+    min_speed_ratio: {A: 0.9986, B: 0.9975, C: 0.9947, D: 0.9991, E: 0.9734, F: 0.9926}
+  - key: paper_srpt
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 5: srpt completes every section under bounds.
+    outcome: finished
+    measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.092, overall: 0.0596}
+    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
+    min_speed_ratio: {A: 0.9993, B: 0.9991, C: 0.9997, D: 1.0007, E: 0.9898, F: 1.0005}
+  - key: urban_nodelay
+    scenario: scenarios/urban.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 3: the urban scenario completes in nodelay with background traffic present.
+    outcome: finished
+    measured_rms_m: {T1: 0.2843, T2: 0.2889, T3: 0.2855, X1: 0.0, T4: 0.2849, overall: 0.1229}
+    max_rms_m: {T1: 0.366, T2: 0.372, T3: 0.367, X1: 0.01, T4: 0.367, overall: 0.164}
+    min_speed_ratio: {T1: 0.9814, T2: 0.9815, T3: 0.9812, X1: 1.0, T4: 0.9813}

@@ -1,0 +1,191 @@
+// Closed-loop regression on the paper track (scenarios/paper_track.yaml, seed 1, the paper's
+// delays: uplink 60 ms constant, downlink GEV(0.29, 200 ms, 9 ms)). The paper's findings
+// (Prakash et al., Section IV, Fig. 10) and the acceptance items of issues 3, 4 and 5 as
+// tests, against the measured bounds in tests/regression/bounds.yaml (margin: measured x 1.25
+// + 0.01 m, stated there). Where this simulation disagrees with the paper the test asserts
+// what is measured and says so (docs/regression.md, "Findings against the paper").
+//
+// Each run is computed once per build and shared by the TESTs through the run cache
+// (tests/regression/regression_support.h).
+#include <gtest/gtest.h>
+
+#include "tests/regression/regression_support.h"
+
+namespace teleopsim::regression {
+namespace {
+
+const Bounds& B() {
+  static const Bounds b = LoadBounds();
+  return b;
+}
+
+const std::vector<std::string> kSections = {"A", "B", "C", "D", "E", "F"};
+
+// Every section and the overall figure under the bound of bounds.yaml, every section
+// completed. A section without a bound fails: a new section must be baselined.
+void ExpectUnderBounds(const std::string& key) {
+  const RunBounds& rb = B().Run(key);
+  const RunDigest& d = GetRun(B(), key);
+  ASSERT_TRUE(rb.check_rms) << key;
+  for (const SectionDigest& s : d.sections) {
+    EXPECT_TRUE(s.complete) << key << " section " << s.id << " not completed";
+    const auto it = rb.max_rms_m.find(s.id);
+    ASSERT_NE(it, rb.max_rms_m.end()) << key << ": bounds.yaml has no bound for section " << s.id
+                                      << " (run tools/rebaseline)";
+    EXPECT_LE(s.rms_m, it->second) << key << " section " << s.id << ": RMS " << s.rms_m << " m above the bound "
+                                   << it->second << " m (baseline " << rb.measured_rms_m.at(s.id) << " m)";
+  }
+  EXPECT_LE(d.overall_rms_m, rb.max_rms_m.at("overall")) << key << " overall";
+}
+
+TEST(PaperTrackNoDelay, CompletesEverySectionWithoutCollisionUnderBounds) {
+  const RunDigest& d = GetRun(B(), "paper_nodelay");
+  EXPECT_EQ(d.outcome, "finished");
+  EXPECT_TRUE(d.completed);
+  EXPECT_EQ(d.collisions, 0);  // the parked car in C and the oncoming/crossing traffic
+  ASSERT_EQ(d.sections.size(), kSections.size());
+  ExpectUnderBounds("paper_nodelay");
+}
+
+TEST(PaperTrackDelayed, CompletesAtTwelveKmhUnderBounds) {
+  const RunDigest& d = GetRun(B(), "paper_delayed");
+  EXPECT_DOUBLE_EQ(d.speed_kmh, 12.0);  // the paper drives the uncompensated mode at 12 km/h
+  EXPECT_EQ(d.outcome, "finished");
+  EXPECT_EQ(d.collisions, 0);
+  ExpectUnderBounds("paper_delayed");
+}
+
+// Issue 4: the time-delay induced instability at 20 km/h. Stated metric: the run ends with
+// outcome left_road (|lateral deviation| >= end.left_road_m = 4 m) before the finish, and its
+// maximum deviation is more than 5x the largest of smith at the same speed and of delayed at
+// 12 km/h (measured: 4.02 m against 0.65 m and 0.20 m). Measured, seed 1: A and B are
+// driven with a growing error (B RMS 0.16 m against 0.10 m at 12 km/h and 0.06 m for smith);
+// the double lane change in C then excites an oscillation that diverges and leaves the road
+// at s = 270.6 m.
+TEST(PaperTrackDelayed, IsUnstableAtTwentyKmh) {
+  const RunDigest& d20 = GetRun(B(), "paper_delayed_20");
+  const RunDigest& d12 = GetRun(B(), "paper_delayed");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  EXPECT_DOUBLE_EQ(d20.speed_kmh, 20.0);
+  EXPECT_EQ(d20.outcome, "left_road");
+  EXPECT_FALSE(d20.completed);
+  EXPECT_FALSE(d20.Section("F").complete);
+  EXPECT_GE(d20.overall_max_abs_m, 4.0 - 1e-6);  // the scenario's left_road_m
+  EXPECT_GT(d20.overall_max_abs_m, 5.0 * std::max(smith.overall_max_abs_m, d12.overall_max_abs_m));
+  // The oscillation already grows before C: B tracked worse than at 12 km/h.
+  EXPECT_GT(d20.Section("B").rms_m, 1.3 * d12.Section("B").rms_m);
+}
+
+TEST(PaperTrackSmith, CompletesEverySectionUnderBounds) {
+  const RunDigest& d = GetRun(B(), "paper_smith");
+  EXPECT_DOUBLE_EQ(d.speed_kmh, 20.0);
+  EXPECT_EQ(d.outcome, "finished");
+  EXPECT_EQ(d.collisions, 0);
+  ExpectUnderBounds("paper_smith");
+}
+
+// Issue 4: smith clearly below delayed at the same speed (20 km/h). delayed leaves the road
+// in C, so the comparison is made where both drove: every section delayed completed, and
+// overall (delayed's over the part it drove, which favours delayed). "Clearly": overall at
+// most half (measured 0.117 m against 0.375 m), and below in every shared section.
+TEST(PaperTrackSmith, ClearlyBelowDelayedAtTheSameSpeed) {
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  const RunDigest& d20 = GetRun(B(), "paper_delayed_20");
+  ASSERT_TRUE(smith.completed);
+  EXPECT_FALSE(d20.completed);
+  EXPECT_LT(smith.overall_rms_m, 0.5 * d20.overall_rms_m);
+  int shared = 0;
+  for (const SectionDigest& s : d20.sections) {
+    if (!s.complete) continue;
+    ++shared;
+    EXPECT_LT(smith.Section(s.id).rms_m, s.rms_m) << "section " << s.id;
+  }
+  EXPECT_GE(shared, 2);  // A and B at least
+}
+
+TEST(PaperTrackSrpt, CompletesEverySectionUnderBoundsWithoutSolverFailures) {
+  const RunDigest& d = GetRun(B(), "paper_srpt");
+  EXPECT_EQ(d.outcome, "finished");
+  EXPECT_EQ(d.collisions, 0);
+  EXPECT_GT(d.nmpc_solves, 5000);  // 50 Hz over ~127 s
+  EXPECT_EQ(d.nmpc_failures, 0);
+  EXPECT_EQ(d.nmpc_safe_stops, 0);
+  ExpectUnderBounds("paper_srpt");
+}
+
+// Paper Fig. 10: SRPT below Smith in C (double lane change), D (low adhesion) and E (cross
+// wind). "Beats": at most 90 % of smith's RMS, so a tie within rounding does not pass.
+// Measured seed 1: C 0.077 vs 0.277, D 0.033 vs 0.044, E 0.094 vs 0.174.
+TEST(PaperTrackSrpt, BeatsSmithInDoubleLaneChangeLowAdhesionAndCrossWind) {
+  const RunDigest& srpt = GetRun(B(), "paper_srpt");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  for (const std::string id : {"C", "D", "E"})
+    EXPECT_LT(srpt.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
+}
+
+// Paper: A and B (plain cornering) close between SRPT and Smith. "Close": within 0.02 m
+// (measured: A 0.040 vs 0.052, B 0.056 vs 0.064), against the 0.2 m gap in C.
+TEST(PaperTrackSrpt, CloseToSmithInPlainCornering) {
+  const RunDigest& srpt = GetRun(B(), "paper_srpt");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  for (const std::string id : {"A", "B"})
+    EXPECT_NEAR(srpt.Section(id).rms_m, smith.Section(id).rms_m, 0.02) << "section " << id;
+}
+
+// FINDING AGAINST THE PAPER (docs/regression.md): the paper reports SRPT below Smith in the
+// slalom F too. Here it is not: measured seed 1, srpt F 0.092 m against smith 0.049 m (and
+// nodelay 0.041 m). This test does not assert the paper's claim, which is false here; it
+// holds srpt's F under its bound and records both numbers (ctest --output-on-failure or the
+// XML report show them) so that the comparison is visible on every run.
+TEST(PaperTrackSrpt, SlalomAgainstSmithRecorded) {
+  const RunDigest& srpt = GetRun(B(), "paper_srpt");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  const double srpt_f = srpt.Section("F").rms_m, smith_f = smith.Section("F").rms_m;
+  RecordProperty("srpt_F_rms_mm", static_cast<int>(std::lround(srpt_f * 1000)));
+  RecordProperty("smith_F_rms_mm", static_cast<int>(std::lround(smith_f * 1000)));
+  std::printf("slalom F: srpt %.4f m, smith %.4f m (paper: srpt below smith)\n", srpt_f, smith_f);
+  EXPECT_LE(srpt_f, B().Run("paper_srpt").max_rms_m.at("F"));
+}
+
+// Issue 5: SRPT "slows down in C and F where the steer-rate limit binds". FINDING: measured
+// seed 1, it does not: the minimum speed in C and F is >= 99.9 % of V_ref (5.556 m/s); the
+// NMPC meets the pose by steering within the 10 deg/s limit and keeps V_ref (the only dip,
+// 1 %, is in the cross wind E). The test holds the minimum speed ratio per section to its
+// baseline in bounds.yaml (min_speed_ratio) within 0.02, so a change in this behaviour
+// (e.g. an NMPC that starts trading speed for tracking) is seen and re-baselined on purpose.
+TEST(PaperTrackSrpt, SpeedInDoubleLaneChangeAndSlalomMatchesBaseline) {
+  const RunDigest& srpt = GetRun(B(), "paper_srpt");
+  const RunBounds& rb = B().Run("paper_srpt");
+  const double v_ref = KmhToMps(srpt.speed_kmh);
+  for (const std::string id : {"C", "F"}) {
+    const double ratio = srpt.Section(id).min_speed_mps / v_ref;
+    std::printf("srpt section %s: min speed %.3f m/s = %.4f V_ref\n", id.c_str(), srpt.Section(id).min_speed_mps, ratio);
+    EXPECT_NEAR(ratio, rb.min_speed_ratio.at(id), 0.02) << "section " << id;
+  }
+}
+
+// Paper: nodelay below both. Against smith it holds in every section and overall (measured
+// overall 0.092 vs 0.117).
+TEST(PaperTrackNoDelay, BelowSmithInEverySectionAndOverall) {
+  const RunDigest& nd = GetRun(B(), "paper_nodelay");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  for (const std::string& id : kSections) EXPECT_LT(nd.Section(id).rms_m, smith.Section(id).rms_m) << id;
+  EXPECT_LT(nd.overall_rms_m, smith.overall_rms_m);
+}
+
+// FINDING AGAINST THE PAPER: nodelay is NOT below srpt overall. The undelayed Stanley
+// operator (k = 0.7, 30 Hz, steer-rate limited) overshoots the double lane change (C: 0.213 m
+// against srpt 0.077 m) and the crosswind corner (E: 0.136 vs 0.094), while srpt plans over a
+// 1 s horizon. Measured overall: srpt 0.060 m, nodelay 0.092 m. nodelay is below srpt only in
+// F. The test asserts what is measured: srpt overall below nodelay, and nodelay below srpt in F.
+TEST(PaperTrackNoDelay, AgainstSrptRecorded) {
+  const RunDigest& nd = GetRun(B(), "paper_nodelay");
+  const RunDigest& srpt = GetRun(B(), "paper_srpt");
+  std::printf("overall: nodelay %.4f m, srpt %.4f m (paper: nodelay below both)\n", nd.overall_rms_m,
+              srpt.overall_rms_m);
+  EXPECT_LT(srpt.overall_rms_m, nd.overall_rms_m);
+  EXPECT_LT(nd.Section("F").rms_m, srpt.Section("F").rms_m);
+}
+
+}  // namespace
+}  // namespace teleopsim::regression
