@@ -196,9 +196,16 @@ VehicleParams LoadVehicleParams(const std::string& path) {
   VehicleParams p;
   std::set<std::string> known = {"name", kTableDeg, kTableCoeff};
   for (const ScalarField& f : ScalarFields()) known.insert(f.key);
+  std::set<std::string> seen;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    // A non-scalar key (`[a]: 1`) would throw a yaml-cpp conversion error instead of an
+    // InputError; a repeated key would silently shadow the other value.
+    if (!kv.first.IsScalar()) {
+      throw InputError(path, "line " + std::to_string(kv.first.Mark().line + 1), "keys must be plain names");
+    }
+    const std::string key = kv.first.Scalar();
     if (!known.count(key)) throw InputError(path, key, "unknown parameter (misspelt?)");
+    if (!seen.insert(key).second) throw InputError(path, key, "given more than once");
   }
   if (root["name"]) {
     try {

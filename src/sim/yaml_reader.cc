@@ -161,8 +161,16 @@ double YamlReader::InRange(const std::string& key, double lo, double hi, std::op
 
 void YamlReader::AllowOnly(const std::set<std::string>& known) const {
   if (!node_.IsMap()) return;
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    // A key that is a list or mapping (`[a]: 1`) would make as<std::string>() throw a
+    // yaml-cpp conversion error (exit code 1, no field); a repeated key would silently
+    // shadow the other value (yaml-cpp keeps both, lookups find one).
+    if (!kv.first.IsScalar())
+      throw InputError(file_, path_.empty() ? "(top level)" : path_, "keys must be plain names" + LineOf(kv.first));
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second)
+      throw InputError(file_, Field(k), "given more than once" + LineOf(kv.first));
     if (!known.count(k)) {
       std::string list;
       for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;
