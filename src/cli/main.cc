@@ -1,6 +1,7 @@
 // teleopsim: the command-line entry point. Subcommands register in commands.h.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -21,8 +22,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    // --help and --version are "errors" with exit code 0: CLI11 prints them.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // A bad argument: one line like every other input error (CLI11's own exit() would print
+    // two lines without the "teleopsim: error:" prefix).
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n') c = ' ';
+    std::fprintf(stderr, "teleopsim: error: %s (see --help)\n", what.c_str());
+    return 2;
   } catch (const teleopsim::InputError& e) {
     std::fprintf(stderr, "teleopsim: error: %s\n", e.what());
     return 2;

@@ -1,11 +1,15 @@
 #include "src/sumo/session.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "vehicle/errors.h"
@@ -15,6 +19,63 @@ namespace {
 
 std::atomic<bool> g_active{false};
 SumoSession* g_current = nullptr;
+
+// One line for the CLI: newlines become "; ".
+std::string OneLine(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '\n') {
+      if (!out.empty() && out.back() != ' ') out += "; ";
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return out;
+}
+
+// libsumo reports command-line errors (a bad sumo.options entry) and early parse errors on
+// stderr itself, before it opens --error-log, so the CLI's one-line error would follow
+// SUMO's own lines. While a libsumo simulation loads, file descriptor 2 goes to a file:
+// on failure its text joins the InputError; on success it is replayed to stderr unchanged.
+class StderrCapture {
+ public:
+  explicit StderrCapture(std::string path) : path_(std::move(path)) {
+    std::cerr.flush();
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (saved_ >= 0 && fd >= 0 && ::dup2(fd, 2) >= 0) active_ = true;
+    if (fd >= 0) ::close(fd);
+    if (!active_ && saved_ >= 0) ::close(saved_);
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+  ~StderrCapture() {
+    const std::string s = Release();
+    if (!s.empty()) std::fputs(s.c_str(), stderr);
+  }
+  // Restores stderr and returns what was written to it meanwhile.
+  std::string Release() {
+    if (!active_) return "";
+    active_ = false;
+    std::cerr.flush();
+    std::fflush(stderr);
+    ::dup2(saved_, 2);
+    ::close(saved_);
+    std::ifstream in(path_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    return ss.str();
+  }
+
+ private:
+  std::string path_;
+  int saved_ = -1;
+  bool active_ = false;
+};
 
 // First element name of an XML file (skipping the declaration, comments and whitespace);
 // empty if none is found in the first 64 kB.
@@ -97,15 +158,21 @@ SumoSession::SumoSession(const std::string& net_file, const std::vector<std::str
   }
   args.insert(args.end(), options.begin(), options.end());
   backend_ = launch.use_traci ? MakeLibtraciBackend(launch.binary) : MakeLibsumoBackend();
+  // libtraci: SUMO is a child process that inherits fd 2 for its whole life; not captured.
+  std::optional<StderrCapture> capture;
+  if (!launch.use_traci) capture.emplace(error_log_path_ + ".stderr");
   try {
     backend_->Load(args);
   } catch (const std::exception& e) {
+    const std::string early = capture ? OneLine(capture->Release()) : "";
     const std::string log = ErrorLog();
     std::error_code ec;
     std::filesystem::remove(error_log_path_, ec);
     g_active = false;
-    throw InputError(net_file, "", "SUMO could not load the simulation: " + (log.empty() ? std::string(e.what()) : log));
+    const std::string what = log.empty() ? std::string(e.what()) : log;
+    throw InputError(net_file, "", "SUMO could not load the simulation: " + (early.empty() ? what : early + "; " + what));
   }
+  capture.reset();  // replays anything SUMO printed while loading (warnings)
   g_current = this;
 }
 
@@ -132,18 +199,7 @@ std::string SumoSession::ErrorLog() const {
   std::ifstream in(error_log_path_);
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string s = ss.str();
-  // One line for the CLI: newlines become "; ".
-  std::string out;
-  for (char c : s) {
-    if (c == '\n') {
-      if (!out.empty() && out.back() != ' ') out += "; ";
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-  return out;
+  return OneLine(ss.str());
 }
 
 }  // namespace teleopsim::sumo
