@@ -22,3 +22,10 @@ teleopsim_test_suite(sumo_tests sumo unit teleopsim_sumo)
 teleopsim_test_suite(render_tests render unit teleopsim_render)
 teleopsim_test_suite(sim_tests sim unit teleopsim_sim)
 teleopsim_test_suite(regression_tests regression regression teleopsim_sim)
+
+# CLI error handling (issue 7, tests/cli/): runs the built `teleopsim` binary on bad input
+# and checks exit code 2 and the one-line message. Needs the binary, so it depends on it.
+teleopsim_test_suite(cli_tests cli unit teleopsim_vehicle)
+if(TARGET cli_tests AND TARGET teleopsim)
+  add_dependencies(cli_tests teleopsim)
+endif()
