@@ -66,6 +66,9 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+constexpr double kMaxTraceDelayMs = 60'000.0;
+constexpr double kMaxTraceTimeS = 1e12;  // SimTime holds +-9.2e12 s
+
 bool ParseNumber(const std::string& cell, double* out) {
   if (cell.empty()) return false;
   errno = 0;
@@ -113,6 +116,13 @@ std::vector<TracePoint> LoadDelayTrace(const std::string& path) {
     if (!ParseNumber(cells[1], &p.delay_ms))
       throw InputError(path, Where(line_no, 2), "delay_ms is not a number: '" + cells[1] + "'");
     if (p.delay_ms < 0) throw InputError(path, Where(line_no, 2), "delay_ms must be >= 0, found " + cells[1]);
+    // Upper limits keep every time in SimTime (int64 us) without overflow, including the
+    // loop period and send time + delay; a one-way delay of a minute is an outage
+    // (network.outages), not a delay.
+    if (p.delay_ms > kMaxTraceDelayMs)
+      throw InputError(path, Where(line_no, 2), "delay_ms must be <= 60000 (use network.outages for a lost link), found " + cells[1]);
+    if (std::abs(p.send_time_s) > kMaxTraceTimeS)
+      throw InputError(path, Where(line_no, 1), "|send_time_s| must be <= 1e12 s, found " + cells[0]);
     if (!points.empty() && p.send_time_s < points.back().send_time_s)
       throw InputError(path, Where(line_no, 1),
                        "send_time_s decreases (" + cells[0] + " after " + std::to_string(points.back().send_time_s) +

@@ -137,6 +137,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadTrace{"three_columns", "0,50\n0.1,60,7\n", "line 2, column 3", "expected 2 columns"},
                       BadTrace{"one_column", "0,50\n0.1\n", "line 2, column 2", "expected 2 columns"},
                       BadTrace{"negative", "0,50\n0.1,-3\n", "line 2, column 2", "must be >= 0"},
+                      // libFuzzer found this one: 4.4e77 ms overflowed SimTime to a negative delay.
+                      BadTrace{"huge_delay", "21.5,44444444444444444444444444444444444444444444444444444444444444444444444444448\n",
+                               "line 1, column 2", "must be <= 60000"},
+                      BadTrace{"huge_time", "0,50\n2e12,60\n", "line 2, column 1", "must be <= 1e12"},
                       BadTrace{"decreasing", "0,50\n0.2,60\n0.1,60\n", "line 3, column 1", "decreases"},
                       BadTrace{"empty", "", "", "no data rows"},
                       BadTrace{"header_only", "send_time_s,delay_ms\n", "", "no data rows"}),
