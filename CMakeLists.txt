@@ -22,6 +22,17 @@ if(TELEOPSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer (tests/fuzz/, tools/fuzz, docs/hardening.md): every library is instrumented for
+# coverage (fuzzer-no-link) and built with ASan + UBSan; the fuzz targets add -fsanitize=fuzzer.
+if(TELEOPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TELEOPSIM_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -57,4 +68,7 @@ if(TELEOPSIM_BUILD_TESTS)
 endif()
 if(TELEOPSIM_BUILD_BENCH)
   add_subdirectory(tools/bench)
+endif()
+if(TELEOPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
