@@ -73,9 +73,10 @@ TEST(ConnectionLoss, SrptStopsOnTheRoadAndResumes) {
     SCOPED_TRACE("outage " + std::to_string(o.from_s) + "-" + std::to_string(o.to_s) + " s");
     // 1. After the last pose arrived the vehicle keeps driving on it: half-way to the
     //    timeout its speed is near V_ref (+-10 %: the cruise loop's ripple in a curve is
-    //    < 2 %). Not at the timeout itself: the NMPC's terminal cost pulls the car onto the
-    //    fixed last pose, so it slows as that pose comes nearer (measured 4.48 m/s at
-    //    t = 21.0 s in the curve, before the safe stop begins).
+    //    < 2 %). Not at the timeout itself: in the curve the car is already slower there
+    //    (measured 4.48 m/s at t = 21.0 s, before the safe stop): once the fixed last pose is
+    //    less than a horizon ahead, the terminal node lies beyond x_ref, where the cubic
+    //    spline (eq. spline1) extrapolates off the road, and the NMPC slows to stay near it.
     EXPECT_NEAR(At(r, o.from_s + 0.5 * timeout).speed_mps, v_ref, 0.1 * v_ref);
     const TrajectorySample& before = At(r, o.from_s + timeout);
 
