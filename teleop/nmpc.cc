@@ -328,7 +328,8 @@ class Nmpc::Nlp : public Ipopt::TNLP {
     }
     double r1, r2;
     TerminalResiduals(w, &r1, &r2, nullptr, nullptr);
-    return f + c_.p_lateral * r1 * r1 + c_.p_heading * r2 * r2;
+    const double tw = c_.TerminalCostScale();
+    return f + tw * (c_.p_lateral * r1 * r1 + c_.p_heading * r2 * r2);
   }
   void Gradient(const double* w, double* g) const {
     std::fill(g, g + L_.n(), 0.0);
@@ -342,8 +343,9 @@ class Nmpc::Nlp : public Ipopt::TNLP {
     double r1, r2, J1[3], J2[3];
     TerminalResiduals(w, &r1, &r2, J1, J2);
     const int idx[3] = {L_.X(L_.N, kPosX), L_.X(L_.N, kPosY), L_.X(L_.N, kYaw)};
+    const double tw = c_.TerminalCostScale();
     for (int i = 0; i < 3; ++i)
-      g[idx[i]] += 2.0 * (c_.p_lateral * r1 * J1[i] + c_.p_heading * r2 * J2[i]);
+      g[idx[i]] += tw * 2.0 * (c_.p_lateral * r1 * J1[i] + c_.p_heading * r2 * J2[i]);
   }
   // r1 = S(x_N) - y_N, r2 = atan(S'(x_N)) - psi_N and their gradients over (x_N, y_N, psi_N).
   void TerminalResiduals(const double* w, double* r1, double* r2, double* J1, double* J2) const {
@@ -432,7 +434,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
     double r1, r2, J1[3], J2[3];  // over (x_N, y_N, psi_N)
     TerminalResiduals(w, &r1, &r2, J1, J2);
     for (const auto& [a, b] : kTerminalPairs)
-      v[e++] = obj_factor * 2.0 * (c_.p_lateral * J1[a] * J1[b] + c_.p_heading * J2[a] * J2[b]);
+      v[e++] = obj_factor * c_.TerminalCostScale() * 2.0 * (c_.p_lateral * J1[a] * J1[b] + c_.p_heading * J2[a] * J2[b]);
   }
 
   // Generalised Gauss-Newton curvature of the friction ellipse rows (convex-over-nonlinear:

@@ -85,6 +85,16 @@ struct NmpcConfig {
   // Appendix weights: R = diag(1, 0.1), Q = 1, P = diag(50, 3).
   double r_steer_rate = 1.0, r_accel = 0.1, q_speed = 1.0;
   double p_lateral = 50.0, p_heading = 3.0;
+  // Stage costs times the interval length h = T / N, as the paper's solver did: acados
+  // scales every stage cost by its time step and the terminal cost by 1 (AcadosOcpOptions
+  // cost_scaling, default [time_steps, 1]), so the cost it minimises with the Appendix
+  // weights is sum_i h (u_i' R u_i + Q (V_ref - V_i)^2) + r_N' P r_N. false: the stage terms
+  // summed unscaled, as eq. (cost0) reads on paper (50x heavier against P at N = 50;
+  // docs/nmpc.md compares the two). Implemented as the same optimum divided by h: the
+  // stage terms unscaled and the terminal term times 1 / h = N / T, which keeps the stage
+  // terms' curvature (and Ipopt's scaled tolerances) as they were; the soft-ellipse penalty
+  // (ours, not the paper's) stays as it is against the stage terms.
+  bool stage_cost_times_dt = false;
   double ellipse_penalty = 1000.0;     // rho of the soft friction ellipse [cost / (mu^2)]
   NmpcHessian hessian = NmpcHessian::kEulerExact;
   // Ipopt settings (docs/nmpc.md and /work/shared/notes/ipopt-3.11.md for the reasons).
@@ -105,6 +115,7 @@ struct NmpcConfig {
   double max_target_heading_deg = 80.0;
 
   double dt() const { return horizon_s / num_intervals; }
+  double TerminalCostScale() const { return stage_cost_times_dt ? 1.0 / dt() : 1.0; }
   // Throws teleopsim::InputError("nmpc", field, message).
   void Validate() const;
 };

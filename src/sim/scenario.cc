@@ -282,9 +282,10 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");
-    sr.AllowOnly({"horizon_s", "pose_timeout_s"});
+    sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling"});
     sc.srpt_horizon_s = sr.InRange("horizon_s", 0.1, 5.0, 1.0);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
+    sc.srpt_cost_scaling = sr.Enum("cost_scaling", {"sum", "acados"}, "sum");
   }
   if (root.Has("end")) {
     const YamlReader end = root.Child("end");

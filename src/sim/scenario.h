@@ -96,6 +96,9 @@ struct Scenario {
   double stanley_k = 0.7;
   double srpt_horizon_s = 1.0;
   double srpt_pose_timeout_s = 1.0;
+  // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as
+  // written, stage terms summed; "acados" = stage terms times h, as acados solves it.
+  std::string srpt_cost_scaling = "sum";
   // End conditions
   double left_road_m = 4.0;       // |lateral deviation| beyond which the ego has left the road
   bool stop_on_collision = true;

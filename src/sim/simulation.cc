@@ -165,6 +165,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   if (mode == Mode::kSrpt) {
     teleop::NmpcConfig nc;
     nc.horizon_s = sc.srpt_horizon_s;
+    nc.stage_cost_times_dt = sc.srpt_cost_scaling == "acados";
     nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
     nc.steer_max_deg = vp.steer_max_deg;
     // Reproducibility: a wall-clock deadline would make the applied plan depend on the

@@ -47,6 +47,7 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_DOUBLE_EQ(sc.SpeedKmh("srpt"), 20.0);
   EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
+  EXPECT_EQ(sc.srpt_cost_scaling, "sum");  // eq. (cost0) as written (docs/nmpc.md)
 }
 
 TEST(Scenario, ManeuverProfiles) {
@@ -98,6 +99,7 @@ TEST(Scenario, RejectsBadInputNamingTheField) {
   ExpectError(Base() + "network:\n  downlink: {model: pareto}\n", "network.downlink.model: 'pareto' is not one of");
   ExpectError(Base() + "network:\n  uplink: {model: trace, file: /nonexistent.csv}\n", "network.uplink.file: file not found");
   ExpectError("name: t\nsumo:\n  net: /nonexistent/x.net.xml\n", "sumo.net: file not found");
+  ExpectError(Base() + "srpt: {cost_scaling: scaled}\n", "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
   ExpectError(Base() + "sumo2: 1\n", "sumo2");
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
 }

@@ -345,6 +345,38 @@ TEST(Nmpc, ConstraintsRespectedInEverySolution) {
 }
 
 // Unreachable poses give a status, never an exception, and no NaN in a usable plan.
+// The acados cost convention (stage terms times h) is the same optimum as the unscaled sum
+// with the terminal weights times 1 / h = N / T = 50: both solves give the same plan (to
+// Ipopt's tolerance, 1e-6 on the inputs; the two NLPs differ only in how the product
+// 50 * P is rounded). Against the unscaled sum with the Appendix weights, the terminal
+// residual weighs 50x more, so on a reachable lateral target (0.3 m at 6 m, heading 0.1 rad)
+// the end point lies closer to the spline: measured 0.4 mm against 25 mm (lateral residual).
+TEST(Nmpc, AcadosCostScalingEqualsTerminalWeightsTimesN) {
+  const NmpcProblem prob = Straight(5.56, Pose2{6.0, 0.3, 0.1}, 5.56);
+  NmpcConfig acados = TestConfig();
+  acados.stage_cost_times_dt = true;
+  NmpcConfig heavy = TestConfig();
+  heavy.p_lateral *= heavy.num_intervals / heavy.horizon_s;
+  heavy.p_heading *= heavy.num_intervals / heavy.horizon_s;
+  Nmpc a(SingleTrackParams::Paper(), acados), h(SingleTrackParams::Paper(), heavy), s(SingleTrackParams::Paper(), TestConfig());
+  const NmpcResult ra = a.Solve(prob), rh = h.Solve(prob), rs = s.Solve(prob);
+  ASSERT_TRUE(IsUsable(ra.status) && IsUsable(rh.status) && IsUsable(rs.status)) << ra.reason << rh.reason << rs.reason;
+  for (std::size_t k = 0; k < ra.inputs.size(); ++k) {
+    EXPECT_NEAR(ra.inputs[k][vs::kSteerRate], rh.inputs[k][vs::kSteerRate], 1e-6) << k;
+    EXPECT_NEAR(ra.inputs[k][vs::kAccel], rh.inputs[k][vs::kAccel], 1e-6) << k;
+  }
+  const CubicSpline spline = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, prob.target_V.yaw, 0.0);
+  auto lateral_residual = [&](const NmpcResult& r) {
+    const auto& xN = r.states.back();
+    return std::abs(spline.Value(xN[vs::kPosX]) - xN[vs::kPosY]);
+  };
+  RecordProperty("residual_acados_m", std::to_string(lateral_residual(ra)));
+  RecordProperty("residual_sum_m", std::to_string(lateral_residual(rs)));
+  EXPECT_LT(lateral_residual(ra), 0.2 * lateral_residual(rs));
+  EXPECT_GT(lateral_residual(rs), 0.005);  // the unscaled sum trades the end point for input cost
+  ExpectPlanFeasible(ra, prob);
+}
+
 TEST(Nmpc, UnreachablePoseGivesStatus) {
   Nmpc nmpc(SingleTrackParams::Paper(), TestConfig());
   // 3 m ahead, heading 90 deg to the left: tan(psi_ref) is clamped at 80 deg.
