@@ -434,7 +434,8 @@ class Nmpc::Nlp : public Ipopt::TNLP {
     double r1, r2, J1[3], J2[3];  // over (x_N, y_N, psi_N)
     TerminalResiduals(w, &r1, &r2, J1, J2);
     for (const auto& [a, b] : kTerminalPairs)
-      v[e++] = obj_factor * c_.TerminalCostScale() * 2.0 * (c_.p_lateral * J1[a] * J1[b] + c_.p_heading * J2[a] * J2[b]);
+      v[e++] = obj_factor * c_.TerminalCostScale() * 2.0 *
+               (c_.p_lateral * J1[a] * J1[b] + c_.p_heading * J2[a] * J2[b]);
   }
 
   // Generalised Gauss-Newton curvature of the friction ellipse rows (convex-over-nonlinear:

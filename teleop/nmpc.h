@@ -85,9 +85,10 @@ struct NmpcConfig {
   // Appendix weights: R = diag(1, 0.1), Q = 1, P = diag(50, 3).
   double r_steer_rate = 1.0, r_accel = 0.1, q_speed = 1.0;
   double p_lateral = 50.0, p_heading = 3.0;
-  // Stage costs times the interval length h = T / N, as the paper's solver did: acados
-  // scales every stage cost by its time step and the terminal cost by 1 (AcadosOcpOptions
-  // cost_scaling, default [time_steps, 1]), so the cost it minimises with the Appendix
+  // Stage costs times the interval length h = T / N, as acados (the paper's solver) does by
+  // default: it scales every stage cost by its time step and the terminal cost by 1
+  // (AcadosOcpOptions.cost_scaling, default [time_steps, 1]; the paper does not give its
+  // acados version or options), so the cost minimised with the Appendix
   // weights is sum_i h (u_i' R u_i + Q (V_ref - V_i)^2) + r_N' P r_N. false: the stage terms
   // summed unscaled, as eq. (cost0) reads on paper (50x heavier against P at N = 50;
   // docs/nmpc.md compares the two). Implemented as the same optimum divided by h: the
