@@ -30,6 +30,7 @@ struct BenchNmpcOptions {
   std::string hessian = "euler-exact";
   double deadline_ms = 0.0;  // 0: measure the natural solve time
   int repeat = 1;
+  std::vector<std::string> ipopt_options;  // "name value", applied after the NMPC's own
 };
 
 teleop::NmpcHessian ParseHessian(const std::string& s) {
@@ -53,6 +54,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   teleop::NmpcConfig cfg;
   cfg.hessian = ParseHessian(o.hessian);
   cfg.deadline_ms = o.deadline_ms;
+  for (const std::string& line : o.ipopt_options) cfg.ipopt_extra_options += line + "\n";
   teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
   double eval_ms = 0, kkt_ms = 0;
@@ -83,6 +85,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
     status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
   const nlohmann::json out = {{"problems", o.problems},
                               {"hessian", o.hessian},
+                              {"ipopt_options", o.ipopt_options},
                               {"deadline_ms", o.deadline_ms},
                               {"solves", st.solves},
                               {"mean_ms", st.MeanMs()},
@@ -124,6 +127,9 @@ void AddBenchCommand(CLI::App& app) {
   nmpc->add_option("--deadline-ms", o->deadline_ms,
                    "wall-clock stop per solve [ms], 0 = none (default)");
   nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");
+  nmpc->add_option("--ipopt-option", o->ipopt_options,
+                   "extra Ipopt option as \"name value\" (repeatable), applied after the NMPC's own; "
+                   "an option Ipopt rejects is an error");
   nmpc->callback([o] { RunBenchNmpc(*o); });
 }
 
