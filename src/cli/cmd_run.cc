@@ -24,6 +24,7 @@ struct RunArgs {
   bool no_images = false;
   bool gui = false;
   std::string record_nmpc;
+  std::string srpt_cost_scaling;  // empty: the scenario's
 };
 
 std::vector<sim::Mode> ParseModes(const std::string& list) {
@@ -47,6 +48,11 @@ void Run(const RunArgs& a) {
   const auto modes = ParseModes(a.modes);
   sim::Scenario sc = sim::LoadScenario(a.scenario);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
+  if (!a.srpt_cost_scaling.empty()) {
+    if (a.srpt_cost_scaling != "sum" && a.srpt_cost_scaling != "acados")
+      throw InputError("", "--srpt-cost-scaling", "'" + a.srpt_cost_scaling + "' is not one of: sum, acados");
+    sc.srpt_cost_scaling = a.srpt_cost_scaling;
+  }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
   if (!a.quiet) std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n", sc.name.c_str());
@@ -100,6 +106,9 @@ void AddRunCommand(CLI::App& app) {
   run->add_flag("--quiet,-q", args->quiet, "no progress or summary output");
   run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
   run->add_flag("--gui", args->gui, "show the run live in sumo-gui (needs a display; SUMO over libtraci)");
+  run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
+                  "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "
+                  "overrides the scenario's srpt.cost_scaling (docs/nmpc.md)");
   run->add_option("--record-nmpc", args->record_nmpc,
                   "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
   run->callback([args] { Run(*args); });

@@ -76,7 +76,8 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                {"commands_received", r.commands_received}};
   if (r.nmpc) {
     const auto& n = *r.nmpc;
-    j["nmpc"] = {{"solves", n.solves},
+    j["nmpc"] = {{"cost_scaling", r.nmpc_cost_scaling},
+                 {"solves", n.solves},
                  {"mean_ms", Round(n.MeanMs(), 3)},
                  {"p50_ms", Round(n.PercentileMs(50), 3)},
                  {"p99_ms", Round(n.PercentileMs(99), 3)},
@@ -152,7 +153,7 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
     const auto& n = *r.nmpc;
     std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50), n.PercentileMs(99),
                   n.MaxMs());
-    md << "\nNMPC (" << ModeName(r.mode) << "): " << n.solves << " solves, mean/p50/p99/max " << buf
+    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << r.nmpc_cost_scaling << "): " << n.solves << " solves, mean/p50/p99/max " << buf
        << " ms, failures " << n.failures << ", fallbacks " << n.fallbacks << "\n";
   }
   return md.str();

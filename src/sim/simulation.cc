@@ -361,7 +361,10 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   res.sim_s = ToSeconds(t);
   for (const auto& r : world.sections) res.sections.push_back({r, ComputeRangeMetrics(res.trajectory, r.start_m, r.end_m)});
   res.overall = ComputeRangeMetrics(res.trajectory, world.start_s, world.end_s);
-  if (srpt) res.nmpc = srpt->Stats();
+  if (srpt) {
+    res.nmpc = srpt->Stats();
+    res.nmpc_cost_scaling = sc.srpt_cost_scaling;
+  }
   res.wall_s = Seconds(Clock::now() - wall_start);
   res.time.other_s = std::max(0.0, res.wall_s - res.time.plant_s - res.time.sumo_s - res.time.control_s - res.time.nmpc_s);
   return res;

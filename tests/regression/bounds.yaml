@@ -1,12 +1,15 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-13 12:11 UTC at commit c6b3ead.
+# Last re-baselined 2026-12-16 14:31 UTC at commit 5ef9386.
 margin:
   factor: 1.25
   offset_m: 0.01
   reason: >
-    bound = measured x 1.25 + 0.01 m, rounded up to 1 mm. Runs are deterministic for a seed, so the margin is not for noise: it admits small, harmless changes (e.g. solver tolerance, plant refinements) while a 25 % loss of tracking, or 1 cm on a section that is tracked to a few cm, fails and asks for a deliberate re-baseline.
+    bound = measured x 1.25 + 0.01 m, rounded up to 1 mm. Runs are deterministic for a seed,
+    so the margin is not for noise: it admits small, harmless changes (e.g. solver
+    tolerance, plant refinements) while a 25 % loss of tracking, or 1 cm on a section that
+    is tracked to a few cm, fails and asks for a deliberate re-baseline.
 runs:
   - key: paper_nodelay
     scenario: scenarios/paper_track.yaml
@@ -27,7 +30,8 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 4: delayed at the scenario's 12 km/h (the paper's speed for this mode) completes.
+      issue 4: delayed at the scenario's 12 km/h (the paper's speed for this mode)
+      completes.
     outcome: finished
     measured_rms_m: {A: 0.0838, B: 0.1035, C: 0.0668, D: 0.0739, E: 0.1434, F: 0.0658, overall: 0.0738}
     max_rms_m: {A: 0.115, B: 0.14, C: 0.094, D: 0.103, E: 0.19, F: 0.093, overall: 0.103}
@@ -39,7 +43,8 @@ runs:
     seed: 1
     check_rms: false
     reason: >
-      issue 4: delayed at 20 km/h is unstable (paper); expected to leave the road, so no RMS bound, only the measurement.
+      issue 4: delayed at 20 km/h is unstable (paper); expected to leave the road, so no RMS
+      bound, only the measurement.
     outcome: left_road
     measured_rms_m: {A: 0.0723, B: 0.1588, C: 1.1244, D: 0.0, E: 0.0, F: 0.0, overall: 0.375}
     min_speed_ratio: {A: 0.9965, B: 0.9907, C: 0.9926}
@@ -67,6 +72,20 @@ runs:
     measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.092, overall: 0.0596}
     max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
     min_speed_ratio: {A: 0.9993, B: 0.9991, C: 0.9997, D: 1.0007, E: 0.9898, F: 1.0005}
+  - key: paper_srpt_acados
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    srpt_cost_scaling: acados
+    check_rms: true
+    reason: >
+      docs/nmpc.md: srpt with acados' cost convention (stage costs times h) completes every
+      section under bounds.
+    outcome: finished
+    measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0502, D: 0.0156, E: 0.0503, F: 0.0558, overall: 0.0349}
+    max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
+    min_speed_ratio: {A: 0.9992, B: 0.9989, C: 0.997, D: 1.0006, E: 0.9887, F: 1.0002}
   - key: urban_nodelay
     scenario: scenarios/urban.yaml
     mode: nodelay

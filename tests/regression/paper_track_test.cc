@@ -164,6 +164,33 @@ TEST(PaperTrackSrpt, SpeedInDoubleLaneChangeAndSlalomMatchesBaseline) {
   }
 }
 
+// srpt with acados' cost convention (`srpt.cost_scaling: acados`, docs/nmpc.md: the stage
+// costs times h, as the paper's solver minimises eq. cost0 by default). It completes under
+// its bounds with no solver failure, and the terminal pose weighing 50x more shows: it is
+// below the default srpt in every section A-F and overall (measured overall 0.035 against
+// 0.060 m), below smith in A-E (C 0.050 vs 0.277, D 0.016 vs 0.044, E 0.050 vs 0.174).
+// FINDING: still not below smith in F (0.056 vs 0.049 m), recorded, not asserted either way
+// beyond its bound; and still no slow-down in C and F (min speed ratio held to baseline).
+TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
+  const RunDigest& ac = GetRun(B(), "paper_srpt_acados");
+  const RunDigest& sum = GetRun(B(), "paper_srpt");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  EXPECT_EQ(ac.outcome, "finished");
+  EXPECT_EQ(ac.collisions, 0);
+  EXPECT_GT(ac.nmpc_solves, 5000);
+  EXPECT_EQ(ac.nmpc_failures, 0);
+  EXPECT_EQ(ac.nmpc_safe_stops, 0);
+  ExpectUnderBounds("paper_srpt_acados");
+  for (const std::string& id : kSections) EXPECT_LT(ac.Section(id).rms_m, sum.Section(id).rms_m) << id;
+  EXPECT_LT(ac.overall_rms_m, 0.8 * sum.overall_rms_m);
+  for (const std::string id : {"A", "B", "C", "D", "E"})
+    EXPECT_LT(ac.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
+  std::printf("slalom F: srpt (acados cost) %.4f m, smith %.4f m\n", ac.Section("F").rms_m, smith.Section("F").rms_m);
+  const RunBounds& rb = B().Run("paper_srpt_acados");
+  for (const std::string id : {"C", "F"})
+    EXPECT_NEAR(ac.Section(id).min_speed_mps / KmhToMps(ac.speed_kmh), rb.min_speed_ratio.at(id), 0.02) << id;
+}
+
 // Paper: nodelay below both. Against smith it holds in every section and overall (measured
 // overall 0.092 vs 0.117).
 TEST(PaperTrackNoDelay, BelowSmithInEverySectionAndOverall) {

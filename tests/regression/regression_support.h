@@ -49,6 +49,7 @@ struct RunSpec {
   sim::Mode mode = sim::Mode::kNoDelay;
   std::optional<double> speed_kmh;  // overrides the scenario's per-mode speed
   std::uint64_t seed = 1;
+  std::optional<std::string> srpt_cost_scaling;  // overrides the scenario's srpt.cost_scaling
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -172,6 +173,7 @@ inline std::string FileContents(const std::string& path) {
 inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   sim::Scenario sc = sim::LoadScenario(SourcePath(spec.scenario));
   sc.seed = spec.seed;
+  if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *spec.srpt_cost_scaling;
   return sc;
 }
 
@@ -184,7 +186,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
     material += std::to_string(std::filesystem::last_write_time(exe, ec).time_since_epoch().count());
   }
   material += "|" + spec.key + "|" + spec.scenario + "|" + sim::ModeName(spec.mode) + "|" +
-              (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" + std::to_string(spec.seed);
+              (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" + std::to_string(spec.seed) +
+              "|" + spec.srpt_cost_scaling.value_or("scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -263,6 +266,7 @@ inline Bounds LoadBounds() {
     rb.spec.mode = *mode;
     if (n["speed_kmh"] && !n["speed_kmh"].IsNull()) rb.spec.speed_kmh = n["speed_kmh"].as<double>();
     rb.spec.seed = n["seed"].as<std::uint64_t>();
+    if (n["srpt_cost_scaling"]) rb.spec.srpt_cost_scaling = n["srpt_cost_scaling"].as<std::string>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");
