@@ -313,6 +313,11 @@ TEST_F(CliErrors, NegativeSpeedOption) {
   ExpectOneLineError(r, {"--speed-kmh", "(0, 150]"});
 }
 
+TEST_F(CliErrors, UnknownSrptCostScaling) {
+  const auto r = RunScenario(base_, "--srpt-cost-scaling scaled");
+  ExpectOneLineError(r, {"--srpt-cost-scaling", "'scaled' is not one of: sum, acados"});
+}
+
 TEST_F(CliErrors, MissingScenarioOption) {
   const auto r = RunCli("run --mode nodelay --no-images -q");
   ExpectOneLineError(r, {"--scenario", "required"});
