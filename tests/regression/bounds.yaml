@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-16 14:31 UTC at commit 5ef9386.
+# Last re-baselined 2026-12-16 14:54 UTC at commit 9b08f91.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -86,6 +86,32 @@ runs:
     measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0502, D: 0.0156, E: 0.0503, F: 0.0558, overall: 0.0349}
     max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
     min_speed_ratio: {A: 0.9992, B: 0.9989, C: 0.997, D: 1.0006, E: 0.9887, F: 1.0002}
+  - key: paper_srpt_acados_30
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: 30.0
+    seed: 1
+    srpt_cost_scaling: acados
+    check_rms: true
+    reason: >
+      issue 5 (slows down where the steer-rate limit binds): at 30 km/h srpt with acados'
+      cost convention completes and trades speed for steering time in C and F.
+    outcome: finished
+    measured_rms_m: {A: 0.0495, B: 0.0638, C: 0.0731, D: 0.0449, E: 0.1183, F: 0.0957, overall: 0.066}
+    max_rms_m: {A: 0.072, B: 0.09, C: 0.102, D: 0.067, E: 0.158, F: 0.13, overall: 0.093}
+    min_speed_ratio: {A: 0.9981, B: 0.9964, C: 0.8898, D: 0.9989, E: 0.9926, F: 0.6973}
+  - key: paper_smith_30
+    scenario: scenarios/paper_track.yaml
+    mode: smith
+    speed_kmh: 30.0
+    seed: 1
+    check_rms: false
+    reason: >
+      smith at 30 km/h for comparison with srpt there; expected to leave the road in C, so
+      no RMS bound, only the measurement.
+    outcome: left_road
+    measured_rms_m: {A: 0.0444, B: 0.17, C: 1.2921, D: 0.0, E: 0.0, F: 0.0, overall: 0.4511}
+    min_speed_ratio: {A: 0.995, B: 0.9878, C: 0.9942}
   - key: urban_nodelay
     scenario: scenarios/urban.yaml
     mode: nodelay

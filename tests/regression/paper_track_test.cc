@@ -191,6 +191,38 @@ TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
     EXPECT_NEAR(ac.Section(id).min_speed_mps / KmhToMps(ac.speed_kmh), rb.min_speed_ratio.at(id), 0.02) << id;
 }
 
+// Issue 5 / paper Section III: "wherever the steer-rate requirement exceeds actuator
+// limitation, NMPC moderates the vehicle speed ... clearly observed in C and F". At 20 km/h
+// neither cost convention slows down here (above). At 30 km/h the double lane change needs
+// ~19 deg/s and the slalom ~16 deg/s of steer rate (L y''' V grows with V), and srpt with
+// acados' cost convention does what the paper describes: the steer rate saturates at
+// 10 deg/s in C and F and the NMPC slows to 0.890 V_ref in C and 0.697 V_ref in F, while in
+// A and D (rate limit not binding) it keeps >= 0.998 V_ref. It completes every section
+// (overall 0.066 m) where smith at 30 km/h leaves the road in C. (The printed-sum cost at
+// 30 km/h: no slow-down, min 0.995 V_ref, overall 0.131 m; docs/nmpc.md.) Thresholds: "slows"
+// is below 0.95 V_ref, well outside the cruise ripple (< 1 % in A-E at 20 km/h); "keeps" is
+// above 0.99 V_ref.
+TEST(PaperTrackSrptAcadosCost, SlowsDownWhereTheSteerRateLimitBindsAtThirtyKmh) {
+  const RunDigest& ac = GetRun(B(), "paper_srpt_acados_30");
+  const RunDigest& smith = GetRun(B(), "paper_smith_30");
+  EXPECT_EQ(ac.outcome, "finished");
+  EXPECT_EQ(ac.collisions, 0);
+  // Measured 4 failed solves of 4351, each covered by
+  // the shifted-plan fallback; never the 10 in a row that would make a safe stop.
+  std::printf("srpt (acados cost) 30 km/h: %d solves, %d failures\n", ac.nmpc_solves, ac.nmpc_failures);
+  EXPECT_LE(ac.nmpc_failures, 10);
+  EXPECT_EQ(ac.nmpc_safe_stops, 0);
+  ExpectUnderBounds("paper_srpt_acados_30");
+  const double v_ref = KmhToMps(ac.speed_kmh);
+  for (const std::string id : {"C", "F"}) {
+    const double ratio = ac.Section(id).min_speed_mps / v_ref;
+    std::printf("srpt (acados cost) 30 km/h section %s: min speed %.4f V_ref\n", id.c_str(), ratio);
+    EXPECT_LT(ratio, 0.95) << "section " << id;
+  }
+  for (const std::string id : {"A", "D"}) EXPECT_GT(ac.Section(id).min_speed_mps / v_ref, 0.99) << "section " << id;
+  EXPECT_EQ(smith.outcome, "left_road");
+}
+
 // Paper: nodelay below both. Against smith it holds in every section and overall (measured
 // overall 0.092 vs 0.117).
 TEST(PaperTrackNoDelay, BelowSmithInEverySectionAndOverall) {
