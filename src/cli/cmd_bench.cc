@@ -111,7 +111,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "JSON benchmarks (NMPC solve times)");
+  CLI::App* bench = app.add_subcommand("bench", "JSON benchmarks: whole closed-loop runs per mode (run) and replayed NMPC solves (nmpc)");
   bench->require_subcommand(1);
   AddBenchRunSubcommand(bench);  // cmd_bench_run.cc: `bench run`
 
