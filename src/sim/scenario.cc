@@ -284,6 +284,10 @@ Scenario LoadScenario(const std::string& path) {
     const YamlReader sr = root.Child("srpt");
     sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling"});
     sc.srpt_horizon_s = sr.InRange("horizon_s", 0.1, 5.0, 1.0);
+    // N = horizon / 20 ms intervals (the 50 Hz NMPC period, src/sim/simulation.cc).
+    const double intervals = sc.srpt_horizon_s / 0.02;
+    if (std::abs(intervals - std::round(intervals)) > 1e-6)
+      sr.Fail("horizon_s", "must be a whole multiple of the 0.02 s NMPC period (e.g. 0.5, 1.0, 1.5)");
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
     sc.srpt_cost_scaling = sr.Enum("cost_scaling", {"sum", "acados"}, "sum");
   }

@@ -165,6 +165,10 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   if (mode == Mode::kSrpt) {
     teleop::NmpcConfig nc;
     nc.horizon_s = sc.srpt_horizon_s;
+    // The NMPC runs every 20 ms (paper: 50 Hz, N = 50 over 1 s) and its warm start shifts by
+    // one interval per update, so the interval stays 20 ms and N follows the horizon
+    // (LoadScenario admits only horizons that are whole multiples of 20 ms).
+    nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::SrptConfig{}.update_period_s));
     nc.stage_cost_times_dt = sc.srpt_cost_scaling == "acados";
     nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
     nc.steer_max_deg = vp.steer_max_deg;

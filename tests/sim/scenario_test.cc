@@ -99,6 +99,9 @@ TEST(Scenario, RejectsBadInputNamingTheField) {
   ExpectError(Base() + "network:\n  downlink: {model: pareto}\n", "network.downlink.model: 'pareto' is not one of");
   ExpectError(Base() + "network:\n  uplink: {model: trace, file: /nonexistent.csv}\n", "network.uplink.file: file not found");
   ExpectError("name: t\nsumo:\n  net: /nonexistent/x.net.xml\n", "sumo.net: file not found");
+  // A horizon that is not whole 20 ms NMPC intervals used to pass the loader and fail at run
+  // time in the SRPT controller, without naming the file.
+  ExpectError(Base() + "srpt: {horizon_s: 0.55}\n", "srpt.horizon_s: must be a whole multiple of the 0.02 s");
   ExpectError(Base() + "srpt: {cost_scaling: scaled}\n", "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
   ExpectError(Base() + "sumo2: 1\n", "sumo2");
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
