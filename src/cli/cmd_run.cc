@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <cmath>
 #include <sstream>
 
 #include "src/cli/commands.h"
@@ -25,6 +26,7 @@ struct RunArgs {
   bool gui = false;
   std::string record_nmpc;
   std::string srpt_cost_scaling;  // empty: the scenario's
+  double srpt_horizon_s = -1;     // < 0: the scenario's
 };
 
 std::vector<sim::Mode> ParseModes(const std::string& list) {
@@ -52,6 +54,12 @@ void Run(const RunArgs& a) {
     if (a.srpt_cost_scaling != "sum" && a.srpt_cost_scaling != "acados")
       throw InputError("", "--srpt-cost-scaling", "'" + a.srpt_cost_scaling + "' is not one of: sum, acados");
     sc.srpt_cost_scaling = a.srpt_cost_scaling;
+  }
+  if (a.srpt_horizon_s != -1) {
+    const double n = a.srpt_horizon_s / 0.02;
+    if (!(a.srpt_horizon_s >= 0.1 && a.srpt_horizon_s <= 5.0) || std::abs(n - std::round(n)) > 1e-6)
+      throw InputError("", "--srpt-horizon-s", "must be in [0.1, 5] s and a whole multiple of the 0.02 s NMPC period");
+    sc.srpt_horizon_s = a.srpt_horizon_s;
   }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
@@ -109,6 +117,9 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
                   "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "
                   "overrides the scenario's srpt.cost_scaling (docs/nmpc.md)");
+  run->add_option("--srpt-horizon-s", args->srpt_horizon_s,
+                  "srpt: NMPC horizon [s], a multiple of 0.02 s; overrides the scenario's srpt.horizon_s "
+                  "(the pose selector looks ahead by the same horizon)");
   run->add_option("--record-nmpc", args->record_nmpc,
                   "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
   run->callback([args] { Run(*args); });

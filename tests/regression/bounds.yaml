@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-16 14:54 UTC at commit 9b08f91.
+# Last re-baselined 2026-12-16 15:14 UTC at commit 42d6103.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -112,6 +112,21 @@ runs:
     outcome: left_road
     measured_rms_m: {A: 0.0444, B: 0.17, C: 1.2921, D: 0.0, E: 0.0, F: 0.0, overall: 0.4511}
     min_speed_ratio: {A: 0.995, B: 0.9878, C: 0.9942}
+  - key: paper_srpt_acados_h05
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    srpt_cost_scaling: acados
+    srpt_horizon_s: 0.5
+    check_rms: true
+    reason: >
+      docs/nmpc.md (why srpt loses F): with a 0.5 s horizon and acados' cost convention srpt
+      completes every section under bounds.
+    outcome: finished
+    measured_rms_m: {A: 0.0127, B: 0.0163, C: 0.0133, D: 0.0107, E: 0.0361, F: 0.0179, overall: 0.0159}
+    max_rms_m: {A: 0.026, B: 0.031, C: 0.027, D: 0.024, E: 0.056, F: 0.033, overall: 0.03}
+    min_speed_ratio: {A: 0.9986, B: 0.9975, C: 0.9852, D: 1.0003, E: 0.9868, F: 0.9996}
   - key: urban_nodelay
     scenario: scenarios/urban.yaml
     mode: nodelay

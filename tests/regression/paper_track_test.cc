@@ -223,6 +223,27 @@ TEST(PaperTrackSrptAcadosCost, SlowsDownWhereTheSteerRateLimitBindsAtThirtyKmh) 
   EXPECT_EQ(smith.outcome, "left_road");
 }
 
+// Why srpt loses the slalom at the paper's 1 s horizon (docs/nmpc.md): the target pose is
+// ~5.6 m ahead, a fifth of the 30 m wavelength, and only the end point is asked to lie on the
+// spline, so the car cuts the slalom like a preview controller. With a 0.5 s horizon
+// (N = 25, target ~2.8 m ahead) and acados' cost convention, srpt is below 0.9 x smith in
+// every section including F (measured F 0.018 against 0.049 m; overall 0.016 against 0.117)
+// and its F error is less than half the 1 s horizon's (0.056 m). The paper's claim for F holds
+// here only at this shorter horizon; the shipped scenarios keep the paper's 1 s.
+TEST(PaperTrackSrptShortHorizon, BeatsSmithInEverySectionIncludingTheSlalom) {
+  const RunDigest& h05 = GetRun(B(), "paper_srpt_acados_h05");
+  const RunDigest& h10 = GetRun(B(), "paper_srpt_acados");
+  const RunDigest& smith = GetRun(B(), "paper_smith");
+  EXPECT_EQ(h05.outcome, "finished");
+  EXPECT_EQ(h05.collisions, 0);
+  EXPECT_EQ(h05.nmpc_failures, 0);
+  EXPECT_EQ(h05.nmpc_safe_stops, 0);
+  ExpectUnderBounds("paper_srpt_acados_h05");
+  for (const std::string& id : kSections)
+    EXPECT_LT(h05.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
+  EXPECT_LT(h05.Section("F").rms_m, 0.5 * h10.Section("F").rms_m);
+}
+
 // Paper: nodelay below both. Against smith it holds in every section and overall (measured
 // overall 0.092 vs 0.117).
 TEST(PaperTrackNoDelay, BelowSmithInEverySectionAndOverall) {

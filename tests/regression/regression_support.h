@@ -50,6 +50,7 @@ struct RunSpec {
   std::optional<double> speed_kmh;  // overrides the scenario's per-mode speed
   std::uint64_t seed = 1;
   std::optional<std::string> srpt_cost_scaling;  // overrides the scenario's srpt.cost_scaling
+  std::optional<double> srpt_horizon_s;          // overrides the scenario's srpt.horizon_s
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -174,6 +175,7 @@ inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   sim::Scenario sc = sim::LoadScenario(SourcePath(spec.scenario));
   sc.seed = spec.seed;
   if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *spec.srpt_cost_scaling;
+  if (spec.srpt_horizon_s) sc.srpt_horizon_s = *spec.srpt_horizon_s;
   return sc;
 }
 
@@ -187,7 +189,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
   }
   material += "|" + spec.key + "|" + spec.scenario + "|" + sim::ModeName(spec.mode) + "|" +
               (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" + std::to_string(spec.seed) +
-              "|" + spec.srpt_cost_scaling.value_or("scenario");
+              "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
+              (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -267,6 +270,7 @@ inline Bounds LoadBounds() {
     if (n["speed_kmh"] && !n["speed_kmh"].IsNull()) rb.spec.speed_kmh = n["speed_kmh"].as<double>();
     rb.spec.seed = n["seed"].as<std::uint64_t>();
     if (n["srpt_cost_scaling"]) rb.spec.srpt_cost_scaling = n["srpt_cost_scaling"].as<std::string>();
+    if (n["srpt_horizon_s"]) rb.spec.srpt_horizon_s = n["srpt_horizon_s"].as<double>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");
