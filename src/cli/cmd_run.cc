@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <cmath>
 #include <sstream>
 
 #include "src/cli/commands.h"
@@ -51,14 +50,14 @@ void Run(const RunArgs& a) {
   sim::Scenario sc = sim::LoadScenario(a.scenario);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   if (!a.srpt_cost_scaling.empty()) {
-    if (a.srpt_cost_scaling != "sum" && a.srpt_cost_scaling != "acados")
+    const auto& allowed = sim::SrptCostScalings();
+    if (std::find(allowed.begin(), allowed.end(), a.srpt_cost_scaling) == allowed.end())
       throw InputError("", "--srpt-cost-scaling", "'" + a.srpt_cost_scaling + "' is not one of: sum, acados");
     sc.srpt_cost_scaling = a.srpt_cost_scaling;
   }
   if (a.srpt_horizon_s != -1) {
-    const double n = a.srpt_horizon_s / 0.02;
-    if (!(a.srpt_horizon_s >= 0.1 && a.srpt_horizon_s <= 5.0) || std::abs(n - std::round(n)) > 1e-6)
-      throw InputError("", "--srpt-horizon-s", "must be in [0.1, 5] s and a whole multiple of the 0.02 s NMPC period");
+    if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
+      throw InputError("", "--srpt-horizon-s", why);
     sc.srpt_horizon_s = a.srpt_horizon_s;
   }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))

@@ -144,6 +144,19 @@ double Scenario::SpeedKmh(const std::string& mode) const {
   return it == mode_speed_kmh.end() ? speed_kmh : it->second;
 }
 
+std::string SrptHorizonProblem(double horizon_s) {
+  if (!(horizon_s >= 0.1 && horizon_s <= 5.0)) return "must be in [0.1, 5] s";
+  const double intervals = horizon_s / kSrptPeriodS;
+  if (std::abs(intervals - std::round(intervals)) > 1e-6)
+    return "must be a whole multiple of the 0.02 s NMPC period (e.g. 0.5, 1.0, 1.5)";
+  return "";
+}
+
+const std::vector<std::string>& SrptCostScalings() {
+  static const std::vector<std::string> kValues = {"sum", "acados"};
+  return kValues;
+}
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::FromFile(path);
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections", "road",
@@ -283,13 +296,10 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");
     sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling"});
-    sc.srpt_horizon_s = sr.InRange("horizon_s", 0.1, 5.0, 1.0);
-    // N = horizon / 20 ms intervals (the 50 Hz NMPC period, src/sim/simulation.cc).
-    const double intervals = sc.srpt_horizon_s / 0.02;
-    if (std::abs(intervals - std::round(intervals)) > 1e-6)
-      sr.Fail("horizon_s", "must be a whole multiple of the 0.02 s NMPC period (e.g. 0.5, 1.0, 1.5)");
+    sc.srpt_horizon_s = sr.Number("horizon_s", 1.0);
+    if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty()) sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
-    sc.srpt_cost_scaling = sr.Enum("cost_scaling", {"sum", "acados"}, "sum");
+    sc.srpt_cost_scaling = sr.Enum("cost_scaling", SrptCostScalings(), "sum");
   }
   if (root.Has("end")) {
     const YamlReader end = root.Child("end");

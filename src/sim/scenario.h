@@ -110,4 +110,13 @@ struct Scenario {
 // Throws InputError(file, field, message) on any problem; never returns a half-read scenario.
 Scenario LoadScenario(const std::string& path);
 
+// SRPT settings shared by the scenario loader and `teleopsim run`'s overrides. The NMPC runs
+// every kSrptPeriodS (paper: 50 Hz) and its warm start shifts by one interval per update, so
+// its interval is kSrptPeriodS and N = horizon / kSrptPeriodS.
+inline constexpr double kSrptPeriodS = 0.02;
+// Why horizon_s is unusable ("" if it is usable): outside [0.1, 5] s or not whole intervals.
+std::string SrptHorizonProblem(double horizon_s);
+// The values of srpt.cost_scaling / --srpt-cost-scaling.
+const std::vector<std::string>& SrptCostScalings();
+
 }  // namespace teleopsim::sim

@@ -165,10 +165,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   if (mode == Mode::kSrpt) {
     teleop::NmpcConfig nc;
     nc.horizon_s = sc.srpt_horizon_s;
-    // The NMPC runs every 20 ms (paper: 50 Hz, N = 50 over 1 s) and its warm start shifts by
-    // one interval per update, so the interval stays 20 ms and N follows the horizon
-    // (LoadScenario admits only horizons that are whole multiples of 20 ms).
-    nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::SrptConfig{}.update_period_s));
+    // One NMPC interval per update (scenario.h, kSrptPeriodS): N = 50 for the paper's 1 s.
+    nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / kSrptPeriodS));
     nc.stage_cost_times_dt = sc.srpt_cost_scaling == "acados";
     nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
     nc.steer_max_deg = vp.steer_max_deg;
@@ -178,6 +176,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     // and `bench nmpc` checks the real-time budget. docs/nmpc.md.
     nc.deadline_ms = 0.0;
     teleop::SrptConfig rc;
+    rc.update_period_s = kSrptPeriodS;
     rc.pose_timeout_s = sc.srpt_pose_timeout_s;
     rc.time_budget_ms = 0.0;
     rc.record_path = options.nmpc_record_path;

@@ -38,6 +38,19 @@ void ExpectUnderBounds(const std::string& key) {
   EXPECT_LE(d.overall_rms_m, rb.max_rms_m.at("overall")) << key << " overall";
 }
 
+// An srpt run that finished cleanly: no collision, under its bounds, an NMPC solve every
+// 20 ms (at least 98 % of sim_s / 0.02 s: none before the first pose arrives, ~0.3 s),
+// at most max_failures failed solves and no safe stop.
+void ExpectSrptFinishedCleanly(const std::string& key, int max_failures = 0) {
+  const RunDigest& d = GetRun(B(), key);
+  EXPECT_EQ(d.outcome, "finished") << key;
+  EXPECT_EQ(d.collisions, 0) << key;
+  EXPECT_GE(d.nmpc_solves, 0.98 * d.sim_s / 0.02) << key;
+  EXPECT_LE(d.nmpc_failures, max_failures) << key;
+  EXPECT_EQ(d.nmpc_safe_stops, 0) << key;
+  ExpectUnderBounds(key);
+}
+
 TEST(PaperTrackNoDelay, CompletesEverySectionWithoutCollisionUnderBounds) {
   const RunDigest& d = GetRun(B(), "paper_nodelay");
   EXPECT_EQ(d.outcome, "finished");
@@ -104,13 +117,7 @@ TEST(PaperTrackSmith, ClearlyBelowDelayedAtTheSameSpeed) {
 }
 
 TEST(PaperTrackSrpt, CompletesEverySectionUnderBoundsWithoutSolverFailures) {
-  const RunDigest& d = GetRun(B(), "paper_srpt");
-  EXPECT_EQ(d.outcome, "finished");
-  EXPECT_EQ(d.collisions, 0);
-  EXPECT_GT(d.nmpc_solves, 5000);  // 50 Hz over ~127 s
-  EXPECT_EQ(d.nmpc_failures, 0);
-  EXPECT_EQ(d.nmpc_safe_stops, 0);
-  ExpectUnderBounds("paper_srpt");
+  ExpectSrptFinishedCleanly("paper_srpt");
 }
 
 // Paper Fig. 10: SRPT below Smith in C (double lane change), D (low adhesion) and E (cross
@@ -175,12 +182,7 @@ TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
   const RunDigest& ac = GetRun(B(), "paper_srpt_acados");
   const RunDigest& sum = GetRun(B(), "paper_srpt");
   const RunDigest& smith = GetRun(B(), "paper_smith");
-  EXPECT_EQ(ac.outcome, "finished");
-  EXPECT_EQ(ac.collisions, 0);
-  EXPECT_GT(ac.nmpc_solves, 5000);
-  EXPECT_EQ(ac.nmpc_failures, 0);
-  EXPECT_EQ(ac.nmpc_safe_stops, 0);
-  ExpectUnderBounds("paper_srpt_acados");
+  ExpectSrptFinishedCleanly("paper_srpt_acados");
   for (const std::string& id : kSections) EXPECT_LT(ac.Section(id).rms_m, sum.Section(id).rms_m) << id;
   EXPECT_LT(ac.overall_rms_m, 0.8 * sum.overall_rms_m);
   for (const std::string id : {"A", "B", "C", "D", "E"})
@@ -205,14 +207,10 @@ TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
 TEST(PaperTrackSrptAcadosCost, SlowsDownWhereTheSteerRateLimitBindsAtThirtyKmh) {
   const RunDigest& ac = GetRun(B(), "paper_srpt_acados_30");
   const RunDigest& smith = GetRun(B(), "paper_smith_30");
-  EXPECT_EQ(ac.outcome, "finished");
-  EXPECT_EQ(ac.collisions, 0);
-  // Measured 4 failed solves of 4351, each covered by
-  // the shifted-plan fallback; never the 10 in a row that would make a safe stop.
+  // Measured 4 failed solves of 4351, each covered by the shifted-plan fallback; never the
+  // 10 in a row that would make a safe stop.
   std::printf("srpt (acados cost) 30 km/h: %d solves, %d failures\n", ac.nmpc_solves, ac.nmpc_failures);
-  EXPECT_LE(ac.nmpc_failures, 10);
-  EXPECT_EQ(ac.nmpc_safe_stops, 0);
-  ExpectUnderBounds("paper_srpt_acados_30");
+  ExpectSrptFinishedCleanly("paper_srpt_acados_30", /*max_failures=*/10);
   const double v_ref = KmhToMps(ac.speed_kmh);
   for (const std::string id : {"C", "F"}) {
     const double ratio = ac.Section(id).min_speed_mps / v_ref;
@@ -234,11 +232,7 @@ TEST(PaperTrackSrptShortHorizon, BeatsSmithInEverySectionIncludingTheSlalom) {
   const RunDigest& h05 = GetRun(B(), "paper_srpt_acados_h05");
   const RunDigest& h10 = GetRun(B(), "paper_srpt_acados");
   const RunDigest& smith = GetRun(B(), "paper_smith");
-  EXPECT_EQ(h05.outcome, "finished");
-  EXPECT_EQ(h05.collisions, 0);
-  EXPECT_EQ(h05.nmpc_failures, 0);
-  EXPECT_EQ(h05.nmpc_safe_stops, 0);
-  ExpectUnderBounds("paper_srpt_acados_h05");
+  ExpectSrptFinishedCleanly("paper_srpt_acados_h05");
   for (const std::string& id : kSections)
     EXPECT_LT(h05.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
   EXPECT_LT(h05.Section("F").rms_m, 0.5 * h10.Section("F").rms_m);
