@@ -31,10 +31,13 @@ inline AutoDiffScalar<typename internal::remove_all<DerType>::type::PlainObject>
 #include <coin/IpIpoptData.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
+#include <coin/IpTNLPAdapter.hpp>
 #include <coin/IpTimingStatistics.hpp>
 #include <nlohmann/json.hpp>
 
 #include "teleop/cubic_spline.h"
+#include "teleop/jet2.h"
+#include "teleop/stage_kkt_ipopt.h"
 #include "vehicle/errors.h"
 
 namespace teleopsim::teleop {
@@ -473,6 +476,27 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   // eq. statesDot) and g_j = z_{k+1,j} - F_j / S_j, lambda' d2g = -h S (d2 sum_j (lambda_j /
   // S_j) f_j) S. The RK4 step's exact Hessian differs by O(h). 45 entries over kCurvedVars.
   int DynamicsCurvature(const double* w, int k, const double* lambda, double* v) const {
+    if (reference_curvature_) return DynamicsCurvatureNested(w, k, lambda, v);
+    using J = Jet2<kNc>;
+    J z[kNz], f[kNx];
+    for (int c = 0; c < kNz; ++c) z[c] = J(w[L_.X(k, 0) + c] * (c < kNx ? kScale[c] : 1.0));
+    for (int q = 0; q < kNc; ++q) {  // seed d/dz_q (physical = scale * NLP variable)
+      const int c = kCurvedVars[q];
+      z[c].g[q] = c < kNx ? kScale[c] : 1.0;
+    }
+    vehicle::SingleTrack9Derivative<J>(p_, prob_.mu_cons, z, z + kNx, f);
+    J::Hess H = J::Hess::Zero();  // packed lower triangle: (a, b <= a) in the order Ipopt gets
+    for (int j = 0; j < kNx; ++j) {
+      const double mu = -c_.dt() * lambda[L_.RowNode(k + 1, j)] / kScale[j];
+      if (mu != 0.0) H += mu * f[j].h;
+    }
+    std::copy(H.data(), H.data() + J::kPacked, v);
+    return J::kPacked;
+  }
+
+  // The same by Eigen's nested AutoDiffScalar over all 9 curved variables: the reference the
+  // Jet2 evaluation is tested against (3.6x slower, docs/nmpc.md).
+  int DynamicsCurvatureNested(const double* w, int k, const double* lambda, double* v) const {
     AdOuter z[kNz], f[kNx];
     for (int c = 0; c < kNz; ++c) {
       const double scale = c < kNx ? kScale[c] : 1.0;
@@ -500,6 +524,9 @@ class Nmpc::Nlp : public Ipopt::TNLP {
       for (int b = 0; b <= a; ++b) v[e++] = H(a, b);
     return e;
   }
+
+  // Tests: evaluate the dynamics curvature by the nested evaluation over all 9 variables.
+  void set_reference_curvature(bool on) { reference_curvature_ = on; }
 
   const std::vector<int>& jac_rows() const { return jac_rows_; }
   const std::vector<int>& jac_cols() const { return jac_cols_; }
@@ -642,6 +669,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   std::vector<double> sol_w_, sol_zl_, sol_zu_, sol_lam_;  // last finalize_solution
   double sol_obj_ = 0;
   bool have_solution_ = false;
+  bool reference_curvature_ = false;  // set_reference_curvature
   int iterations_ = 0;
   double eval_ms_ = 0;
   bool deadline_hit_ = false;
@@ -724,6 +752,12 @@ struct Nmpc::IpoptState {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<Nlp> nlp;
   bool initialized = false;  // OptimizeTNLP called once; afterwards ReOptimizeTNLP
+  KktSolverStats kkt;
+  bool riccati = false;
+#if TELEOPSIM_IPOPT_CUSTOM_KKT
+  Ipopt::SmartPtr<Ipopt::AlgorithmBuilder> builder;  // holds the Riccati KKT solver
+  Ipopt::SmartPtr<Ipopt::NLP> adapter;               // our TNLPAdapter around nlp
+#endif
   bool have_previous = false;  // sol_* hold a solution usable for the warm start
   int shifts_since_solution = 0;  // intervals the stored plan has aged without a new solution
 };
@@ -757,9 +791,41 @@ Nmpc::Nmpc(const vehicle::SingleTrackParams& params, const NmpcConfig& config)
     if (!o.ReadFromStream(*ipopt_->app->Jnlst(), is))
       throw InputError("nmpc", "ipopt_extra_options", "Ipopt rejected an option");
   }
+#if TELEOPSIM_IPOPT_CUSTOM_KKT
+  if (config_.kkt == NmpcKkt::kRiccati && config_.hessian != NmpcHessian::kLimitedMemory) {
+    // Where each NLP variable sits in the Riccati solver's stage-major vector
+    // [x_0 w_0 ... x_{N-1} w_{N-1} x_N], w_k = (u_k, s_F,k, s_R,k).
+    const Layout& L = ipopt_->nlp->layout();
+    StageLayout sl;
+    sl.N = L.N;
+    sl.z_index.assign(L.n(), -1);
+    constexpr int kStage = kNx + kNu + kAxles;
+    static_assert(kNx == 9 && kNu + kAxles == 4, "StageRiccati<9, 4> is instantiated");
+    for (int k = 0; k <= L.N; ++k)
+      for (int j = 0; j < kNx; ++j) sl.z_index[L.X(k, j)] = k * kStage + j;
+    for (int k = 0; k < L.N; ++k) {
+      for (int j = 0; j < kNu; ++j) sl.z_index[L.U(k, j)] = k * kStage + kNx + j;
+      for (int a = 0; a < kAxles; ++a) sl.z_index[L.S(k, a)] = k * kStage + kNx + kNu + a;
+    }
+    o.SetStringValue("linear_solver", "custom");
+    if (!config_.ipopt_extra_options.empty()) {  // a linear_solver given there wins
+      std::istringstream is(config_.ipopt_extra_options);
+      o.ReadFromStream(*ipopt_->app->Jnlst(), is);
+    }
+    std::string solver;
+    o.GetStringValue("linear_solver", solver, "");
+    if (solver == "custom") {
+      ipopt_->builder = new Ipopt::AlgorithmBuilder(MakeStageKktSolver(std::move(sl), &ipopt_->kkt));
+      ipopt_->riccati = true;
+    }
+  }
+#endif
   const Ipopt::ApplicationReturnStatus st = ipopt_->app->Initialize();
   TELEOPSIM_CHECK(st == Ipopt::Solve_Succeeded, "Ipopt initialisation failed");
 }
+
+const KktSolverStats& Nmpc::kkt_stats() const { return ipopt_->kkt; }
+bool Nmpc::uses_riccati_kkt() const { return ipopt_->riccati; }
 
 Nmpc::~Nmpc() = default;
 
@@ -858,9 +924,23 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     double lin_before = 0;
     if (ipopt_->initialized && Ipopt::IsValid(ipopt_->app->IpoptDataObject()))
       lin_before = ipopt_->app->IpoptDataObject()->TimingStats().PDSystemSolverTotal().TotalCpuTime();
-    const Ipopt::ApplicationReturnStatus st =
-        ipopt_->initialized ? ipopt_->app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(&nlp))
-                            : ipopt_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(&nlp));
+    Ipopt::ApplicationReturnStatus st;
+#if TELEOPSIM_IPOPT_CUSTOM_KKT
+    if (ipopt_->riccati) {
+      // What OptimizeTNLP does, with our algorithm builder (linear_solver = custom).
+      if (!ipopt_->initialized) {
+        ipopt_->adapter = new Ipopt::TNLPAdapter(Ipopt::SmartPtr<Ipopt::TNLP>(&nlp),
+                                                 Ipopt::ConstPtr(ipopt_->app->Jnlst()));
+        st = ipopt_->app->OptimizeNLP(ipopt_->adapter, ipopt_->builder);
+      } else {
+        st = ipopt_->app->ReOptimizeNLP(ipopt_->adapter);
+      }
+    } else
+#endif
+    {
+      st = ipopt_->initialized ? ipopt_->app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(&nlp))
+                               : ipopt_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(&nlp));
+    }
     ipopt_->initialized = true;
     if (Ipopt::IsValid(ipopt_->app->IpoptDataObject())) {
       const double lin =
@@ -964,6 +1044,12 @@ Eigen::MatrixXd NmpcNlpProbe::Hessian(const Eigen::VectorXd& w, const Eigen::Vec
   }
   return H;
 }
+void NmpcNlpProbe::HessianValues(const Eigen::VectorXd& w, const Eigen::VectorXd& lambda,
+                                 double* values) const {
+  nlp_->HessianValues(w.data(), 1.0, lambda.data(), values);
+}
+int NmpcNlpProbe::num_hessian_entries() const { return static_cast<int>(nlp_->hess_rows().size()); }
+void NmpcNlpProbe::set_reference_curvature(bool on) { nlp_->set_reference_curvature(on); }
 Eigen::VectorXd NmpcNlpProbe::Rollout(double steer_rate, double accel) const {
   Eigen::VectorXd w(num_variables());
   nlp_->Rollout(steer_rate, accel, 0.1, w.data());

@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include "teleop/stage_kkt.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::teleop {
@@ -74,6 +75,15 @@ enum class NmpcHessian {
   kLimitedMemory,  // Ipopt's L-BFGS (for comparison; fails often, see the Ipopt note)
 };
 
+// Who solves Ipopt's KKT (augmented) systems (docs/nmpc.md, "Structured KKT solver").
+enum class NmpcKkt {
+  // Stage-wise Riccati elimination (teleop/stage_kkt.h) plugged into Ipopt as its
+  // augmented-system solver; same Ipopt iterations, no MUMPS symbolic analysis per solve.
+  // Needs Ipopt 3.11.9 (teleop/ipopt_abi.h); with any other version it is MUMPS.
+  kRiccati,
+  kMumps,  // Ipopt's own path: MUMPS on the whole sparse system
+};
+
 struct NmpcConfig {
   int num_intervals = 50;      // N (paper)
   double horizon_s = 1.0;      // T (paper)
@@ -98,6 +108,7 @@ struct NmpcConfig {
   bool stage_cost_times_dt = false;
   double ellipse_penalty = 1000.0;     // rho of the soft friction ellipse [cost / (mu^2)]
   NmpcHessian hessian = NmpcHessian::kEulerExact;
+  NmpcKkt kkt = NmpcKkt::kRiccati;  // kLimitedMemory always uses MUMPS
   // Ipopt settings (docs/nmpc.md and /work/shared/notes/ipopt-3.11.md for the reasons).
   int max_iter = 50;
   double tol = 1e-4;           // scaled NLP error; 1e-6 cost 2.4x the iterations (docs/nmpc.md)
@@ -167,6 +178,10 @@ class Nmpc {
 
   const NmpcConfig& config() const { return config_; }
   const vehicle::SingleTrackParams& params() const { return params_; }
+  // What the KKT solver did over all solves so far (zero with MUMPS).
+  const KktSolverStats& kkt_stats() const;
+  // True if Ipopt's KKT systems go to the Riccati solver (config kRiccati and Ipopt 3.11.9).
+  bool uses_riccati_kkt() const;
 
  private:
   friend class NmpcNlpProbe;
@@ -194,6 +209,12 @@ class NmpcNlpProbe {
   // Hessian of the Lagrangian as given to Ipopt (config's approximation), full symmetric;
   // lambda = multipliers of the constraints (used by kGaussNewtonKinematic only).
   Eigen::MatrixXd Hessian(const Eigen::VectorXd& w, const Eigen::VectorXd& lambda) const;
+  // The Hessian's sparse values (Ipopt's triplet order), as eval_h fills them.
+  void HessianValues(const Eigen::VectorXd& w, const Eigen::VectorXd& lambda, double* values) const;
+  int num_hessian_entries() const;
+  // Evaluate the dynamics curvature by nested AutoDiff over all 9 curved variables (the
+  // reference the split tyre evaluation is tested against) instead of the fast path.
+  void set_reference_curvature(bool on);
   // A plausible point: x0 propagated with the given constant inputs, slacks 0.1.
   Eigen::VectorXd Rollout(double steer_rate, double accel) const;
 

@@ -139,10 +139,11 @@ SingleTrackTyreTerms<T> SingleTrackTyres(const SingleTrackParams& p, double mu_c
   return t;
 }
 
-// Paper eq. (statesDot): xdot = f(x, u), x indexed by St9, u by StInput.
+// Paper eq. (statesDot) given the tyre terms t = SingleTrackTyres(x, u) (the NMPC's Hessian
+// evaluates those with fewer derivative directions, teleop/nmpc.cc).
 template <class T>
-void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T* x, const T* u,
-                            T* xdot) {
+void SingleTrack9DerivativeGivenTyres(const SingleTrackParams& p, const T* x, const T* u,
+                                      const SingleTrackTyreTerms<T>& t, T* xdot) {
   using std::cos;
   using std::sin;
   const T& beta = x[kBeta];
@@ -150,7 +151,6 @@ void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T*
   const T& delta = x[kDelta];
   const T& V = x[kSpeed];
   const T& a = u[kAccel];
-  const SingleTrackTyreTerms<T> t = SingleTrackTyres<T>(p, mu_cons, beta, r, delta, V, a);
   const T cd = cos(delta), sd = sin(delta);
   const T front_lat = x[kFyF] * cd + t.Fx_F * sd;  // front force normal to the body x axis
   xdot[kBeta] = (front_lat + x[kFyR]) / (p.m * t.v_den) - beta * a / t.v_den - r;
@@ -163,6 +163,15 @@ void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T*
   xdot[kPosY] = V * sin(course);
   xdot[kDelta] = u[kSteerRate];
   xdot[kSpeed] = a;
+}
+
+// Paper eq. (statesDot): xdot = f(x, u), x indexed by St9, u by StInput.
+template <class T>
+void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T* x, const T* u,
+                            T* xdot) {
+  const SingleTrackTyreTerms<T> t =
+      SingleTrackTyres<T>(p, mu_cons, x[kBeta], x[kYawRate], x[kDelta], x[kSpeed], u[kAccel]);
+  SingleTrack9DerivativeGivenTyres<T>(p, x, u, t, xdot);
 }
 
 // The Smith predictor's P' (paper Section II-B): the first seven rows of eq. (statesDot) with

@@ -28,6 +28,7 @@ constexpr const char* kCmdLine = "command line";
 struct BenchNmpcOptions {
   std::string problems;
   std::string hessian = "euler-exact";
+  std::string kkt = "riccati";
   double deadline_ms = 0.0;  // 0: measure the natural solve time
   int repeat = 1;
   std::vector<std::string> ipopt_options;  // "name value", applied after the NMPC's own
@@ -46,6 +47,12 @@ teleop::NmpcHessian ParseHessian(const std::string& s) {
   return it->second;
 }
 
+teleop::NmpcKkt ParseKkt(const std::string& s) {
+  if (s == "riccati") return teleop::NmpcKkt::kRiccati;
+  if (s == "mumps") return teleop::NmpcKkt::kMumps;
+  throw InputError(kCmdLine, "--kkt", "'" + s + "' is not one of riccati, mumps");
+}
+
 void RunBenchNmpc(const BenchNmpcOptions& o) {
   if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
   if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
@@ -53,13 +60,17 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
   teleop::NmpcConfig cfg;
   cfg.hessian = ParseHessian(o.hessian);
+  cfg.kkt = ParseKkt(o.kkt);
   cfg.deadline_ms = o.deadline_ms;
   for (const std::string& line : o.ipopt_options) cfg.ipopt_extra_options += line + "\n";
   teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
   double eval_ms = 0, kkt_ms = 0;
+  teleop::KktSolverStats kkt;
+  bool riccati = false;
   for (int rep = 0; rep < o.repeat; ++rep) {
     teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
+    riccati = nmpc.uses_riccati_kkt();
     for (const teleop::NmpcProblem& p : problems) {
       const teleop::NmpcResult r = nmpc.Solve(p);
       ++st.solves;
@@ -72,6 +83,11 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
       eval_ms += r.eval_ms;
       kkt_ms += r.linear_solver_ms;
     }
+    const teleop::KktSolverStats& k = nmpc.kkt_stats();
+    kkt.riccati_factorizations += k.riccati_factorizations;
+    kkt.riccati_not_positive_definite += k.riccati_not_positive_definite;
+    kkt.general_factorizations += k.general_factorizations;
+    kkt.solves += k.solves;
   }
   // The first solve of each repeat starts cold (initialisation; exempt from the deadline).
   const auto max_warm = [&](const std::vector<double>& v) {
@@ -85,6 +101,10 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
     status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
   const nlohmann::json out = {{"problems", o.problems},
                               {"hessian", o.hessian},
+                              {"kkt", riccati ? "riccati" : "mumps"},
+                              {"kkt_riccati_factorizations", kkt.riccati_factorizations},
+                              {"kkt_riccati_not_positive_definite", kkt.riccati_not_positive_definite},
+                              {"kkt_general_factorizations", kkt.general_factorizations},
                               {"ipopt_options", o.ipopt_options},
                               {"deadline_ms", o.deadline_ms},
                               {"solves", st.solves},
@@ -124,6 +144,9 @@ void AddBenchCommand(CLI::App& app) {
   nmpc->add_option("--problems", o->problems, "JSON-lines file of NmpcProblem records")->required();
   nmpc->add_option("--hessian", o->hessian,
                    "Hessian: gauss-newton, gn-kinematic, euler-exact (default), limited-memory");
+  nmpc->add_option("--kkt", o->kkt,
+                   "KKT solver inside Ipopt: riccati (default; stage-wise, needs Ipopt 3.11.9) "
+                   "or mumps (Ipopt's own sparse path)");
   nmpc->add_option("--deadline-ms", o->deadline_ms,
                    "wall-clock stop per solve [ms], 0 = none (default)");
   nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");

@@ -240,6 +240,32 @@ TEST(NmpcNlp, EulerExactCurvatureMatchesContinuousModel) {
   RecordProperty("worst_relative_vs_rk4", std::to_string(worst_rk4));
 }
 
+// The Jet2 evaluation of the dynamics curvature (teleop/jet2.h, used) against Eigen's
+// nested AutoDiffScalar over the same 9 variables (the reference, kept for this test): the
+// same derivatives by two implementations of the same rules, so they agree to round-off;
+// 1e-12 relative to the largest entry (measured differences ~1e-15).
+TEST(NmpcNlp, JetCurvatureEqualsNestedAutoDiff) {
+  NmpcConfig config = TestConfig();
+  config.hessian = NmpcHessian::kEulerExact;
+  NmpcNlpProbe probe(SingleTrackParams::Paper(), config, Cornering());
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> uni(-3.0, 3.0);
+  Eigen::VectorXd lambda(probe.num_constraints());
+  for (int i = 0; i < lambda.size(); ++i) lambda[i] = uni(rng);
+  std::vector<double> fast(probe.num_hessian_entries()), ref(fast.size());
+  for (const Eigen::VectorXd& w : RandomPoints(probe)) {
+    probe.set_reference_curvature(false);
+    probe.HessianValues(w, lambda, fast.data());
+    probe.set_reference_curvature(true);
+    probe.HessianValues(w, lambda, ref.data());
+    double big = 0, worst = 0;
+    for (std::size_t e = 0; e < ref.size(); ++e) big = std::max(big, std::abs(ref[e]));
+    for (std::size_t e = 0; e < ref.size(); ++e) worst = std::max(worst, std::abs(fast[e] - ref[e]));
+    EXPECT_GT(big, 1e-3);
+    EXPECT_LT(worst, 1e-12 * big);
+  }
+}
+
 // Reference pose straight ahead at the distance covered in the horizon at the current speed,
 // V_ref = V: the optimum is zero steer and zero acceleration (cost exactly 0 there; the
 // problem is symmetric in y, so steer is zero to round-off). Speed and acceleration: Ipopt's

@@ -245,4 +245,24 @@ void BM_Replay(benchmark::State& state) {
 }
 BENCHMARK(BM_Replay)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// One evaluation of the Euler-exact Hessian of the Lagrangian (all N = 50 stages) at a
+// rolled-out point with unit multipliers: arg 0 = the split tyre evaluation (used), 1 = the
+// nested AutoDiff over all 9 curved variables (the reference it is tested against).
+void BM_HessianEuler(benchmark::State& state) {
+  NmpcProblem p;
+  p.x0[vs::kSpeed] = 20.0 / 3.6;
+  p.target_V = {5.6, 0.4, 0.1};
+  p.v_ref_mps = 20.0 / 3.6;
+  NmpcNlpProbe probe(vs::SingleTrackParams::Paper(), NmpcConfig{}, p);
+  probe.set_reference_curvature(state.range(0) == 1);
+  const Eigen::VectorXd w = probe.Rollout(0.05, 0.2);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(probe.num_constraints());
+  std::vector<double> v(probe.num_hessian_entries());
+  for (auto _ : state) {
+    probe.HessianValues(w, lambda, v.data());
+    benchmark::DoNotOptimize(v.data());
+  }
+}
+BENCHMARK(BM_HessianEuler)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
