@@ -81,6 +81,8 @@ class SrptController {
   const NmpcStats& Stats() const { return stats_; }
   // The last NMPC result (for plots and diagnostics); empty before the first solve.
   const NmpcResult& LastResult() const { return last_result_; }
+  // "riccati" or "mumps": who solved Ipopt's KKT systems (Nmpc::uses_riccati_kkt).
+  const char* KktSolverName() const { return nmpc_.uses_riccati_kkt() ? "riccati" : "mumps"; }
   // Builds the NMPC problem for state s and the current pose (exposed for tests).
   NmpcProblem MakeProblem(const vehicle::CarState& s, double yaw_accel) const;
 

@@ -25,6 +25,7 @@ struct RunArgs {
   bool gui = false;
   std::string record_nmpc;
   std::string srpt_cost_scaling;  // empty: the scenario's
+  std::string srpt_kkt_solver;    // empty: the scenario's
   double srpt_horizon_s = -1;     // < 0: the scenario's
 };
 
@@ -54,6 +55,12 @@ void Run(const RunArgs& a) {
     if (std::find(allowed.begin(), allowed.end(), a.srpt_cost_scaling) == allowed.end())
       throw InputError("", "--srpt-cost-scaling", "'" + a.srpt_cost_scaling + "' is not one of: sum, acados");
     sc.srpt_cost_scaling = a.srpt_cost_scaling;
+  }
+  if (!a.srpt_kkt_solver.empty()) {
+    const auto& allowed = sim::SrptKktSolvers();
+    if (std::find(allowed.begin(), allowed.end(), a.srpt_kkt_solver) == allowed.end())
+      throw InputError("", "--srpt-kkt-solver", "'" + a.srpt_kkt_solver + "' is not one of: riccati, mumps");
+    sc.srpt_kkt_solver = a.srpt_kkt_solver;
   }
   if (a.srpt_horizon_s != -1) {
     if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
@@ -116,6 +123,10 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
                   "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "
                   "overrides the scenario's srpt.cost_scaling (docs/nmpc.md)");
+  run->add_option("--srpt-kkt-solver", args->srpt_kkt_solver,
+                  "srpt: who solves Ipopt's KKT systems, riccati (stage-wise, default) or mumps "
+                  "(Ipopt's own sparse path, same iterations, ~2.4x slower); overrides the scenario's "
+                  "srpt.kkt_solver (docs/nmpc.md)");
   run->add_option("--srpt-horizon-s", args->srpt_horizon_s,
                   "srpt: NMPC horizon [s], a multiple of 0.02 s; overrides the scenario's srpt.horizon_s "
                   "(the pose selector looks ahead by the same horizon)");

@@ -77,6 +77,7 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   if (r.nmpc) {
     const auto& n = *r.nmpc;
     j["nmpc"] = {{"cost_scaling", r.nmpc_cost_scaling},
+                 {"kkt_solver", r.nmpc_kkt_solver},
                  {"solves", n.solves},
                  {"mean_ms", Round(n.MeanMs(), 3)},
                  {"p50_ms", Round(n.PercentileMs(50), 3)},

@@ -157,6 +157,11 @@ const std::vector<std::string>& SrptCostScalings() {
   return kValues;
 }
 
+const std::vector<std::string>& SrptKktSolvers() {
+  static const std::vector<std::string> kValues = {"riccati", "mumps"};
+  return kValues;
+}
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::FromFile(path);
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections", "road",
@@ -295,11 +300,12 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");
-    sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling"});
+    sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling", "kkt_solver"});
     sc.srpt_horizon_s = sr.Number("horizon_s", 1.0);
     if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty()) sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
     sc.srpt_cost_scaling = sr.Enum("cost_scaling", SrptCostScalings(), "sum");
+    sc.srpt_kkt_solver = sr.Enum("kkt_solver", SrptKktSolvers(), "riccati");
   }
   if (root.Has("end")) {
     const YamlReader end = root.Child("end");

@@ -99,6 +99,9 @@ struct Scenario {
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as
   // written, stage terms summed; "acados" = stage terms times h, as acados solves it.
   std::string srpt_cost_scaling = "sum";
+  // Who solves Ipopt's KKT systems (teleop::NmpcKkt): "riccati" (stage-wise, the default;
+  // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
+  std::string srpt_kkt_solver = "riccati";
   // End conditions
   double left_road_m = 4.0;       // |lateral deviation| beyond which the ego has left the road
   bool stop_on_collision = true;
@@ -118,5 +121,7 @@ inline constexpr double kSrptPeriodS = 0.02;
 std::string SrptHorizonProblem(double horizon_s);
 // The values of srpt.cost_scaling / --srpt-cost-scaling.
 const std::vector<std::string>& SrptCostScalings();
+// The values of srpt.kkt_solver / --srpt-kkt-solver.
+const std::vector<std::string>& SrptKktSolvers();
 
 }  // namespace teleopsim::sim

@@ -168,6 +168,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     // One NMPC interval per update (scenario.h, kSrptPeriodS): N = 50 for the paper's 1 s.
     nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / kSrptPeriodS));
     nc.stage_cost_times_dt = sc.srpt_cost_scaling == "acados";
+    nc.kkt = sc.srpt_kkt_solver == "mumps" ? teleop::NmpcKkt::kMumps : teleop::NmpcKkt::kRiccati;
     nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
     nc.steer_max_deg = vp.steer_max_deg;
     // Reproducibility: a wall-clock deadline would make the applied plan depend on the
@@ -367,6 +368,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   if (srpt) {
     res.nmpc = srpt->Stats();
     res.nmpc_cost_scaling = sc.srpt_cost_scaling;
+    res.nmpc_kkt_solver = srpt->KktSolverName();
   }
   res.wall_s = Seconds(Clock::now() - wall_start);
   res.time.other_s = std::max(0.0, res.wall_s - res.time.plant_s - res.time.sumo_s - res.time.control_s - res.time.nmpc_s);

@@ -92,6 +92,7 @@ struct RunResult {
   RangeMetrics overall;
   std::optional<teleop::NmpcStats> nmpc;
   std::string nmpc_cost_scaling;  // srpt: "sum" or "acados" (Scenario::srpt_cost_scaling)
+  std::string nmpc_kkt_solver;    // srpt: "riccati" or "mumps" (docs/nmpc.md)
   std::vector<TrafficSnapshot> traffic;  // a few instants, for the overlays
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;

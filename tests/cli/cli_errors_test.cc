@@ -318,6 +318,11 @@ TEST_F(CliErrors, UnknownSrptCostScaling) {
   ExpectOneLineError(r, {"--srpt-cost-scaling", "'scaled' is not one of: sum, acados"});
 }
 
+TEST_F(CliErrors, UnknownSrptKktSolver) {
+  const auto r = RunScenario(base_, "--srpt-kkt-solver ma27");
+  ExpectOneLineError(r, {"--srpt-kkt-solver", "'ma27' is not one of: riccati, mumps"});
+}
+
 TEST_F(CliErrors, MissingScenarioOption) {
   const auto r = RunCli("run --mode nodelay --no-images -q");
   ExpectOneLineError(r, {"--scenario", "required"});

@@ -48,6 +48,7 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
   EXPECT_EQ(sc.srpt_cost_scaling, "sum");  // eq. (cost0) as written (docs/nmpc.md)
+  EXPECT_EQ(sc.srpt_kkt_solver, "riccati");
 }
 
 TEST(Scenario, ManeuverProfiles) {
@@ -103,6 +104,7 @@ TEST(Scenario, RejectsBadInputNamingTheField) {
   // time in the SRPT controller, without naming the file.
   ExpectError(Base() + "srpt: {horizon_s: 0.55}\n", "srpt.horizon_s: must be a whole multiple of the 0.02 s");
   ExpectError(Base() + "srpt: {cost_scaling: scaled}\n", "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
+  ExpectError(Base() + "srpt: {kkt_solver: ma27}\n", "srpt.kkt_solver: 'ma27' is not one of: riccati, mumps");
   ExpectError(Base() + "sumo2: 1\n", "sumo2");
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "teleop/ipopt_abi.h"
 #include "teleop/nmpc.h"
 
 namespace teleopsim::teleop {
@@ -133,6 +134,8 @@ TEST(StageKktInIpopt, SameIterationsAndPlansAsMumps) {
   NmpcConfig cm = c;
   cm.kkt = NmpcKkt::kMumps;
   Nmpc riccati(vehicle::SingleTrackParams::Paper(), c), mumps(vehicle::SingleTrackParams::Paper(), cm);
+  // With Ipopt 3.11.9 (Debian 12, what tools/setup installs) the Riccati path must be on.
+  ASSERT_EQ(riccati.uses_riccati_kkt(), TELEOPSIM_IPOPT_CUSTOM_KKT == 1);
   if (!riccati.uses_riccati_kkt()) GTEST_SKIP() << "Ipopt is not 3.11.9: MUMPS only";
   EXPECT_FALSE(mumps.uses_riccati_kkt());
   NmpcProblem prob;
