@@ -91,6 +91,16 @@ using AdInterval = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNz, 1>>;
 constexpr int kNc = 9;
 constexpr std::array<int, kNc> kCurvedVars = {kBeta, kYawRate, kYaw, kFyF, kFyR, kDelta, kSpeed,
                                               kNx + kSteerRate, kNx + kAccel};
+// Where each tyre-model input (kEllipseDeps) sits among kCurvedVars (increasing).
+constexpr std::array<int, 5> kTyreInCurved = [] {
+  std::array<int, 5> r{};
+  for (int i = 0; i < 5; ++i)
+    for (int q = 0; q < kNc; ++q)
+      if (kCurvedVars[q] == kEllipseDeps[i]) r[i] = q;
+  return r;
+}();
+static_assert(kTyreInCurved[0] < kTyreInCurved[1] && kTyreInCurved[1] < kTyreInCurved[2] &&
+              kTyreInCurved[2] < kTyreInCurved[3] && kTyreInCurved[3] < kTyreInCurved[4]);
 // Second order over kCurvedVars for the Euler-level Lagrangian Hessian (forward over forward;
 // 9 instead of 11 directions costs (9/11)^2 = 0.67 of the full nested evaluation).
 using AdInner = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNc, 1>>;
@@ -484,7 +494,37 @@ class Nmpc::Nlp : public Ipopt::TNLP {
       const int c = kCurvedVars[q];
       z[c].g[q] = c < kNx ? kScale[c] : 1.0;
     }
-    vehicle::SingleTrack9Derivative<J>(p_, prob_.mu_cons, z, z + kNx, f);
+    // The tyre terms (most of the arithmetic) depend on 5 of the 9 variables: evaluated with
+    // 5 directions (15 second-order entries instead of 45), then embedded (exact: the other
+    // 4 variables enter them with zero derivatives).
+    using J5 = Jet2<5>;
+    J5 in[5];
+    for (int i = 0; i < 5; ++i) {
+      const int c = kEllipseDeps[i];
+      in[i] = J5::Variable(z[c].v, i, c < kNx ? kScale[c] : 1.0);
+    }
+    const vehicle::SingleTrackTyreTerms<J5> t5 =
+        vehicle::SingleTrackTyres<J5>(p_, prob_.mu_cons, in[0], in[1], in[2], in[3], in[4]);
+    const auto lift = [](const J5& a) {
+      J b(a.v);
+      for (int i = 0, e = 0; i < 5; ++i) {
+        b.g[kTyreInCurved[i]] = a.g[i];
+        for (int j = 0; j <= i; ++j, ++e) {
+          const int qi = kTyreInCurved[i], qj = kTyreInCurved[j];  // qi >= qj: increasing map
+          b.h[qi * (qi + 1) / 2 + qj] = a.h[e];
+        }
+      }
+      return b;
+    };
+    vehicle::SingleTrackTyreTerms<J> t;
+    t.Fx_F = lift(t5.Fx_F);
+    t.Fx_R = lift(t5.Fx_R);
+    t.zeta_F = lift(t5.zeta_F);
+    t.zeta_R = lift(t5.zeta_R);
+    t.alpha_F = lift(t5.alpha_F);
+    t.alpha_R = lift(t5.alpha_R);
+    t.v_den = lift(t5.v_den);
+    vehicle::SingleTrack9DerivativeGivenTyres<J>(p_, z, z + kNx, t, f);
     J::Hess H = J::Hess::Zero();  // packed lower triangle: (a, b <= a) in the order Ipopt gets
     for (int j = 0; j < kNx; ++j) {
       const double mu = -c_.dt() * lambda[L_.RowNode(k + 1, j)] / kScale[j];
