@@ -135,6 +135,7 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
     return JournalistOrNull() != nullptr;
   }
 
+  // A function-try-block: no exception may cross into Ipopt.
   ESymSolverStatus Solve(const Ipopt::SymMatrix* W, Number W_factor, const Ipopt::Vector* D_x,
                          Number delta_x, const Ipopt::Vector* D_s, Number delta_s,
                          const Ipopt::Matrix* J_c, const Ipopt::Vector* D_c, Number delta_c,
@@ -143,14 +144,97 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
                          const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d,
                          Ipopt::Vector& sol_x, Ipopt::Vector& sol_s, Ipopt::Vector& sol_c,
                          Ipopt::Vector& sol_d, bool check_NegEVals,
-                         Index numberOfNegEVals) override {
-    try {
-      return SolveImpl(W, W_factor, D_x, delta_x, D_s, delta_s, J_c, D_c, delta_c, J_d, D_d,
-                       delta_d, rhs_x, rhs_s, rhs_c, rhs_d, sol_x, sol_s, sol_c, sol_d,
-                       check_NegEVals, numberOfNegEVals);
-    } catch (...) {
-      return Ipopt::SYMSOLVER_FATAL_ERROR;  // never let an exception cross into Ipopt
+                         Index numberOfNegEVals) override try {
+    if (J_c == nullptr || J_d == nullptr) return Ipopt::SYMSOLVER_FATAL_ERROR;
+    const int n_x = rhs_x.Dim(), n_c = rhs_c.Dim(), n_d = rhs_d.Dim();
+    if (rhs_s.Dim() != n_d) return Ipopt::SYMSOLVER_FATAL_ERROR;
+    const Index nnz_w = W ? Ipopt::TripletHelper::GetNumberEntries(*W) : 0;
+    if (!analysed_ || n_x != n_x_ || n_c != n_c_ || n_d != n_d_ || nnz_w != nnz_w_ ||
+        Ipopt::TripletHelper::GetNumberEntries(*J_c) != nnz_c_ ||
+        Ipopt::TripletHelper::GetNumberEntries(*J_d) != nnz_d_) {
+      Analyse(W, *J_c, *J_d, n_x, n_c, n_d);
+      analysed_ = true;
+      have_factor_ = false;
+      if (stats_) stats_->structure_ok = structured_;
     }
+    Key key{TagOf(W), TagOf(J_c), TagOf(J_d), TagOf(D_x), TagOf(D_s), TagOf(D_c), TagOf(D_d),
+            W, J_c, J_d, D_x, D_s, D_c, D_d, W_factor, delta_x, delta_s, delta_c, delta_d};
+    if (!have_factor_ || !(key == key_)) {
+      have_factor_ = false;
+      key_ = key;
+      if (W) Ipopt::TripletHelper::FillValues(nnz_w_, *W, w_val_.data());
+      Ipopt::TripletHelper::FillValues(nnz_c_, *J_c, c_val_.data());
+      Ipopt::TripletHelper::FillValues(nnz_d_, *J_d, d_val_.data());
+      dx_.assign(n_x, 0.0);
+      ds_.assign(n_d, 0.0);
+      if (D_x) Ipopt::TripletHelper::FillValuesFromVector(n_x, *D_x, dx_.data());
+      if (D_s) Ipopt::TripletHelper::FillValuesFromVector(n_d, *D_s, ds_.data());
+      for (double& v : dx_) v += delta_x;
+      for (double& v : ds_) v += delta_s;
+      // The Riccati path needs exact equality rows (no delta_c, no D_c) and positive
+      // slack curvature; Ipopt's main iterations always give that.
+      use_riccati_ = structured_ && D_c == nullptr && D_d == nullptr && delta_c == 0.0 &&
+                     delta_d >= 0.0 && *std::min_element(ds_.begin(), ds_.end()) > 0.0;
+      if (use_riccati_) {
+        const bool ok = FactorRiccati(W_factor, delta_d);
+        if (stats_) ++stats_->riccati_factorizations;
+        if (!ok) {
+          if (stats_) ++stats_->riccati_not_positive_definite;
+          neg_evals_ = numberOfNegEVals + 1;  // "too many": Ipopt then raises delta_x
+          if (check_NegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
+          use_riccati_ = false;  // asked without inertia check: solve it the general way
+        }
+      }
+      if (!use_riccati_) {
+        std::vector<double> dc(n_c, -delta_c), dd(n_d, -delta_d);
+        if (D_c) {
+          std::vector<double> v(n_c);
+          Ipopt::TripletHelper::FillValuesFromVector(n_c, *D_c, v.data());
+          for (int i = 0; i < n_c; ++i) dc[i] += v[i];
+        }
+        if (D_d) {
+          std::vector<double> v(n_d);
+          Ipopt::TripletHelper::FillValuesFromVector(n_d, *D_d, v.data());
+          for (int i = 0; i < n_d; ++i) dd[i] += v[i];
+        }
+        if (stats_) ++stats_->general_factorizations;
+        const ESymSolverStatus st = FactorGeneral(W_factor, dc, dd);
+        if (st != Ipopt::SYMSOLVER_SUCCESS) return st;
+        if (check_NegEVals && neg_evals_ != numberOfNegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
+      } else {
+        neg_evals_ = n_c + n_d;  // Riccati succeeded: the inertia is (n_x + n_d, n_c + n_d, 0)
+      }
+      have_factor_ = true;
+    }
+    if (check_NegEVals && neg_evals_ != numberOfNegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
+    if (stats_) ++stats_->solves;
+    rx_.resize(n_x);
+    rs_.resize(n_d);
+    rc_.resize(n_c);
+    rd_.resize(n_d);
+    Ipopt::TripletHelper::FillValuesFromVector(n_x, rhs_x, rx_.data());
+    Ipopt::TripletHelper::FillValuesFromVector(n_d, rhs_s, rs_.data());
+    Ipopt::TripletHelper::FillValuesFromVector(n_c, rhs_c, rc_.data());
+    Ipopt::TripletHelper::FillValuesFromVector(n_d, rhs_d, rd_.data());
+    sx_.resize(n_x);
+    ss_.resize(n_d);
+    sc_.resize(n_c);
+    sd_.resize(n_d);
+    if (use_riccati_) {
+      SolveRiccati();
+    } else {
+      SolveGeneral();
+    }
+    for (const std::vector<double>* v : {&sx_, &ss_, &sc_, &sd_})
+      for (double x : *v)
+        if (!std::isfinite(x)) return Ipopt::SYMSOLVER_SINGULAR;
+    Ipopt::TripletHelper::PutValuesInVector(n_x, sx_.data(), sol_x);
+    Ipopt::TripletHelper::PutValuesInVector(n_d, ss_.data(), sol_s);
+    Ipopt::TripletHelper::PutValuesInVector(n_c, sc_.data(), sol_c);
+    Ipopt::TripletHelper::PutValuesInVector(n_d, sd_.data(), sol_d);
+    return Ipopt::SYMSOLVER_SUCCESS;
+  } catch (...) {
+    return Ipopt::SYMSOLVER_FATAL_ERROR;
   }
 
   Index NumberOfNegEVals() const override { return neg_evals_; }
@@ -286,103 +370,6 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
     return true;
   }
 
-  ESymSolverStatus SolveImpl(const Ipopt::SymMatrix* W, Number W_factor, const Ipopt::Vector* D_x,
-                             Number delta_x, const Ipopt::Vector* D_s, Number delta_s,
-                             const Ipopt::Matrix* J_c, const Ipopt::Vector* D_c, Number delta_c,
-                             const Ipopt::Matrix* J_d, const Ipopt::Vector* D_d, Number delta_d,
-                             const Ipopt::Vector& rhs_x, const Ipopt::Vector& rhs_s,
-                             const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d,
-                             Ipopt::Vector& sol_x, Ipopt::Vector& sol_s, Ipopt::Vector& sol_c,
-                             Ipopt::Vector& sol_d, bool check_NegEVals, Index numberOfNegEVals) {
-    if (J_c == nullptr || J_d == nullptr) return Ipopt::SYMSOLVER_FATAL_ERROR;
-    const int n_x = rhs_x.Dim(), n_c = rhs_c.Dim(), n_d = rhs_d.Dim();
-    if (rhs_s.Dim() != n_d) return Ipopt::SYMSOLVER_FATAL_ERROR;
-    const Index nnz_w = W ? Ipopt::TripletHelper::GetNumberEntries(*W) : 0;
-    if (!analysed_ || n_x != n_x_ || n_c != n_c_ || n_d != n_d_ || nnz_w != nnz_w_ ||
-        Ipopt::TripletHelper::GetNumberEntries(*J_c) != nnz_c_ ||
-        Ipopt::TripletHelper::GetNumberEntries(*J_d) != nnz_d_) {
-      Analyse(W, *J_c, *J_d, n_x, n_c, n_d);
-      analysed_ = true;
-      have_factor_ = false;
-      if (stats_) stats_->structure_ok = structured_;
-    }
-    Key key{TagOf(W), TagOf(J_c), TagOf(J_d), TagOf(D_x), TagOf(D_s), TagOf(D_c), TagOf(D_d),
-            W, J_c, J_d, D_x, D_s, D_c, D_d, W_factor, delta_x, delta_s, delta_c, delta_d};
-    if (!have_factor_ || !(key == key_)) {
-      have_factor_ = false;
-      key_ = key;
-      if (W) Ipopt::TripletHelper::FillValues(nnz_w_, *W, w_val_.data());
-      Ipopt::TripletHelper::FillValues(nnz_c_, *J_c, c_val_.data());
-      Ipopt::TripletHelper::FillValues(nnz_d_, *J_d, d_val_.data());
-      dx_.assign(n_x, 0.0);
-      ds_.assign(n_d, 0.0);
-      if (D_x) Ipopt::TripletHelper::FillValuesFromVector(n_x, *D_x, dx_.data());
-      if (D_s) Ipopt::TripletHelper::FillValuesFromVector(n_d, *D_s, ds_.data());
-      for (double& v : dx_) v += delta_x;
-      for (double& v : ds_) v += delta_s;
-      // The Riccati path needs exact equality rows (no delta_c, no D_c) and positive
-      // slack curvature; Ipopt's main iterations always give that.
-      use_riccati_ = structured_ && D_c == nullptr && D_d == nullptr && delta_c == 0.0 &&
-                     delta_d >= 0.0 && *std::min_element(ds_.begin(), ds_.end()) > 0.0;
-      if (use_riccati_) {
-        const bool ok = FactorRiccati(W_factor, delta_d);
-        if (stats_) ++stats_->riccati_factorizations;
-        if (!ok) {
-          if (stats_) ++stats_->riccati_not_positive_definite;
-          neg_evals_ = numberOfNegEVals + 1;  // "too many": Ipopt then raises delta_x
-          if (check_NegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
-          use_riccati_ = false;  // asked without inertia check: solve it the general way
-        }
-      }
-      if (!use_riccati_) {
-        std::vector<double> dc(n_c, -delta_c), dd(n_d, -delta_d);
-        if (D_c) {
-          std::vector<double> v(n_c);
-          Ipopt::TripletHelper::FillValuesFromVector(n_c, *D_c, v.data());
-          for (int i = 0; i < n_c; ++i) dc[i] += v[i];
-        }
-        if (D_d) {
-          std::vector<double> v(n_d);
-          Ipopt::TripletHelper::FillValuesFromVector(n_d, *D_d, v.data());
-          for (int i = 0; i < n_d; ++i) dd[i] += v[i];
-        }
-        if (stats_) ++stats_->general_factorizations;
-        const ESymSolverStatus st = FactorGeneral(W_factor, dc, dd);
-        if (st != Ipopt::SYMSOLVER_SUCCESS) return st;
-        if (check_NegEVals && neg_evals_ != numberOfNegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
-      } else {
-        neg_evals_ = n_c + n_d;  // Riccati succeeded: the inertia is (n_x + n_d, n_c + n_d, 0)
-      }
-      have_factor_ = true;
-    }
-    if (check_NegEVals && neg_evals_ != numberOfNegEVals) return Ipopt::SYMSOLVER_WRONG_INERTIA;
-    if (stats_) ++stats_->solves;
-    rx_.resize(n_x);
-    rs_.resize(n_d);
-    rc_.resize(n_c);
-    rd_.resize(n_d);
-    Ipopt::TripletHelper::FillValuesFromVector(n_x, rhs_x, rx_.data());
-    Ipopt::TripletHelper::FillValuesFromVector(n_d, rhs_s, rs_.data());
-    Ipopt::TripletHelper::FillValuesFromVector(n_c, rhs_c, rc_.data());
-    Ipopt::TripletHelper::FillValuesFromVector(n_d, rhs_d, rd_.data());
-    sx_.resize(n_x);
-    ss_.resize(n_d);
-    sc_.resize(n_c);
-    sd_.resize(n_d);
-    if (use_riccati_) {
-      SolveRiccati();
-    } else {
-      SolveGeneral();
-    }
-    for (const std::vector<double>* v : {&sx_, &ss_, &sc_, &sd_})
-      for (double x : *v)
-        if (!std::isfinite(x)) return Ipopt::SYMSOLVER_SINGULAR;
-    Ipopt::TripletHelper::PutValuesInVector(n_x, sx_.data(), sol_x);
-    Ipopt::TripletHelper::PutValuesInVector(n_d, ss_.data(), sol_s);
-    Ipopt::TripletHelper::PutValuesInVector(n_c, sc_.data(), sol_c);
-    Ipopt::TripletHelper::PutValuesInVector(n_d, sd_.data(), sol_d);
-    return Ipopt::SYMSOLVER_SUCCESS;
-  }
 
   // Eliminates each inequality row d with its slack s: with sigma = D_s + delta_s and
   // gamma = 1 / (1/sigma + delta_d), y_d = gamma (J_d x - rhs_d - rhs_s / sigma) and the
