@@ -66,9 +66,20 @@ void SrptController::OnPose(SimTime now, const PoseCommand& pose) {
 
 NmpcProblem SrptController::MakeProblem(const vs::CarState& s, double yaw_accel) const {
   NmpcProblem p;
-  const double V = std::hypot(s.vx, s.vy);
+  // The prediction model drives forwards only (V >= 0) and its sideslip is a tyre-slip
+  // state. Near standstill the measured velocity direction means nothing for it: after a
+  // safe stop the body's pitch rebound rolls the car back at a few cm/s (atan2 gives
+  // beta = pi) and at 1 mm/s the direction is whatever the suspension makes it (measured
+  // |beta| up to 2 rad on the connection-loss scenario). Below kKinematicSpeedMps the car is
+  // given the no-slip kinematic sideslip atan(lr tan(delta) / L), and rolling backwards
+  // (vx <= 0) is standstill. On the recorded connection-loss restarts this cut the failed
+  // solves from 53 to 38 of 1669 (docs/nmpc.md).
+  constexpr double kKinematicSpeedMps = 0.5;
+  const double V = s.vx > 0.0 ? std::hypot(s.vx, s.vy) : 0.0;
   p.x0.fill(0.0);
-  p.x0[vs::kBeta] = V > 1e-3 ? std::atan2(s.vy, s.vx) : 0.0;
+  p.x0[vs::kBeta] = V >= kKinematicSpeedMps
+                        ? std::atan2(s.vy, s.vx)
+                        : std::atan(params_.lr * std::tan(s.steer) / params_.L());
   p.x0[vs::kYawRate] = s.yaw_rate;
   p.x0[vs::kDelta] = s.steer;
   p.x0[vs::kSpeed] = V;
