@@ -72,8 +72,8 @@ NmpcProblem SrptController::MakeProblem(const vs::CarState& s, double yaw_accel)
   // beta = pi) and at 1 mm/s the direction is whatever the suspension makes it (measured
   // |beta| up to 2 rad on the connection-loss scenario). Below kKinematicSpeedMps the car is
   // given the no-slip kinematic sideslip atan(lr tan(delta) / L), and rolling backwards
-  // (vx <= 0) is standstill. On the recorded connection-loss restarts this cut the failed
-  // solves from 53 to 38 of 1669 (docs/nmpc.md).
+  // (vx <= 0) is standstill. On the connection-loss scenario this cut the failed solves from
+  // 53 to 38 of ~6 600 (docs/nmpc.md, "SrptController").
   constexpr double kKinematicSpeedMps = 0.5;
   const double V = s.vx > 0.0 ? std::hypot(s.vx, s.vy) : 0.0;
   p.x0.fill(0.0);

@@ -41,6 +41,32 @@ PoseCommand PoseAt(double x, double y, double yaw, double v_ref, double mu = 0.9
   return p;
 }
 
+// Near standstill the NMPC gets the kinematic sideslip atan(lr tan(delta) / L), not the
+// direction of a mm/s velocity; rolling backwards (the pitch rebound after a safe stop) is
+// standstill for the forward-only model. Exact formulas: 1e-12.
+TEST(SrptController, LowSpeedStateUsesKinematicSideslipAndNoReverse) {
+  const vs::SingleTrackParams p = vs::SingleTrackParams::Paper();
+  SrptController ctl(p, Deterministic(), NoBudget());
+  ctl.OnPose(0, PoseAt(20.0, 0.0, 0.0, 5.0));
+  vs::CarState s = Driving(0.0, 0.0, 0.0, 0.0);
+  s.steer = 0.1;
+  const double kinematic = std::atan(p.lr * std::tan(0.1) / p.L());
+  s.vx = -0.04;  // rolling back at 4 cm/s: atan2 would say beta = pi
+  s.vy = 0.0;
+  NmpcProblem prob = ctl.MakeProblem(s, 0.0);
+  EXPECT_EQ(prob.x0[vs::kSpeed], 0.0);
+  EXPECT_NEAR(prob.x0[vs::kBeta], kinematic, 1e-12);
+  s.vx = 0.001;  // creeping forwards with as much lateral as longitudinal velocity
+  s.vy = 0.001;
+  prob = ctl.MakeProblem(s, 0.0);
+  EXPECT_NEAR(prob.x0[vs::kSpeed], std::hypot(0.001, 0.001), 1e-15);
+  EXPECT_NEAR(prob.x0[vs::kBeta], kinematic, 1e-12);
+  s.vx = 1.0;  // above 0.5 m/s the measured direction is used
+  s.vy = 0.02;
+  prob = ctl.MakeProblem(s, 0.0);
+  EXPECT_NEAR(prob.x0[vs::kBeta], std::atan2(0.02, 1.0), 1e-12);
+}
+
 // x0 from CarState: with a_y and yaw acceleration taken from the single-track model's own
 // state, the force estimate inverts eq. (statesDot) rows 1-2 exactly (round-off only).
 TEST(SrptController, InitialStateEstimatesTyreForcesFromMeasuredAccelerations) {
