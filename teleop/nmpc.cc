@@ -847,13 +847,13 @@ Nmpc::Nmpc(const vehicle::SingleTrackParams& params, const NmpcConfig& config)
       for (int j = 0; j < kNu; ++j) sl.z_index[L.U(k, j)] = k * kStage + kNx + j;
       for (int a = 0; a < kAxles; ++a) sl.z_index[L.S(k, a)] = k * kStage + kNx + kNu + a;
     }
-    o.SetStringValue("linear_solver", "custom");
-    if (!config_.ipopt_extra_options.empty()) {  // a linear_solver given there wins
-      std::istringstream is(config_.ipopt_extra_options);
-      o.ReadFromStream(*ipopt_->app->Jnlst(), is);
-    }
+    // A linear_solver given in ipopt_extra_options (read above) wins; GetStringValue is true
+    // only for a value that was set, not for Ipopt's default.
     std::string solver;
-    o.GetStringValue("linear_solver", solver, "");
+    if (!o.GetStringValue("linear_solver", solver, "")) {
+      solver = "custom";
+      o.SetStringValue("linear_solver", solver);
+    }
     if (solver == "custom") {
       ipopt_->builder = new Ipopt::AlgorithmBuilder(MakeStageKktSolver(std::move(sl), &ipopt_->kkt));
       ipopt_->riccati = true;

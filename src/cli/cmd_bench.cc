@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -32,6 +33,7 @@ struct BenchNmpcOptions {
   double deadline_ms = 0.0;  // 0: measure the natural solve time
   int repeat = 1;
   std::vector<std::string> ipopt_options;  // "name value", applied after the NMPC's own
+  std::string per_solve;                   // JSON lines, one per solve ("" = none)
 };
 
 teleop::NmpcHessian ParseHessian(const std::string& s) {
@@ -68,11 +70,22 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   double eval_ms = 0, kkt_ms = 0;
   teleop::KktSolverStats kkt;
   bool riccati = false;
+  std::ofstream per_solve;
+  if (!o.per_solve.empty()) {
+    per_solve.open(o.per_solve);
+    if (!per_solve) throw InputError(o.per_solve, "", "cannot write --per-solve file");
+  }
   for (int rep = 0; rep < o.repeat; ++rep) {
     teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
     riccati = nmpc.uses_riccati_kkt();
-    for (const teleop::NmpcProblem& p : problems) {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      const teleop::NmpcProblem& p = problems[i];
       const teleop::NmpcResult r = nmpc.Solve(p);
+      if (per_solve.is_open())
+        per_solve << nlohmann::json{{"repeat", rep}, {"problem", i}, {"status", teleop::ToString(r.status)},
+                                    {"iterations", r.iterations}, {"cpu_ms", r.cpu_ms},
+                                    {"speed_mps", p.x0[vehicle::kSpeed]}}.dump()
+                  << '\n';
       ++st.solves;
       st.total_iterations += r.iterations;
       ++st.status_counts[static_cast<int>(r.status)];
@@ -144,6 +157,9 @@ void AddBenchCommand(CLI::App& app) {
   nmpc->add_option("--problems", o->problems, "JSON-lines file of NmpcProblem records")->required();
   nmpc->add_option("--hessian", o->hessian,
                    "Hessian: gauss-newton, gn-kinematic, euler-exact (default), limited-memory");
+  nmpc->add_option("--per-solve", o->per_solve,
+                   "also write one JSON line per solve (problem index, status, iterations, CPU ms, "
+                   "initial speed) to this file");
   nmpc->add_option("--kkt", o->kkt,
                    "KKT solver inside Ipopt: riccati (default; stage-wise, needs Ipopt 3.11.9) "
                    "or mumps (Ipopt's own sparse path)");

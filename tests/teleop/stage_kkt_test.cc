@@ -165,5 +165,29 @@ TEST(StageKktInIpopt, SameIterationsAndPlansAsMumps) {
   EXPECT_EQ(mumps.kkt_stats().riccati_factorizations, 0);
 }
 
+// ipopt_extra_options are read once: an option the NMPC also sets (max_iter) must not make
+// Ipopt print its "disallow clobbering" warning on stdout (bench nmpc prints JSON there), and
+// a linear_solver given there wins over the Riccati default.
+TEST(StageKktInIpopt, ExtraOptionsReadOnceAndLinearSolverWins) {
+  NmpcConfig c;
+  c.deadline_ms = 0;
+  c.ipopt_extra_options = "max_iter 30\n";
+  testing::internal::CaptureStdout();
+  {
+    Nmpc nmpc(vehicle::SingleTrackParams::Paper(), c);
+    NmpcProblem prob;
+    prob.x0[vehicle::kSpeed] = 5.0;
+    prob.target_V = Pose2{5.5, 0.2, 0.05};
+    prob.v_ref_mps = 5.0;
+    EXPECT_TRUE(IsUsable(nmpc.Solve(prob).status));
+    EXPECT_EQ(nmpc.uses_riccati_kkt(), TELEOPSIM_IPOPT_CUSTOM_KKT == 1);
+  }
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.find("WARNING"), std::string::npos) << out;
+  c.ipopt_extra_options = "linear_solver mumps\n";
+  Nmpc mumps(vehicle::SingleTrackParams::Paper(), c);
+  EXPECT_FALSE(mumps.uses_riccati_kkt());
+}
+
 }  // namespace
 }  // namespace teleopsim::teleop
