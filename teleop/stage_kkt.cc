@@ -119,7 +119,7 @@ using Ipopt::ESymSolverStatus;
 using Ipopt::Index;
 using Ipopt::Number;
 using Riccati = StageRiccati<9, 4>;
-constexpr int kX = 9, kW = 4, kZ = Riccati::kNz;
+constexpr int kX = 9, kZ = Riccati::kNz;  // states and stage variables (x_k, w_k)
 
 class StageKktAugSolver final : public Ipopt::AugSystemSolver {
  public:
@@ -174,7 +174,8 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
       // The Riccati path needs exact equality rows (no delta_c, no D_c) and positive
       // slack curvature; Ipopt's main iterations always give that.
       use_riccati_ = structured_ && D_c == nullptr && D_d == nullptr && delta_c == 0.0 &&
-                     delta_d >= 0.0 && *std::min_element(ds_.begin(), ds_.end()) > 0.0;
+                     delta_d >= 0.0 &&
+                     (ds_.empty() || *std::min_element(ds_.begin(), ds_.end()) > 0.0);
       if (use_riccati_) {
         const bool ok = FactorRiccati(W_factor, delta_d);
         if (stats_) ++stats_->riccati_factorizations;
@@ -252,12 +253,7 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
     const void* pdc = nullptr;
     const void* pdd = nullptr;
     double w_factor = 0, dx_s = 0, ds_s = 0, dc_s = 0, dd_s = 0;
-    bool operator==(const Key& o) const {
-      return w == o.w && jc == o.jc && jd == o.jd && dx == o.dx && ds == o.ds && dc == o.dc &&
-             dd == o.dd && pw == o.pw && pjc == o.pjc && pjd == o.pjd && pdx == o.pdx &&
-             pds == o.pds && pdc == o.pdc && pdd == o.pdd && w_factor == o.w_factor &&
-             dx_s == o.dx_s && ds_s == o.ds_s && dc_s == o.dc_s && dd_s == o.dd_s;
-    }
+    bool operator==(const Key&) const = default;
   };
   template <class T>
   static Ipopt::TaggedObject::Tag TagOf(const T* p) {
@@ -313,6 +309,8 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
     structured_ = false;
     general_analysed_ = false;
     if (n_x != static_cast<int>(layout_.z_index.size()) || n_c != Riccati::NumY(N)) return false;
+    for (int z : layout_.z_index)
+      if (z < 0 || z >= Riccati::NumZ(N)) return false;
     const auto z_of = [&](Index j) { return layout_.z_index[j]; };
     for (Index e = 0; e < nnz_w_; ++e)
       if (w_row_[e] < 0 || w_row_[e] >= n_x || w_col_[e] < 0 || w_col_[e] >= n_x) return false;

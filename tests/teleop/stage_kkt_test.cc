@@ -15,7 +15,7 @@ namespace teleopsim::teleop {
 namespace {
 
 using Riccati = StageRiccati<9, 4>;
-constexpr int kX = 9, kW = 4, kZ = Riccati::kNz;
+constexpr int kX = 9, kZ = Riccati::kNz;
 
 // A random stage-structured system: H_k = M M' + shift I (shift < 0 makes some blocks
 // indefinite), dynamics blocks G, L random, F diagonal (as Ipopt's scaled +I) or a general
