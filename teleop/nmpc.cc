@@ -535,7 +535,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   }
 
   // The same by Eigen's nested AutoDiffScalar over all 9 curved variables: the reference the
-  // Jet2 evaluation is tested against (3.6x slower, docs/nmpc.md).
+  // Jet2 evaluation is tested against (~1.8x slower over the whole Hessian, docs/nmpc.md).
   int DynamicsCurvatureNested(const double* w, int k, const double* lambda, double* v) const {
     AdOuter z[kNz], f[kNx];
     for (int c = 0; c < kNz; ++c) {

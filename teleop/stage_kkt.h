@@ -72,8 +72,6 @@ class StageRiccati {
   // Solves with the last successful factorisation. r: NumZ(N), b: NumY(N).
   void Solve(const double* r, const double* b, double* z, double* y) const;
 
-  int N() const { return N_; }
-
  private:
   // A dynamics block: diagonal in practice (the +I on x_{k+1}, scaled by Ipopt's constraint
   // scaling), then inverted entrywise; otherwise by full-pivoting LU.

@@ -46,22 +46,25 @@ std::vector<sim::Mode> ParseModes(const std::string& list) {
   return modes;
 }
 
+// A scenario string setting overridden from the command line: empty keeps the scenario's;
+// anything else must be one of `allowed`.
+void OverrideEnum(const std::string& value, const std::vector<std::string>& allowed, const char* option,
+                  std::string* setting) {
+  if (value.empty()) return;
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+    std::string list;
+    for (const std::string& v : allowed) list += (list.empty() ? "" : ", ") + v;
+    throw InputError("", option, "'" + value + "' is not one of: " + list);
+  }
+  *setting = value;
+}
+
 void Run(const RunArgs& a) {
   const auto modes = ParseModes(a.modes);
   sim::Scenario sc = sim::LoadScenario(a.scenario);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
-  if (!a.srpt_cost_scaling.empty()) {
-    const auto& allowed = sim::SrptCostScalings();
-    if (std::find(allowed.begin(), allowed.end(), a.srpt_cost_scaling) == allowed.end())
-      throw InputError("", "--srpt-cost-scaling", "'" + a.srpt_cost_scaling + "' is not one of: sum, acados");
-    sc.srpt_cost_scaling = a.srpt_cost_scaling;
-  }
-  if (!a.srpt_kkt_solver.empty()) {
-    const auto& allowed = sim::SrptKktSolvers();
-    if (std::find(allowed.begin(), allowed.end(), a.srpt_kkt_solver) == allowed.end())
-      throw InputError("", "--srpt-kkt-solver", "'" + a.srpt_kkt_solver + "' is not one of: riccati, mumps");
-    sc.srpt_kkt_solver = a.srpt_kkt_solver;
-  }
+  OverrideEnum(a.srpt_cost_scaling, sim::SrptCostScalings(), "--srpt-cost-scaling", &sc.srpt_cost_scaling);
+  OverrideEnum(a.srpt_kkt_solver, sim::SrptKktSolvers(), "--srpt-kkt-solver", &sc.srpt_kkt_solver);
   if (a.srpt_horizon_s != -1) {
     if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
       throw InputError("", "--srpt-horizon-s", why);
