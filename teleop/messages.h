@@ -2,6 +2,8 @@
 // Packets exchanged between the vehicle and the control station. Every packet carries the
 // time it was sent (for frames: the capture time stamp, paper Section II-A), so the
 // receiver knows its downlink delay tau2 = arrival - capture.
+#include <variant>
+
 #include "vehicle/sim_time.h"
 
 namespace teleopsim::teleop {
@@ -22,12 +24,24 @@ struct SteerCommand {
   double speed_ref_mps = 0;   // cruise speed reference
 };
 
+// The conservative friction the srpt operator assigns where a scenario gives none: the
+// paper's value for dry asphalt (Section II-C, "mu_cons = 0.90 or 0.25 ... dry or snowy").
+inline constexpr double kDefaultMuCons = 0.9;
+
 // Uplink, station -> vehicle, 30 Hz: reference pose (srpt mode, paper Section II-C).
 struct PoseCommand {
   SimTime send_time = 0;
   double x = 0, y = 0, yaw = 0;  // target pose, world frame
   double speed_ref_mps = 0;
-  double mu_cons = 0.9;          // conservative friction the operator assigns
+  double mu_cons = kDefaultMuCons;  // conservative friction the operator assigns
 };
+
+// The uplink port's type: one message per command tick, whichever kind the mode's station
+// sends (a steer command or a reference pose). The vehicle side of the mode knows which.
+using UplinkMessage = std::variant<SteerCommand, PoseCommand>;
+
+inline SimTime SendTime(const UplinkMessage& m) {
+  return std::visit([](const auto& c) { return c.send_time; }, m);
+}
 
 }  // namespace teleopsim::teleop

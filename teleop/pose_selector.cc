@@ -20,9 +20,14 @@ LookAheadPoseSelector::LookAheadPoseSelector(const ReferencePath* path, PoseSele
   config_.Check();
 }
 
-PoseCommand LookAheadPoseSelector::Select(const StateFrame& delayed, SimTime now, double v_ref_mps, double mu_cons) {
+PathProjection LookAheadPoseSelector::Locate(const StateFrame& delayed) {
   const PathProjection proj = path_->Project(Eigen::Vector2d(delayed.x, delayed.y), s_hint_, config_.search_window_m);
   s_hint_ = proj.s;
+  return proj;
+}
+
+PoseCommand LookAheadPoseSelector::SelectFrom(const PathProjection& proj, const StateFrame& delayed, SimTime now,
+                                              double v_ref_mps, double mu_cons) {
   const double tau2 = std::max(0.0, ToSeconds(now - delayed.capture_time));
   const double v =
       config_.speed_source == PoseSelectorConfig::SpeedSource::kReceived ? std::abs(delayed.speed) : v_ref_mps;

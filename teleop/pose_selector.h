@@ -43,7 +43,15 @@ class LookAheadPoseSelector {
   // `path` must outlive the selector.
   LookAheadPoseSelector(const ReferencePath* path, PoseSelectorConfig config = {});
 
-  PoseCommand Select(const StateFrame& delayed, SimTime now, double v_ref_mps, double mu_cons);
+  PoseCommand Select(const StateFrame& delayed, SimTime now, double v_ref_mps, double mu_cons) {
+    return SelectFrom(Locate(delayed), delayed, now, v_ref_mps, mu_cons);
+  }
+  // The two halves of Select, for a caller that needs s_d first (the srpt station looks up
+  // mu_cons of the section there): Locate projects the delayed CG (and keeps the s hint),
+  // SelectFrom places the target from that projection.
+  PathProjection Locate(const StateFrame& delayed);
+  PoseCommand SelectFrom(const PathProjection& delayed_projection, const StateFrame& delayed, SimTime now,
+                         double v_ref_mps, double mu_cons);
 
   // Diagnostics of the last Select.
   double last_projection_s() const { return s_hint_; }

@@ -79,6 +79,7 @@ class SrptController {
   void OnPose(SimTime now, const PoseCommand& pose);
   vehicle::CarCommand Update(SimTime now, const vehicle::CarState& s);
   const NmpcStats& Stats() const { return stats_; }
+  double UpdatePeriodS() const { return config_.update_period_s; }
   // The last NMPC result (for plots and diagnostics); empty before the first solve.
   const NmpcResult& LastResult() const { return last_result_; }
   // "riccati" or "mumps": who solved Ipopt's KKT systems (Nmpc::uses_riccati_kkt).

@@ -110,7 +110,7 @@ void RunBenchRun(const BenchRunOptions& o) {
     const auto& t = r.time;
     const auto frac = [&](double x) { return r.wall_s > 0 ? sim::Round(x / r.wall_s, 3) : 0.0; };
     nlohmann::ordered_json j;
-    j["outcome"] = r.outcome;
+    j["outcome"] = sim::OutcomeName(r.outcome);
     j["speed_kmh"] = r.speed_kmh;
     j["sim_s"] = R3(r.sim_s);
     j["wall_s"] = R3(r.wall_s);

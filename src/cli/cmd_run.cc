@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/cli/commands.h"
+#include "src/sim/modes.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
@@ -27,6 +28,7 @@ struct RunArgs {
   std::string srpt_cost_scaling;  // empty: the scenario's
   std::string srpt_kkt_solver;    // empty: the scenario's
   double srpt_horizon_s = -1;     // < 0: the scenario's
+  bool print_diagram = false;
 };
 
 std::vector<sim::Mode> ParseModes(const std::string& list) {
@@ -46,25 +48,22 @@ std::vector<sim::Mode> ParseModes(const std::string& list) {
   return modes;
 }
 
-// A scenario string setting overridden from the command line: empty keeps the scenario's;
-// anything else must be one of `allowed`.
-void OverrideEnum(const std::string& value, const std::vector<std::string>& allowed, const char* option,
-                  std::string* setting) {
+// A scenario choice overridden from the command line: empty keeps the scenario's; anything
+// else must be one of the names in `table` (common/choices.h).
+template <class E, std::size_t N>
+void OverrideEnum(const std::string& value, const std::array<Choice<E>, N>& table, const char* option, E* setting) {
   if (value.empty()) return;
-  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-    std::string list;
-    for (const std::string& v : allowed) list += (list.empty() ? "" : ", ") + v;
-    throw InputError("", option, "'" + value + "' is not one of: " + list);
-  }
-  *setting = value;
+  const auto parsed = ParseChoice(table, value);
+  if (!parsed) throw InputError("", option, "'" + value + "' is not one of: " + ChoiceList(table));
+  *setting = *parsed;
 }
 
 void Run(const RunArgs& a) {
   const auto modes = ParseModes(a.modes);
   sim::Scenario sc = sim::LoadScenario(a.scenario);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
-  OverrideEnum(a.srpt_cost_scaling, sim::SrptCostScalings(), "--srpt-cost-scaling", &sc.srpt_cost_scaling);
-  OverrideEnum(a.srpt_kkt_solver, sim::SrptKktSolvers(), "--srpt-kkt-solver", &sc.srpt_kkt_solver);
+  OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
+  OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
   if (a.srpt_horizon_s != -1) {
     if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
       throw InputError("", "--srpt-horizon-s", why);
@@ -74,6 +73,14 @@ void Run(const RunArgs& a) {
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
   if (!a.quiet) std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n", sc.name.c_str());
   const sim::World world = sim::BuildWorld(sc);
+  if (a.print_diagram) {
+    for (sim::Mode m : modes) {
+      const double v_ref = (a.speed_kmh > 0 ? a.speed_kmh : sc.SpeedKmh(sim::ModeName(m))) / 3.6;
+      const sim::ModeDiagram d = sim::MakeModeDiagram(world, m, v_ref, sim::RunOptions{});
+      std::printf("%s\n", sim::DescribeModeDiagram(world, m, v_ref, d).c_str());
+    }
+    return;
+  }
   std::vector<sim::RunResult> runs;
   for (sim::Mode m : modes) {
     sim::RunOptions opt;
@@ -86,7 +93,7 @@ void Run(const RunArgs& a) {
     const auto& r = runs.back();
     if (!a.quiet)
       std::fprintf(stderr, "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
-                   sim::ModeName(m), r.outcome.c_str(), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
+                   sim::ModeName(m), sim::OutcomeName(r.outcome), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
                    r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
   }
   // Modes already in --out from earlier runs of the same scenario join the summary and the
@@ -122,6 +129,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--speed-kmh", args->speed_kmh, "override the reference speed of every mode [km/h]");
   run->add_flag("--quiet,-q", args->quiet, "no progress or summary output");
   run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
+  run->add_flag("--print-diagram", args->print_diagram,
+                "print each mode's blocks, link directions and schedule table, and run nothing");
   run->add_flag("--gui", args->gui, "show the run live in sumo-gui (needs a display; SUMO over libtraci)");
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
                   "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "

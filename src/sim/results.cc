@@ -52,7 +52,7 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   ordered_json j;
   j["mode"] = ModeName(r.mode);
   j["completed"] = r.completed;
-  j["outcome"] = r.outcome;
+  j["outcome"] = OutcomeName(r.outcome);
   j["speed_kmh"] = Round(r.speed_kmh, 3);
   j["sim_s"] = Round(r.sim_s, 3);
   j["wall_s"] = Round(r.wall_s, 3);
@@ -76,7 +76,7 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                {"commands_received", r.commands_received}};
   if (r.nmpc) {
     const auto& n = *r.nmpc;
-    j["nmpc"] = {{"cost_scaling", r.nmpc_cost_scaling},
+    j["nmpc"] = {{"cost_scaling", ChoiceName(kCostScalingNames, r.nmpc_cost_scaling)},
                  {"kkt_solver", r.nmpc_kkt_solver},
                  {"solves", n.solves},
                  {"mean_ms", Round(n.MeanMs(), 3)},
@@ -120,7 +120,7 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
   char buf[64];
   for (const auto& r : runs) {
     std::snprintf(buf, sizeof buf, "%.1f", r.speed_kmh);
-    md << "| " << ModeName(r.mode) << " | " << buf << " | " << r.outcome << " |";
+    md << "| " << ModeName(r.mode) << " | " << buf << " | " << OutcomeName(r.outcome) << " |";
     for (const auto& s : r.sections) {
       if (s.metrics.covered_m <= 0) {
         md << " - |";
@@ -154,7 +154,7 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
     const auto& n = *r.nmpc;
     std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50), n.PercentileMs(99),
                   n.MaxMs());
-    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << r.nmpc_cost_scaling << "): " << n.solves << " solves, mean/p50/p99/max " << buf
+    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << ChoiceName(kCostScalingNames, r.nmpc_cost_scaling) << "): " << n.solves << " solves, mean/p50/p99/max " << buf
        << " ms, failures " << n.failures << ", fallbacks " << n.fallbacks << "\n";
   }
   return md.str();
@@ -194,7 +194,9 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
   try {
     r.mode = mode;
     r.completed = j.at("completed").get<bool>();
-    r.outcome = j.at("outcome").get<std::string>();
+    const auto outcome = ParseOutcome(j.at("outcome").get<std::string>());
+    if (!outcome) return std::nullopt;
+    r.outcome = *outcome;
     r.speed_kmh = j.at("speed_kmh").get<double>();
     r.sim_s = j.at("sim_s").get<double>();
     r.wall_s = j.at("wall_s").get<double>();

@@ -152,16 +152,6 @@ std::string SrptHorizonProblem(double horizon_s) {
   return "";
 }
 
-const std::vector<std::string>& SrptCostScalings() {
-  static const std::vector<std::string> kValues = {"sum", "acados"};
-  return kValues;
-}
-
-const std::vector<std::string>& SrptKktSolvers() {
-  static const std::vector<std::string> kValues = {"riccati", "mumps"};
-  return kValues;
-}
-
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::FromFile(path);
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections", "road",
@@ -304,8 +294,8 @@ Scenario LoadScenario(const std::string& path) {
     sc.srpt_horizon_s = sr.Number("horizon_s", 1.0);
     if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty()) sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
-    sc.srpt_cost_scaling = sr.Enum("cost_scaling", SrptCostScalings(), "sum");
-    sc.srpt_kkt_solver = sr.Enum("kkt_solver", SrptKktSolvers(), "riccati");
+    sc.srpt_cost_scaling = sr.Choose("cost_scaling", kCostScalingNames, CostScaling::kSum);
+    sc.srpt_kkt_solver = sr.Choose("kkt_solver", kKktSolverNames, KktSolver::kRiccati);
   }
   if (root.Has("end")) {
     const YamlReader end = root.Child("end");

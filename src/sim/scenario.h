@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "common/choices.h"
 #include "teleop/delay.h"
 
 namespace teleopsim::sim {
@@ -98,10 +99,10 @@ struct Scenario {
   double srpt_pose_timeout_s = 1.0;
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as
   // written, stage terms summed; "acados" = stage terms times h, as acados solves it.
-  std::string srpt_cost_scaling = "sum";
+  CostScaling srpt_cost_scaling = CostScaling::kSum;
   // Who solves Ipopt's KKT systems (teleop::NmpcKkt): "riccati" (stage-wise, the default;
   // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
-  std::string srpt_kkt_solver = "riccati";
+  KktSolver srpt_kkt_solver = KktSolver::kRiccati;
   // End conditions
   double left_road_m = 4.0;       // |lateral deviation| beyond which the ego has left the road
   bool stop_on_collision = true;
@@ -119,9 +120,5 @@ Scenario LoadScenario(const std::string& path);
 inline constexpr double kSrptPeriodS = 0.02;
 // Why horizon_s is unusable ("" if it is usable): outside [0.1, 5] s or not whole intervals.
 std::string SrptHorizonProblem(double horizon_s);
-// The values of srpt.cost_scaling / --srpt-cost-scaling.
-const std::vector<std::string>& SrptCostScalings();
-// The values of srpt.kkt_solver / --srpt-kkt-solver.
-const std::vector<std::string>& SrptKktSolvers();
 
 }  // namespace teleopsim::sim

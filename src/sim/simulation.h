@@ -1,37 +1,31 @@
 #pragma once
-// The closed loop: one scenario, one mode, one run. All four modes run on the same World
-// (reference, environment, network), the same plant and the same seed.
-//
-// One loop on the integer microsecond clock, 1 ms ticks, fixed order per tick
-// (docs/architecture.md, "The loop"):
-//   1. SUMO step due (every sumo_step_s): move the ego to the plant pose, step SUMO, read
-//      background traffic, check footprints for collisions.
-//   2. Frame due (30 fps): the vehicle captures a StateFrame and sends it on the downlink.
-//   3. Control station: receive the frames that have arrived; command due (30 Hz): compute
-//      the mode's command (Stanley on true / delayed / Smith-predicted state, or the
-//      look-ahead pose) and send it on the uplink (nodelay: applied at once).
-//   4. Vehicle: receive uplink packets and apply them; SRPT: NMPC update due (50 Hz).
-//   5. Plant: integrate 1 ms with the held command (RK4).
-//   6. Record (100 Hz) and check the end conditions.
+// One scenario, one mode, one run. All four modes run on the same World (reference,
+// environment, network), the same plant and the same seed. RunMode builds the mode's
+// diagram (src/sim/modes.h), starts SUMO with the ego at the start pose, runs the loop
+// (src/sim/loop.h: blocks, ports, schedule table, phase order) and turns its record into a
+// RunResult with per-section metrics.
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/choices.h"
 #include "src/sim/environment_field.h"
+#include "src/sim/loop.h"
 #include "src/sim/metrics.h"
 #include "src/sim/scenario.h"
 #include "teleop/path.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/params.h"
+#include "vehicle/single_track.h"
 
 namespace teleopsim::sim {
 
-enum class Mode { kNoDelay, kDelayed, kSmith, kSrpt };
+using teleopsim::Mode;  // common/choices.h
 inline constexpr Mode kAllModes[] = {Mode::kNoDelay, Mode::kDelayed, Mode::kSmith, Mode::kSrpt};
-const char* ModeName(Mode m);
-std::optional<Mode> ParseMode(const std::string& s);
+inline const char* ModeName(Mode m) { return ChoiceName(kModeNames, m); }
+inline std::optional<Mode> ParseMode(const std::string& s) { return ParseChoice(kModeNames, s); }
 
 struct LaneGeometry {
   std::string id, edge_id;
@@ -45,6 +39,8 @@ struct LaneGeometry {
 struct World {
   Scenario scenario;
   vehicle::VehicleParams vehicle;
+  // The single-track model the station's predictor and the NMPC use (paper Table I).
+  vehicle::SingleTrackParams controller_model = vehicle::SingleTrackParams::Paper();
   teleop::ReferencePath centre_line;  // lane centre line of the ego route
   teleop::ReferencePath reference;    // centre line + section manoeuvres: what is tracked
   std::vector<SectionRange> sections; // ranges mapped onto the reference
@@ -58,31 +54,15 @@ struct World {
 // Loads the vehicle, reads the network through SUMO, builds the reference and environment.
 World BuildWorld(const Scenario& scenario);
 
-struct Event {
-  double t_s = 0, s_m = 0, x_m = 0, y_m = 0;
-  std::string kind;    // collision, left_road, end_of_route, safe_stop, non_finite_state, timeout, finished
-  std::string detail;  // e.g. the other vehicle's id
-};
-
-struct TrafficSnapshot {
-  double t_s = 0;
-  struct Vehicle { std::string id; double x, y, yaw, length, width; };
-  std::vector<Vehicle> vehicles;
-};
-
 struct SectionResult {
   SectionRange range;
   RangeMetrics metrics;
 };
 
-struct TimeBreakdown {
-  double plant_s = 0, sumo_s = 0, control_s = 0, nmpc_s = 0, other_s = 0;
-};
-
 struct RunResult {
   Mode mode = Mode::kNoDelay;
   double speed_kmh = 0;
-  std::string outcome = "finished";  // finished, left_road, collision, timeout, non_finite_state, end_of_route, stopped
+  Outcome outcome = Outcome::kFinished;
   bool completed = false;
   double sim_s = 0, wall_s = 0;
   int collisions = 0;
@@ -91,8 +71,8 @@ struct RunResult {
   std::vector<SectionResult> sections;
   RangeMetrics overall;
   std::optional<teleop::NmpcStats> nmpc;
-  std::string nmpc_cost_scaling;  // srpt: "sum" or "acados" (Scenario::srpt_cost_scaling)
-  std::string nmpc_kkt_solver;    // srpt: "riccati" or "mumps" (docs/nmpc.md)
+  CostScaling nmpc_cost_scaling = CostScaling::kSum;  // srpt: Scenario::srpt_cost_scaling
+  std::string nmpc_kkt_solver;    // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
   std::vector<TrafficSnapshot> traffic;  // a few instants, for the overlays
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;

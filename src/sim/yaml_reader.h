@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/choices.h"
 #include "vehicle/errors.h"
 
 namespace teleopsim::sim {
@@ -32,6 +33,13 @@ class YamlReader {
   std::string String(const std::string& key) const;
   std::string String(const std::string& key, const std::string& fallback) const;
   std::string Enum(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const;
+  // One of the names in `table` (common/choices.h), parsed into its enum.
+  template <class E, std::size_t N>
+  E Choose(const std::string& key, const std::array<Choice<E>, N>& table, E fallback) const {
+    std::vector<std::string> names;
+    for (const auto& c : table) names.push_back(c.name);
+    return *ParseChoice(table, Enum(key, names, ChoiceName(table, fallback)));
+  }
   std::vector<std::string> Strings(const std::string& key) const;
   std::vector<double> Numbers(const std::string& key) const;  // sequence of numbers
 

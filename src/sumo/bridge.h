@@ -9,7 +9,7 @@
 //                        the ego's progress s along its route centre line, the signal
 //                        pre-emption state of the junctions on the ego's route.
 //
-// Per step (the caller's loop, src/sim/simulation.h):
+// Per step (the loop, src/sim/loop.h, through the Traffic port, sumo/traffic.h):
 //   MoveEgo(pose)  ->  Vehicle::moveToXY(ego, "", -1, x_b, y_b, angle, keep_route_mode)
 //                      with (x_b, y_b, angle) = CgToSumo(pose, cg_to_front_bumper_m)
 //                      (sumo/frames.h; ../shared/notes/sumo-cosim.md "moveToXY")
@@ -56,29 +56,14 @@
 #include "src/sumo/footprint.h"
 #include "src/sumo/frames.h"
 #include "src/sumo/network.h"
+#include "src/sumo/traffic.h"
 
 namespace teleopsim::sumo {
 
 class Backend;
 class SumoSession;
 
-enum class EgoStatus {
-  kOk,             // the ego is in SUMO and was moved
-  kEgoEndOfRoute,  // the ego reached the end of its route (removed from SUMO)
-  kEgoOffNetwork,  // the ego is too far from its route centre line (removed from SUMO)
-  kEgoRemoved,     // SUMO removed the ego or rejected a call (LastError() says why)
-};
-const char* EgoStatusName(EgoStatus s);
-
-struct BackgroundVehicle {
-  std::string id;
-  PlanarPose pose;  // centre of the footprint rectangle, yaw CCW from east
-  double length_m = 0, width_m = 0;
-  double speed_mps = 0;
-  OrientedBox Footprint() const { return {{pose.x, pose.y}, pose.yaw, length_m, width_m}; }
-};
-
-class SumoBridge {
+class SumoBridge final : public Traffic {
  public:
   struct Config {
     // Error messages about the route fields name this file (the scenario); default net_file.
@@ -129,19 +114,19 @@ class SumoBridge {
   // Moves the ego to the plant pose for the coming step. Returns kOk, or the event that
   // ended the ego's presence in SUMO (sticky: once not kOk, every later call returns it and
   // makes no libsumo call).
-  EgoStatus MoveEgo(const PlanarPose& ego_cg);
+  EgoStatus MoveEgo(const PlanarPose& ego_cg) override;
   // Advances SUMO by one step and refreshes Vehicles(). Returns the ego status after it.
-  EgoStatus Step();
+  EgoStatus Step() override;
 
   double Time() const;        // SUMO simulation time [s]
   double StepLength() const { return config_.step_s; }
   EgoStatus Status() const { return status_; }
-  const std::string& LastError() const { return last_error_; }
+  const std::string& LastError() const override { return last_error_; }
   // Background vehicles after the last Step() (the ego excluded), at Time(): the same
   // instant as the pose given to the last MoveEgo, so footprints compare directly.
-  const std::vector<BackgroundVehicle>& Vehicles() const { return vehicles_; }
+  const std::vector<BackgroundVehicle>& Vehicles() const override { return vehicles_; }
   // Ids of background vehicles whose footprint overlaps `ego` (sumo/footprint.h).
-  std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const;
+  std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const override;
   // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
   double EgoFrontS() const { return ego_front_s_; }
   const RouteCentreLine& CentreLine() const { return centre_line_; }

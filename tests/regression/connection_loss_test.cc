@@ -61,7 +61,7 @@ TEST(ConnectionLoss, SrptStopsOnTheRoadAndResumes) {
   const RunResult r = RunMode(w, Mode::kSrpt, opt);
 
   // The run completes after both outages.
-  EXPECT_EQ(r.outcome, "finished");
+  EXPECT_EQ(r.outcome, Outcome::kFinished);
   ASSERT_TRUE(r.nmpc.has_value());
   // One safe stop per outage: no pose for 1 s happens exactly twice.
   EXPECT_EQ(r.nmpc->safe_stops, 2);
@@ -142,14 +142,14 @@ void CheckHoldsLastCommand(Mode mode) {
   ASSERT_NO_THROW(r = RunMode(w, mode, opt));
   const std::vector<std::string> outcomes = {"finished", "left_road", "collision", "timeout",
                                              "stopped", "end_of_route", "non_finite_state"};
-  EXPECT_NE(std::find(outcomes.begin(), outcomes.end(), r.outcome), outcomes.end()) << r.outcome;
-  if (r.outcome != "finished") {
+  EXPECT_NE(std::find(outcomes.begin(), outcomes.end(), OutcomeName(r.outcome)), outcomes.end()) << OutcomeName(r.outcome);
+  if (r.outcome != Outcome::kFinished) {
     bool has_event = false;
-    for (const auto& e : r.events) has_event |= e.kind == r.outcome;
-    EXPECT_TRUE(has_event) << "outcome " << r.outcome << " without an event";
+    for (const auto& e : r.events) has_event |= e.kind == OutcomeName(r.outcome);
+    EXPECT_TRUE(has_event) << "outcome " << OutcomeName(r.outcome) << " without an event";
   }
   std::printf("%s: outcome %s after %.2f s, overall RMS %.3f m, max |lateral| %.3f m\n", ModeName(mode),
-              r.outcome.c_str(), r.sim_s, r.overall.rms_lateral_m, r.overall.max_abs_lateral_m);
+              OutcomeName(r.outcome), r.sim_s, r.overall.rms_lateral_m, r.overall.max_abs_lateral_m);
   for (const auto& e : r.events)
     std::printf("  event %s at t %.2f s, s %.2f m: %s\n", e.kind.c_str(), e.t_s, e.s_m, e.detail.c_str());
 

@@ -82,7 +82,7 @@ struct RunDigest {
 
 inline RunDigest Digest(const sim::World& world, const sim::RunResult& r) {
   RunDigest d;
-  d.outcome = r.outcome;
+  d.outcome = sim::OutcomeName(r.outcome);
   d.completed = r.completed;
   d.collisions = r.collisions;
   d.speed_kmh = r.speed_kmh;
@@ -174,7 +174,7 @@ inline std::string FileContents(const std::string& path) {
 inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   sim::Scenario sc = sim::LoadScenario(SourcePath(spec.scenario));
   sc.seed = spec.seed;
-  if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *spec.srpt_cost_scaling;
+  if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *ParseChoice(kCostScalingNames, *spec.srpt_cost_scaling);
   if (spec.srpt_horizon_s) sc.srpt_horizon_s = *spec.srpt_horizon_s;
   return sc;
 }

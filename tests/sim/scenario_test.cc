@@ -47,8 +47,8 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_DOUBLE_EQ(sc.SpeedKmh("srpt"), 20.0);
   EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
-  EXPECT_EQ(sc.srpt_cost_scaling, "sum");  // eq. (cost0) as written (docs/nmpc.md)
-  EXPECT_EQ(sc.srpt_kkt_solver, "riccati");
+  EXPECT_EQ(sc.srpt_cost_scaling, CostScaling::kSum);  // eq. (cost0) as written (docs/nmpc.md)
+  EXPECT_EQ(sc.srpt_kkt_solver, KktSolver::kRiccati);
 }
 
 TEST(Scenario, ManeuverProfiles) {

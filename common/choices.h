@@ -1,0 +1,61 @@
+#pragma once
+// The enumerated choices of a study, with their names in one place: a scenario file and the
+// command line spell them (`mode: srpt`, `--srpt-cost-scaling acados`), the code holds the
+// enum, parsed once when the scenario or option is read, and results print the name.
+//   ParseChoice(kModeNames, "srpt")  -> Mode::kSrpt      (nullopt for an unknown name)
+//   ChoiceName(kModeNames, kSrpt)    -> "srpt"
+//   ChoiceList(kModeNames)           -> "nodelay, delayed, smith, srpt" (for messages)
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace teleopsim {
+
+template <class E>
+struct Choice {
+  E value;
+  const char* name;
+};
+
+template <class E, std::size_t N>
+constexpr std::optional<E> ParseChoice(const std::array<Choice<E>, N>& table, std::string_view s) {
+  for (const auto& c : table)
+    if (s == c.name) return c.value;
+  return std::nullopt;
+}
+
+template <class E, std::size_t N>
+constexpr const char* ChoiceName(const std::array<Choice<E>, N>& table, E value) {
+  for (const auto& c : table)
+    if (c.value == value) return c.name;
+  return "?";
+}
+
+template <class E, std::size_t N>
+std::string ChoiceList(const std::array<Choice<E>, N>& table) {
+  std::string s;
+  for (const auto& c : table) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
+// The four ways of driving the car (docs/operators.md).
+enum class Mode { kNoDelay, kDelayed, kSmith, kSrpt };
+inline constexpr std::array<Choice<Mode>, 4> kModeNames{
+    {{Mode::kNoDelay, "nodelay"}, {Mode::kDelayed, "delayed"}, {Mode::kSmith, "smith"}, {Mode::kSrpt, "srpt"}}};
+
+// How the SRPT NMPC weights its stage costs (docs/nmpc.md): "sum" = the paper's eq. (cost0)
+// as printed, stage terms summed; "acados" = each stage term times its interval h, as
+// acados' generated solvers scale it.
+enum class CostScaling { kSum, kAcados };
+inline constexpr std::array<Choice<CostScaling>, 2> kCostScalingNames{
+    {{CostScaling::kSum, "sum"}, {CostScaling::kAcados, "acados"}}};
+
+// Who solves Ipopt's KKT systems in the SRPT NMPC (docs/nmpc.md, "Structured KKT solver").
+enum class KktSolver { kRiccati, kMumps };
+inline constexpr std::array<Choice<KktSolver>, 2> kKktSolverNames{
+    {{KktSolver::kRiccati, "riccati"}, {KktSolver::kMumps, "mumps"}}};
+
+}  // namespace teleopsim

@@ -1,0 +1,137 @@
+#pragma once
+// The closed loop as a diagram of blocks, run by one loop on one schedule table
+// (docs/architecture.md, "The loop as a diagram"):
+//
+//        Traffic (SUMO) <── ego pose ─────────────────────────────┐
+//             │ background vehicles, ego status                     │
+//             ▼                                                     │
+//   collisions, snapshots          Plant (vehicle::Car, 1 kHz) ─────┤ CarState
+//                                     ▲ CarCommand                  │
+//                                     │                             ▼
+//   Station ──uplink (UplinkMessage)──► VehicleSide      capture: StateFrame
+//      ▲                                                            │
+//      └─────────────────── downlink (StateFrame) ◄─────────────────┘
+//
+// Blocks (ports in their headers): sumo::Traffic, teleop::Station, teleop::VehicleSide,
+// vehicle::Car with its Environment, and the two link directions (teleop::FifoChannel).
+// The loop knows no mode: which station, vehicle side and link a mode has is the factory's
+// business (src/sim/modes.h). nodelay is a station behind zero-delay link directions.
+//
+// Phases of one tick at time t (fixed order; each phase sees the others' outputs of
+// earlier phases only, Chrono's synchronise-then-advance):
+//   1. traffic  (traffic schedule)   MoveEgo(plant pose at t), Step(); ego status; ego
+//                                    footprint against the background vehicles (collision
+//                                    counted on its first step of overlap); snapshot due.
+//   2. frame    (frame schedule)     capture StateFrame(t, plant state) -> downlink.Send.
+//   3. station                       downlink.Receive(t) -> Station::OnFrame, each;
+//               (command schedule)   Station::Command(t) -> uplink.Send.
+//   4. vehicle                       uplink.Receive(t) -> VehicleSide::OnMessage, each;
+//               (update schedule)    VehicleSide::Update(t, plant state at t).
+//   5. plant                         Car::Step(1 ms, VehicleSide::Actuation()); t += 1 ms.
+//   6. record   (record schedule,    project the CG on the reference, trajectory sample,
+//                at the new t)       end conditions (finished, left road, timeout).
+// A zero-delay link delivers in the same tick (phase 2 -> 3, 3 -> 4).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/sim/metrics.h"
+#include "src/sim/schedule.h"
+#include "src/sumo/traffic.h"
+#include "teleop/channel.h"
+#include "teleop/messages.h"
+#include "teleop/path.h"
+#include "teleop/station.h"
+#include "teleop/vehicle_side.h"
+#include "vehicle/car.h"
+#include "vehicle/environment.h"
+
+namespace teleopsim::sim {
+
+// How a run ended (summary.json "outcome": OutcomeName).
+enum class Outcome {
+  kFinished,        // crossed the finish line
+  kLeftRoad,        // |lateral deviation| > left_road_m, or the ego left SUMO's network
+  kCollision,       // footprint overlap with a background vehicle (stop_on_collision)
+  kTimeout,         // max time reached while moving
+  kStopped,         // max time reached at standstill (< 0.05 m/s)
+  kNonFiniteState,  // the plant's state became NaN/inf
+  kEndOfRoute,      // SUMO's route ended or SUMO removed the ego before the finish line
+};
+inline constexpr Outcome kAllOutcomes[] = {Outcome::kFinished,  Outcome::kLeftRoad, Outcome::kCollision,
+                                           Outcome::kTimeout,   Outcome::kStopped,  Outcome::kNonFiniteState,
+                                           Outcome::kEndOfRoute};
+const char* OutcomeName(Outcome o);
+std::optional<Outcome> ParseOutcome(const std::string& s);
+
+enum class Phase { kTraffic, kFrame, kStation, kVehicle, kVehicleUpdate, kPlant, kRecord };
+const char* PhaseName(Phase p);
+
+struct Event {
+  double t_s = 0, s_m = 0, x_m = 0, y_m = 0;
+  std::string kind;    // collision, left_road, end_of_route, non_finite_state, timeout, finished
+  std::string detail;  // e.g. the other vehicle's id
+};
+
+struct TrafficSnapshot {
+  double t_s = 0;
+  struct Vehicle { std::string id; double x, y, yaw, length, width; };
+  std::vector<Vehicle> vehicles;
+};
+
+struct TimeBreakdown {
+  double plant_s = 0, sumo_s = 0, control_s = 0, nmpc_s = 0, other_s = 0;
+};
+
+// The wiring, built once per run; the loop owns none of it.
+struct LoopBlocks {
+  const teleop::ReferencePath* reference = nullptr;  // what the run is measured against
+  const std::vector<SectionRange>* sections = nullptr;
+  vehicle::Car* plant = nullptr;
+  const vehicle::Environment* environment = nullptr;
+  sumo::Traffic* traffic = nullptr;
+  teleop::Station* station = nullptr;
+  teleop::VehicleSide* vehicle_side = nullptr;
+  teleop::FifoChannel<teleop::StateFrame>* downlink = nullptr;
+  teleop::FifoChannel<teleop::UplinkMessage>* uplink = nullptr;
+  // Ego footprint for the collision check (vehicle params).
+  double length_m = 3.9, width_m = 1.7, cg_to_front_bumper_m = 2.3;
+};
+
+struct LoopLimits {
+  double start_s = 0, end_s = 0;  // along the reference; the run finishes at end_s
+  double left_road_m = 4.0;
+  bool stop_on_collision = true;
+  SimTime max_time = 0;
+};
+
+// Observes the loop (tests, diagnostics): called as each phase runs, never changes it.
+class LoopObserver {
+ public:
+  virtual ~LoopObserver() = default;
+  virtual void OnPhase(Phase phase, SimTime t) = 0;
+};
+
+struct LoopRecord {
+  Outcome outcome = Outcome::kFinished;
+  SimTime end_time = 0;
+  int collisions = 0;
+  std::vector<TrajectorySample> trajectory;
+  std::vector<Event> events;
+  std::vector<TrafficSnapshot> traffic;
+  TimeBreakdown time;  // wall time per block; other_s is left to the caller
+};
+
+struct LoopOptions {
+  LoopObserver* observer = nullptr;
+  // Progress line roughly every 0.5 s of wall time (label, section, percent, real-time factor).
+  std::function<void(const std::string&)> progress;
+  std::string label;  // e.g. the mode name, at the start of progress lines
+};
+
+LoopRecord RunLoop(const LoopBlocks& blocks, const ScheduleTable& schedule, const LoopLimits& limits,
+                   const LoopOptions& options = {});
+
+}  // namespace teleopsim::sim

@@ -1,0 +1,115 @@
+#pragma once
+// Station: the control station of one mode, a block of the loop's diagram
+// (docs/architecture.md, "The loop as a diagram"). It has two ports and nothing else:
+//
+//   Input  (downlink): every StateFrame the downlink delivers, oldest first: OnFrame(now, f).
+//   Output (uplink):   on the command schedule, Command(now) -> the message to send, or
+//                      nothing while no frame has arrived.
+//
+// A station works only from what arrived on the downlink and from what it was built with
+// (the reference path of the route, the section table, its own vehicle model and the
+// uplink's nominal delay). It never sees the vehicle's true state: in nodelay the downlink
+// has zero delay, so the frames it receives are the true state at capture time.
+//
+// Implementations, one per way of driving (made by the mode factory, src/sim/modes.h):
+//   StanleyStation       nodelay, delayed: Stanley on the latest frame (paper eq. stanley).
+//   SmithStation         smith: Stanley on the Smith-predicted state (eqs. smith1-smith4).
+//   PoseSelectorStation  srpt: the look-ahead reference pose with V_ref and mu_cons.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "teleop/messages.h"
+#include "teleop/path.h"
+#include "teleop/pose_selector.h"
+#include "teleop/smith.h"
+#include "teleop/stanley.h"
+#include "vehicle/sim_time.h"
+
+namespace teleopsim::teleop {
+
+class Station {
+ public:
+  virtual ~Station() = default;
+  virtual const char* Name() const = 0;  // the implementation, for the printed diagram
+  // One frame delivered by the downlink (capture time stamp inside).
+  virtual void OnFrame(SimTime now, const StateFrame& frame) = 0;
+  // The message to send at a command instant; nullopt sends nothing.
+  virtual std::optional<UplinkMessage> Command(SimTime now) = 0;
+};
+
+// Stanley on the latest received frame: the paper's operator model in nodelay (behind a
+// zero-delay link) and delayed (behind the 4G link, no compensation).
+//   Input: frames; state: the latest frame, Stanley's projection hint.
+//   Output: SteerCommand{now, delta = Stanley(x, y, yaw, V of the frame), V_ref}.
+class StanleyStation final : public Station {
+ public:
+  StanleyStation(const ReferencePath* reference, const StanleyParams& stanley, double v_ref_mps);
+  const char* Name() const override { return "StanleyStation"; }
+  void OnFrame(SimTime now, const StateFrame& frame) override;
+  std::optional<UplinkMessage> Command(SimTime now) override;
+
+ private:
+  StanleyOperator stanley_;
+  double v_ref_mps_;
+  std::optional<StateFrame> latest_;
+};
+
+// Stanley on the Smith-predicted state (smith mode, paper Section II-B).
+//   Input: frames (each goes to the predictor); state: the predictor (P' and its history),
+//   the latest frame, Stanley's hint.
+//   Output, per command instant: P' advanced to now, X_p = Predict(now) (the latest frame
+//   while the predictor has none), delta = Stanley(X_p); delta is fed back to P' as the
+//   command the car will apply after tau1, and sent as SteerCommand{now, delta, V_ref}.
+class SmithStation final : public Station {
+ public:
+  SmithStation(const ReferencePath* reference, const StanleyParams& stanley, SmithPredictor predictor,
+               double v_ref_mps);
+  const char* Name() const override { return "SmithStation"; }
+  void OnFrame(SimTime now, const StateFrame& frame) override;
+  std::optional<UplinkMessage> Command(SimTime now) override;
+  const SmithPredictor& predictor() const { return smith_; }
+
+ private:
+  StanleyOperator stanley_;
+  SmithPredictor smith_;
+  double v_ref_mps_;
+  std::optional<StateFrame> latest_;
+};
+
+// The conservative friction mu_cons the srpt operator assigns along the route (paper
+// Section II-C): one value per section of the reference, default_mu_cons elsewhere.
+struct MuConsTable {
+  struct Range {
+    double start_s = 0, end_s = 0;  // along the reference [m], half-open
+    double mu_cons = kDefaultMuCons;
+  };
+  std::vector<Range> ranges;
+  double default_mu_cons = kDefaultMuCons;
+  double At(double s) const;
+};
+
+// The look-ahead pose selector (srpt mode, paper Section III).
+//   Input: frames; state: the latest frame and the selector (its arc-length estimate of the
+//   delayed car comes from projecting the received frames, each searched around the
+//   previous one: the station knows the route and what it has received, nothing else).
+//   Output: PoseCommand{now, pose tau2 + tau1 + T_horizon ahead of the delayed pose, V_ref,
+//   mu_cons of the section the delayed car is in (at s_d, the delayed CG's projection)}.
+class PoseSelectorStation final : public Station {
+ public:
+  PoseSelectorStation(const ReferencePath* reference, const PoseSelectorConfig& selector, MuConsTable mu_cons,
+                      double v_ref_mps);
+  const char* Name() const override { return "PoseSelectorStation"; }
+  void OnFrame(SimTime now, const StateFrame& frame) override;
+  std::optional<UplinkMessage> Command(SimTime now) override;
+  // The station's estimate of the delayed car's arc length (from received frames only).
+  double estimated_s() const { return selector_.last_projection_s(); }
+
+ private:
+  LookAheadPoseSelector selector_;
+  MuConsTable mu_cons_;
+  double v_ref_mps_;
+  std::optional<StateFrame> latest_;
+};
+
+}  // namespace teleopsim::teleop
