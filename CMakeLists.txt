@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(teleopsim VERSION 0.1.0 LANGUAGES CXX)
 
 # teleopsim: remote driving under 4G delay, embedded in SUMO traffic.
-# Module graph (one direction only): vehicle <- teleop <- src. See docs/architecture.md.
+# Module graph (one direction only): common <- vehicle <- teleop <- src. See docs/architecture.md.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -58,6 +58,7 @@ function(teleopsim_library name dir)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE teleopsim_warnings)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(vehicle)
 add_subdirectory(teleop)
 add_subdirectory(src)

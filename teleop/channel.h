@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "teleop/delay.h"
-#include "vehicle/errors.h"
-#include "vehicle/sim_time.h"
+#include "common/errors.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "teleop/gev.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

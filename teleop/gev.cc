@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 namespace {

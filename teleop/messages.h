@@ -2,7 +2,7 @@
 // Packets exchanged between the vehicle and the control station. Every packet carries the
 // time it was sent (for frames: the capture time stamp, paper Section II-A), so the
 // receiver knows its downlink delay tau2 = arrival - capture.
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

@@ -38,7 +38,7 @@ inline AutoDiffScalar<typename internal::remove_all<DerType>::type::PlainObject>
 #include "teleop/cubic_spline.h"
 #include "teleop/jet2.h"
 #include "teleop/stage_kkt_ipopt.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 namespace {

@@ -24,7 +24,7 @@
 
 #include "teleop/messages.h"
 #include "teleop/path.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

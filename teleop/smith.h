@@ -43,7 +43,7 @@
 #include "teleop/messages.h"
 #include "vehicle/actuators.h"
 #include "vehicle/params.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::teleop {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 

@@ -38,7 +38,7 @@
 #include "teleop/messages.h"
 #include "teleop/nmpc.h"
 #include "vehicle/car.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::teleop {

@@ -6,7 +6,7 @@
 
 #include "vehicle/actuators.h"
 #include "vehicle/cruise.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 

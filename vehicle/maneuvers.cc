@@ -12,7 +12,7 @@
 
 #include "vehicle/actuators.h"
 #include "vehicle/car.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::vehicle {

@@ -9,7 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 namespace {

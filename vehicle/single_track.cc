@@ -1,6 +1,6 @@
 #include "vehicle/single_track.h"
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 

@@ -19,7 +19,7 @@
 #include "src/cli/commands.h"
 #include "teleop/nmpc.h"
 #include "teleop/srpt_controller.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {

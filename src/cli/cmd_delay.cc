@@ -14,7 +14,7 @@
 #include "src/cli/commands.h"
 #include "teleop/delay.h"
 #include "teleop/gev.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "src/cli/commands.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 #include "vehicle/maneuvers.h"
 #include "vehicle/params.h"
 

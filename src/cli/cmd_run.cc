@@ -9,7 +9,7 @@
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {

@@ -23,7 +23,7 @@
 #include "src/render/bars.h"
 #include "src/sim/results.h"
 #include "src/sim/sweep_stats.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 extern char** environ;
 

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "src/cli/commands.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"teleopsim: remote driving under 4G network delay, embedded in SUMO traffic.\n"

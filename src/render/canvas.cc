@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::render {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sim {
 namespace fs = std::filesystem;

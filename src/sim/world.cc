@@ -3,7 +3,7 @@
 
 #include "src/sim/simulation.h"
 #include "src/sumo/network.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sim {
 namespace {

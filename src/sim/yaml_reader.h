@@ -10,7 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sim {
 

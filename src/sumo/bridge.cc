@@ -8,7 +8,7 @@
 
 #include "src/sumo/backend.h"
 #include "src/sumo/session.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sumo {
 

@@ -12,7 +12,7 @@
 #include <optional>
 #include <sstream>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sumo {
 namespace {

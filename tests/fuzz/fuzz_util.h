@@ -18,7 +18,7 @@
 #include <string>
 #include <typeinfo>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::fuzz {
 

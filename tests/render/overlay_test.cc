@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "src/render/style.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::render {
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sumo {
 namespace {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "teleop/cubic_spline.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 namespace {

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 namespace {

@@ -12,7 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 namespace {
