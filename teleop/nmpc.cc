@@ -11,6 +11,8 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "common/units.h"
+
 // Eigen 3.4's AutoDiffScalar has atan2 (returning a heap-allocated dynamic derivative) but no
 // atan; the single-track slip angles need one (vehicle/single_track.h finds it by ADL).
 namespace Eigen {
@@ -61,7 +63,6 @@ constexpr int kNu = vehicle::kStInputSize;
 constexpr int kNz = kNx + kNu;  // one shooting interval's (x_k, u_k)
 enum Axle { kFront = 0, kRear, kAxles };
 constexpr double kInf = 2e19;   // beyond Ipopt's nlp_upper_bound_inf (1e19)
-constexpr double kDeg = M_PI / 180.0;
 
 // NLP variable = physical state / scale: tyre forces in kN so every variable is O(1)
 // (/work/shared/notes/ipopt-3.11.md: "scale tyre-force states").
@@ -119,11 +120,6 @@ struct Layout {
   int m() const { return (N + 1) * kNx + N * kAxles; }
 };
 
-double Wrap(double a) {
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
-}
-
 double ThreadCpuMs() {
   timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -139,13 +135,13 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 Pose2 ToVehicleFrame(const Pose2& vehicle_W, const Pose2& target_W) {
   const double c = std::cos(vehicle_W.yaw), s = std::sin(vehicle_W.yaw);
   const double dx = target_W.x - vehicle_W.x, dy = target_W.y - vehicle_W.y;
-  return Pose2{c * dx + s * dy, -s * dx + c * dy, Wrap(target_W.yaw - vehicle_W.yaw)};
+  return Pose2{c * dx + s * dy, -s * dx + c * dy, WrapAngle(target_W.yaw - vehicle_W.yaw)};
 }
 
 Pose2 ToWorldFrame(const Pose2& vehicle_W, const Pose2& pose_V) {
   const double c = std::cos(vehicle_W.yaw), s = std::sin(vehicle_W.yaw);
   return Pose2{vehicle_W.x + c * pose_V.x - s * pose_V.y, vehicle_W.y + s * pose_V.x + c * pose_V.y,
-               Wrap(vehicle_W.yaw + pose_V.yaw)};
+               WrapAngle(vehicle_W.yaw + pose_V.yaw)};
 }
 
 const char* ToString(SolveStatus s) {
@@ -277,7 +273,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   // Problem data for the next solve; the spline is computed once here (eq. spline2).
   void SetProblem(const NmpcProblem& prob) {
     prob_ = prob;
-    const double psi_max = c_.max_target_heading_deg * kDeg;
+    const double psi_max = DegToRad(c_.max_target_heading_deg);
     const double psi_ref = std::clamp(prob.target_V.yaw, -psi_max, psi_max);
     spline_ = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, psi_ref,
                                           prob.x0[kBeta]);
@@ -577,7 +573,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   void Bounds(double* x_l, double* x_u, double* g_l, double* g_u) const {
     std::fill(x_l, x_l + L_.n(), -kInf);
     std::fill(x_u, x_u + L_.n(), kInf);
-    const double steer_max = c_.steer_max_deg * kDeg, rate_max = c_.steer_rate_max_deg_s * kDeg;
+    const double steer_max = DegToRad(c_.steer_max_deg), rate_max = DegToRad(c_.steer_rate_max_deg_s);
     for (int k = 0; k < L_.N; ++k) {
       x_l[L_.U(k, kSteerRate)] = -rate_max;
       x_u[L_.U(k, kSteerRate)] = rate_max;
@@ -604,7 +600,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
   // x0 propagated with constant inputs (cold start), slacks = slack.
   void Rollout(double steer_rate, double accel, double slack, double* w) const {
     for (int j = 0; j < kNx; ++j) w[L_.X(0, j)] = prob_.x0[j] / kScale[j];
-    const double rate_max = c_.steer_rate_max_deg_s * kDeg;
+    const double rate_max = DegToRad(c_.steer_rate_max_deg_s);
     for (int k = 0; k < L_.N; ++k) {
       w[L_.U(k, kSteerRate)] = std::clamp(steer_rate, -rate_max, rate_max);
       w[L_.U(k, kAccel)] = accel;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "common/units.h"
 
 namespace teleopsim::teleop {
 namespace {
@@ -80,7 +81,7 @@ ReferencePath ReferencePath::FromPolyline(const std::vector<Eigen::Vector2d>& po
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Eigen::Vector2d d = pts[i + 1] - pts[i];
     chord[i] = std::atan2(d.y(), d.x());
-    if (i > 0) chord[i] = chord[i - 1] + std::remainder(chord[i] - chord[i - 1], 2.0 * M_PI);
+    if (i > 0) chord[i] = chord[i - 1] + WrapAngle(chord[i] - chord[i - 1]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     double h;

@@ -5,18 +5,9 @@
 #include <numbers>
 
 #include "common/errors.h"
+#include "common/units.h"
 
 namespace teleopsim::teleop {
-namespace {
-
-// (-pi, pi]
-double Wrap(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
-}  // namespace
-
 void StanleyParams::Check() const {
   TELEOPSIM_CHECK(k > 0 && std::isfinite(k), "StanleyParams.k must be > 0");
   TELEOPSIM_CHECK(steer_max_rad > 0 && steer_max_rad < std::numbers::pi / 2, "StanleyParams.steer_max_rad in (0, pi/2)");
@@ -34,7 +25,7 @@ double StanleyOperator::Steer(double x, double y, double yaw, double speed) {
   const Eigen::Vector2d front(x + params_.lf_m * std::cos(yaw), y + params_.lf_m * std::sin(yaw));
   last_ = path_->Project(front, s_hint_, params_.search_window_m);
   s_hint_ = last_.s;
-  last_psi_e_ = Wrap(last_.heading - yaw);
+  last_psi_e_ = WrapAngle(last_.heading - yaw);
   last_e_ = -last_.lateral;
   const double v = std::max(std::abs(speed), params_.speed_floor_mps);
   const double delta = last_psi_e_ + std::atan(params_.k * last_e_ / v);

@@ -16,6 +16,7 @@ function(teleopsim_test_suite name dir label lib)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+teleopsim_test_suite(common_tests common unit teleopsim_common)
 teleopsim_test_suite(vehicle_tests vehicle unit teleopsim_vehicle)
 teleopsim_test_suite(teleop_tests teleop unit teleopsim_teleop)
 teleopsim_test_suite(sumo_tests sumo unit teleopsim_sumo)

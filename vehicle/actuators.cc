@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "common/units.h"
 
 namespace teleopsim::vehicle {
-namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-}  // namespace
 
 SteerActuator::SteerActuator(const VehicleParams& p)
-    : max_(p.steer_max_deg * kDegToRad),
-      rate_max_(p.steer_rate_max_deg_s * kDegToRad),
+    : max_(DegToRad(p.steer_max_deg)),
+      rate_max_(DegToRad(p.steer_rate_max_deg_s)),
       gain_(p.steer_servo_gain_per_s) {}
 
 double SteerActuator::StepAngle(double dt, double target_rad) {

@@ -13,6 +13,7 @@
 #include "vehicle/actuators.h"
 #include "vehicle/car.h"
 #include "common/errors.h"
+#include "common/units.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::vehicle {
@@ -20,7 +21,6 @@ namespace {
 
 constexpr double kDt = 1e-3;          // plant step [s]
 constexpr int kSampleEvery = 10;      // series at 100 Hz
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kG = 9.81;
 constexpr double kStoppedMps = 1e-3;  // coast-down stop threshold
 constexpr const char* kCmdLine = "command line";  // InputError "file" for CLI options
@@ -196,7 +196,7 @@ void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
   auto veh = MakeVehicle(o, v);
   const UniformEnvironment env(o.mu);
   const double delta =
-      o.steer_deg > 0 ? o.steer_deg * kDeg : NeutralSteer(o.params, v, 4.0);  // ISO: 4 m/s^2
+      o.steer_deg > 0 ? DegToRad(o.steer_deg) : NeutralSteer(o.params, v, 4.0);  // ISO: 4 m/s^2
   constexpr double kT0 = 2.0, kHold = 6.0;
   const int n = static_cast<int>((kT0 + kHold) / kDt);
   // Full-rate (1 ms) records for the timing metrics; the series is at 10 ms.
@@ -226,7 +226,8 @@ void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
       t_peak = t;
     }
   }
-  res->metrics["steer_deg"] = d_ss / kDeg;
+  // Degrees by division (x / kRadPerDeg) in this file: RadToDeg(x) may differ in the last bit.
+  res->metrics["steer_deg"] = d_ss / kRadPerDeg;
   res->metrics["yaw_rate_ss_radps"] = r_ss;
   res->metrics["yaw_rate_gain_per_s"] = r_ss / d_ss;
   res->metrics["lateral_accel_ss_mps2"] =
@@ -279,9 +280,9 @@ void SteadyCircle(const ManeuverOptions& o, double v_max, ManeuverResult* res) {
     t0 += kLevel;
     const double ay = MeanOver(res->series, t0 - 3.0, t0, &ManeuverSample::ay_mps2);
     const double delta = MeanOver(res->series, t0 - 3.0, t0, &ManeuverSample::steer_rad);
-    res->tables["level_speed_kmh"].push_back(v * 3.6);
+    res->tables["level_speed_kmh"].push_back(MpsToKmh(v));
     res->tables["level_lateral_accel_mps2"].push_back(ay);
-    res->tables["level_steer_deg"].push_back(delta / kDeg);
+    res->tables["level_steer_deg"].push_back(delta / kRadPerDeg);
     if (ay <= kLinearAy) {
       fit_ay.push_back(ay);
       fit_delta.push_back(delta);
@@ -298,7 +299,7 @@ void SteadyCircle(const ManeuverOptions& o, double v_max, ManeuverResult* res) {
   }
   const double K = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   res->metrics["understeer_gradient_rad_per_mps2"] = K;
-  res->metrics["understeer_gradient_deg_per_g"] = K / kDeg * kG;
+  res->metrics["understeer_gradient_deg_per_g"] = K / kRadPerDeg * kG;
   res->metrics["steer_intercept_rad"] = (sy - K * sx) / n;  // ~ L / R (Ackermann)
   res->metrics["ackermann_steer_rad"] = L / kRadius;
   res->metrics["radius_m"] = kRadius;
@@ -307,7 +308,7 @@ void SteadyCircle(const ManeuverOptions& o, double v_max, ManeuverResult* res) {
 
 void SineDwell(const ManeuverOptions& o, double v, ManeuverResult* res) {
   constexpr double kFreq = 0.7, kDwell = 0.5, kT0 = 1.0;
-  const double amp = (o.steer_deg > 0 ? o.steer_deg : 2.0) * kDeg;
+  const double amp = DegToRad(o.steer_deg > 0 ? o.steer_deg : 2.0);
   const double t_quarter3 = 0.75 / kFreq;
   const double t_end_steer = 1.0 / kFreq + kDwell;  // relative to kT0
   auto steer_at = [&](double t) {
@@ -338,7 +339,7 @@ void SineDwell(const ManeuverOptions& o, double v, ManeuverResult* res) {
     if (std::isnan(r_175) && s.t_s >= t_cos + 1.75) r_175 = std::abs(s.yaw_rate_radps);
     if (std::isnan(y_107) && s.t_s >= kT0 + 1.07) y_107 = s.y_m;
   }
-  res->metrics["steer_amplitude_deg"] = amp / kDeg;
+  res->metrics["steer_amplitude_deg"] = amp / kRadPerDeg;
   res->metrics["max_yaw_rate_radps"] = r_peak;
   res->metrics["max_lateral_accel_mps2"] = ay_peak;
   res->metrics["yaw_rate_ratio_1s"] = r_peak > 0 ? r_1 / r_peak : 0.0;
@@ -401,7 +402,7 @@ void Crosswind(const ManeuverOptions& o, double v, ManeuverResult* res) {
     throw InputError(kCmdLine, "--model",
                      "crosswind needs the 14dof model (the single-track model has no wind input)");
   }
-  constexpr double kWindMps = 100.0 / 3.6, kX0 = 10.0, kLength = 20.0, kEdge = 2.0;
+  constexpr double kWindMps = KmhToMps(100.0), kX0 = 10.0, kLength = 20.0, kEdge = 2.0;
   const GustEnvironment env(o.mu, kWindMps, kX0, kX0 + kLength, kEdge);
   Car14 veh(o.params, v);
   double max_side = 0.0, max_drift = 0.0, max_r = 0.0, t_enter = NAN;
@@ -419,12 +420,12 @@ void Crosswind(const ManeuverOptions& o, double v, ManeuverResult* res) {
     max_side = std::max(max_side, std::abs(veh.AeroSideForce()));
     max_r = std::max(max_r, std::abs(s.yaw_rate));
   }
-  res->metrics["wind_kmh"] = kWindMps * 3.6;
+  res->metrics["wind_kmh"] = MpsToKmh(kWindMps);
   res->metrics["gust_length_m"] = kLength;
   res->metrics["max_lateral_drift_m"] = max_drift;
   res->metrics["max_aero_side_force_n"] = max_side;
   res->metrics["max_yaw_rate_radps"] = max_r;
-  res->metrics["final_heading_deg"] = veh.State().yaw / kDeg;
+  res->metrics["final_heading_deg"] = veh.State().yaw / kRadPerDeg;
 }
 
 }  // namespace
@@ -497,7 +498,7 @@ ManeuverResult RunManeuver(const ManeuverOptions& o) {
   res.model = ManeuverModelName(o.model);
   res.speed_kmh = o.type == ManeuverType::kStandstill ? 0.0 : speed_kmh;
   res.mu = o.mu;
-  const double v = speed_kmh / 3.6;
+  const double v = KmhToMps(speed_kmh);
   switch (o.type) {
     case ManeuverType::kStepSteer: StepSteer(o, v, &res); break;
     case ManeuverType::kSteadyCircle: SteadyCircle(o, v, &res); break;

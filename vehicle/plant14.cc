@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/units.h"
+
 namespace teleopsim::vehicle {
 namespace {
 
@@ -193,7 +195,7 @@ void Plant14::Derivative(const P14Vector& x, const PlantInput& u, double tau, P1
   double fax = -p_.aero_drag_n_per_mps2 * va * vax;
   double fay = -p_.aero_drag_n_per_mps2 * va * vay;
   if (va2 > 1e-12) {
-    const double angle_deg = std::atan2(std::abs(vay), vax) * (180.0 / std::numbers::pi);
+    const double angle_deg = RadToDeg(std::atan2(std::abs(vay), vax));
     const double side = 0.5 * p_.air_density_kgpm3 * p_.side_area_m2 *
                         SideForceCoeff(angle_deg) * va2;
     const double side_y = vay > 0.0 ? -side : side;  // pushes the car with the wind

@@ -11,6 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/units.h"
 #include "src/render/canvas.h"
 #include "src/render/plot.h"
 #include "src/render/style.h"
@@ -384,7 +385,7 @@ class OverlayPainter {
       const Polyline px = ToPixels(w2p_, w.polygon);
       if (px.size() < 3 || !InView(w.polygon)) continue;
       const double speed = w.wind_mps.norm();
-      const std::string label = "wind " + FormatNumber(speed * 3.6, 0) + " km/h" +
+      const std::string label = "wind " + FormatNumber(MpsToKmh(speed), 0) + " km/h" +
                                 (speed > 1e-9 ? " from " + CompassFrom(w.wind_mps) : std::string());
       const cv::Size size = PaddedTextSize(label, st, 4);
       std::vector<Vector2d> cands;

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numbers>
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/units.h"
 #include "src/render/canvas.h"
 #include "src/render/plot.h"
 #include "src/render/style.h"
@@ -16,7 +16,6 @@ namespace {
 
 constexpr int kTitleBandPx = 56, kLegendBandPx = 40, kPanelGapPx = 40, kBottomPx = 84;
 constexpr int kLeftPx = 150, kRightPx = 40;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct PanelSpec {
   const char* heading;  // above the panel
@@ -28,9 +27,9 @@ struct PanelSpec {
 
 const PanelSpec kPanels[] = {
     {"(a) cross-track error", "lateral [m]", &ModeTrace::lateral_m, 1.0, true},
-    {"(b) steer angle (road wheel)", "steer [deg]", &ModeTrace::steer_rad, kRadToDeg, true},
-    {"(c) steer rate", "rate [deg/s]", &ModeTrace::steer_rate_radps, kRadToDeg, true},
-    {"(d) speed", "speed [km/h]", &ModeTrace::speed_mps, 3.6, false},
+    {"(b) steer angle (road wheel)", "steer [deg]", &ModeTrace::steer_rad, kDegPerRad, true},
+    {"(c) steer rate", "rate [deg/s]", &ModeTrace::steer_rate_radps, kDegPerRad, true},
+    {"(d) speed", "speed [km/h]", &ModeTrace::speed_mps, kKmhPerMps, false},
     {"(e) lateral acceleration", "a_y [m/s^2]", &ModeTrace::ay_mps2, 1.0, true},
 };
 constexpr int kNumPanels = sizeof(kPanels) / sizeof(kPanels[0]);
@@ -108,7 +107,7 @@ cv::Mat DrawSignals(const Scene& scene, const SignalsOptions& o) {
 
   const int plot_w = width - kLeftPx - kRightPx;
   int top = kTitleBandPx + kLegendBandPx + kPanelGapPx;
-  const double limit_deg = scene.steer_rate_limit_radps * kRadToDeg;
+  const double limit_deg = RadToDeg(scene.steer_rate_limit_radps);
 
   for (int p = 0; p < kNumPanels; ++p) {
     const PanelSpec& spec = kPanels[p];

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/units.h"
 #include "src/render/bars.h"
 #include "src/render/overlay.h"
 #include "src/render/signals.h"
@@ -51,7 +52,7 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
       if (e.kind != "finished") scene.events.push_back({e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind});
   }
   scene.title = world.scenario.name + ", seed " + std::to_string(world.scenario.seed);
-  scene.steer_rate_limit_radps = world.vehicle.steer_rate_max_deg_s * M_PI / 180.0;
+  scene.steer_rate_limit_radps = DegToRad(world.vehicle.steer_rate_max_deg_s);
   return scene;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/units.h"
 #include "src/sim/yaml_reader.h"
 
 namespace teleopsim::sim {
@@ -10,7 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 
 // Smooth 0 -> 1 ramp over [0, 1] with zero slope at both ends: continuous heading.
 double CosRamp(double u) {
@@ -134,8 +134,8 @@ double Maneuver::Offset(double u) const {
 
 Eigen::Vector2d WindZone::Velocity() const {
   // Blowing FROM compass bearing b (clockwise from north): the air moves towards b + 180.
-  const double v = speed_kmh / 3.6;
-  const double b = from_deg * kDegToRad;
+  const double v = KmhToMps(speed_kmh);
+  const double b = DegToRad(from_deg);
   return Eigen::Vector2d(-v * std::sin(b), -v * std::cos(b));
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/units.h"
 #include "src/sumo/bridge.h"
 #include "src/sumo/footprint.h"
 #include "teleop/channel.h"
@@ -94,7 +95,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   RunResult res;
   res.mode = mode;
   res.speed_kmh = options.speed_kmh ? *options.speed_kmh : sc.SpeedKmh(ModeName(mode));
-  const double v_ref = res.speed_kmh / 3.6;
+  const double v_ref = KmhToMps(res.speed_kmh);
 
   // --- The plant, placed on the reference at start_s, heading along it, at V_ref.
   const teleop::PathSample start = world.reference.At(world.start_s);
@@ -149,7 +150,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   // --- Control station and vehicle-side controllers.
   teleop::StanleyParams sp;
   sp.k = sc.stanley_k;
-  sp.steer_max_rad = vp.steer_max_deg * M_PI / 180.0;
+  sp.steer_max_rad = DegToRad(vp.steer_max_deg);
   sp.lf_m = vp.lf_m;
   teleop::StanleyOperator stanley(&world.reference, sp);
   const vehicle::SingleTrackParams stp;  // paper Table I: the station's and NMPC's model
@@ -225,7 +226,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
         for (const auto& v : bridge.Vehicles()) {
           if (v.id != who) continue;
           char buf[96];
-          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, v.pose.yaw * 180 / M_PI);
+          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, RadToDeg(v.pose.yaw));
           who += buf;
         }
         event("collision", who, s, s_hint);

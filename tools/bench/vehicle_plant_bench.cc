@@ -18,6 +18,7 @@ AutoDiffScalar<D> atan(const AutoDiffScalar<D>& z) {
 }
 }  // namespace Eigen
 
+#include "common/units.h"
 #include "vehicle/car.h"
 #include "vehicle/single_track.h"
 
@@ -31,7 +32,7 @@ void BM_CarStep1ms(benchmark::State& state) {
   Car car(p, 0, 0, 0, 50.0 / 3.6);
   CarCommand cmd;
   cmd.speed_ref_mps = 50.0 / 3.6;
-  cmd.steer_angle_rad = 2.0 * std::numbers::pi / 180.0;
+  cmd.steer_angle_rad = DegToRad(2.0);
   for (int k = 0; k < 2000; ++k) car.Step(1e-3, cmd, env);  // settle into the turn
   for (auto _ : state) {
     benchmark::DoNotOptimize(car.Step(1e-3, cmd, env));
