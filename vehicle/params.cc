@@ -10,22 +10,17 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/errors.h"
+#include "vehicle/param_file.h"
 
 namespace teleopsim::vehicle {
 namespace {
 
-// A scalar field: its key, its member and the physical lower bound it must exceed
-// (strictly, unless allow_equal) and an optional upper bound.
-struct ScalarField {
-  const char* key;
-  double VehicleParams::*member;
-  double lo;
-  bool allow_equal_lo;
-  double hi;  // inclusive; +inf when unbounded
-};
+using param_file::kInf;
+using param_file::Num;
+using ScalarField = param_file::ScalarField<VehicleParams>;
 
-constexpr double kInf = INFINITY;
-
+// Each scalar field with the physical lower bound it must exceed (strictly, unless
+// allow_equal_lo) and an inclusive upper bound.
 const std::vector<ScalarField>& ScalarFields() {
   static const std::vector<ScalarField> fields = {
       {"mass_kg", &VehicleParams::mass_kg, 0, false, kInf},
@@ -108,12 +103,6 @@ const std::vector<ScalarField>& ScalarFields() {
 constexpr const char* kTableDeg = "side_force_table_deg";
 constexpr const char* kTableCoeff = "side_force_table_coeff";
 
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::vector<double> ReadList(const YAML::Node& node, const std::string& file,
                              const std::string& key) {
   if (!node.IsSequence()) throw InputError(file, key, "must be a list of numbers");
@@ -131,16 +120,7 @@ std::vector<double> ReadList(const YAML::Node& node, const std::string& file,
 }  // namespace
 
 void ValidateVehicleParams(const VehicleParams& p, const std::string& file) {
-  for (const ScalarField& f : ScalarFields()) {
-    const double v = p.*(f.member);
-    if (!std::isfinite(v)) throw InputError(file, f.key, "must be a finite number");
-    const bool lo_ok = f.allow_equal_lo ? v >= f.lo : v > f.lo;
-    if (!lo_ok) {
-      throw InputError(file, f.key, "must be " + std::string(f.allow_equal_lo ? ">= " : "> ") +
-                                        Num(f.lo) + " (got " + Num(v) + ")");
-    }
-    if (v > f.hi) throw InputError(file, f.key, "must be <= " + Num(f.hi) + " (got " + Num(v) + ")");
-  }
+  param_file::CheckFields(p, ScalarFields(), file);
   // Cross-field physics.
   const double unsprung = 2 * (p.unsprung_mass_front_kg + p.unsprung_mass_rear_kg);
   if (unsprung >= 0.5 * p.mass_kg) {
@@ -181,32 +161,12 @@ void ValidateVehicleParams(const VehicleParams& p, const std::string& file) {
 }
 
 VehicleParams LoadVehicleParams(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open vehicle parameter file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "line " + std::to_string(e.mark.line + 1) + ":" +
-                               std::to_string(e.mark.column + 1),
-                     "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(path, "", "must be a YAML mapping of parameter: value");
+  const YAML::Node root = param_file::LoadMapping(path, "vehicle parameter file");
 
   VehicleParams p;
   std::set<std::string> known = {"name", kTableDeg, kTableCoeff};
   for (const ScalarField& f : ScalarFields()) known.insert(f.key);
-  std::set<std::string> seen;
-  for (const auto& kv : root) {
-    // A non-scalar key (`[a]: 1`) would throw a yaml-cpp conversion error instead of an
-    // InputError; a repeated key would silently shadow the other value.
-    if (!kv.first.IsScalar()) {
-      throw InputError(path, "line " + std::to_string(kv.first.Mark().line + 1), "keys must be plain names");
-    }
-    const std::string key = kv.first.Scalar();
-    if (!known.count(key)) throw InputError(path, key, "unknown parameter (misspelt?)");
-    if (!seen.insert(key).second) throw InputError(path, key, "given more than once");
-  }
+  param_file::CheckKeys(root, known, path);
   if (root["name"]) {
     try {
       p.name = root["name"].as<std::string>();
@@ -214,16 +174,7 @@ VehicleParams LoadVehicleParams(const std::string& path) {
       throw InputError(path, "name", "must be a string");
     }
   }
-  for (const ScalarField& f : ScalarFields()) {
-    const YAML::Node n = root[f.key];
-    if (!n) throw InputError(path, f.key, "missing");
-    if (!n.IsScalar()) throw InputError(path, f.key, "must be a number");
-    try {
-      p.*(f.member) = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(path, f.key, "must be a number (got '" + n.Scalar() + "')");
-    }
-  }
+  for (const ScalarField& f : ScalarFields()) p.*(f.member) = param_file::ReadNumber(root, f.key, path);
   if (!root[kTableDeg]) throw InputError(path, kTableDeg, "missing");
   if (!root[kTableCoeff]) throw InputError(path, kTableCoeff, "missing");
   p.side_force_table_deg = ReadList(root[kTableDeg], path, kTableDeg);

@@ -6,20 +6,24 @@
 // Each YAML key is spelled exactly like the field below (flat mapping), so an error message
 // such as "small_fwd_car.yaml: mass_kg: must be > 0" names the key to fix. The defaults here
 // equal vehicle/params/small_fwd_car.yaml; that file is the one place the values are
-// justified (source per value). Tests that need a car without a file use the defaults.
+// justified (source per value), except the paper's Table I values, which come from
+// vehicle/paper_table1.h (tests/vehicle/params_test.cc checks the file's "Table I" lines
+// against it). Tests that need a car without a file use the defaults.
 #include <string>
 #include <vector>
+
+#include "vehicle/paper_table1.h"
 
 namespace teleopsim::vehicle {
 
 struct VehicleParams {
   std::string name = "small_fwd_car";
   // Paper (Table I and Section III) values; the rest from public data, cited in the YAML.
-  double mass_kg = 1180.0;          // total mass
-  double yaw_inertia_kgm2 = 2066.0;
-  double lf_m = 1.515, lr_m = 1.504;
-  double aero_drag_n_per_mps2 = 0.4;  // C_Aero in F = C_Aero V^2
-  double rolling_resistance = 0.025;
+  double mass_kg = paper_table1::kMassKg;  // total mass
+  double yaw_inertia_kgm2 = paper_table1::kYawInertiaKgm2;
+  double lf_m = paper_table1::kLfM, lr_m = paper_table1::kLrM;
+  double aero_drag_n_per_mps2 = paper_table1::kAeroDragNPerMps2;  // C_Aero in F = C_Aero V^2
+  double rolling_resistance = paper_table1::kRollingResistance;
   // Geometry for SUMO and collision footprints.
   double length_m = 3.9, width_m = 1.7;
   double cg_to_front_bumper_m = 2.3;  // distance CG -> front bumper along the heading
@@ -55,7 +59,7 @@ struct VehicleParams {
   double tyre_curvature_lateral = -0.6, tyre_curvature_longitudinal = -0.5;  // E_y, E_x
   double tyre_combined_bx_alpha = 10.0;  // cosine weighting G_xa = 1/sqrt(1+(B tan a)^2)
   double tyre_combined_by_kappa = 8.0;   // G_yk = 1/sqrt(1+(B kappa)^2)
-  double tyre_relaxation_lateral_m = 0.3;       // sigma_alpha (paper lambda)
+  double tyre_relaxation_lateral_m = paper_table1::kRelaxationLengthM;  // sigma_alpha (paper lambda)
   double tyre_relaxation_longitudinal_m = 0.15; // sigma_kappa
   double tyre_low_speed_mps = 2.0;              // damping fades out from 0 to this speed
   double tyre_low_speed_damping_long_ns_per_m = 3000.0;
@@ -72,7 +76,7 @@ struct VehicleParams {
   double max_drive_torque_nm = 1800.0;   // at the front axle, sum of both wheels
   double max_drive_power_w = 55000.0;
   double max_brake_torque_nm = 4500.0;   // sum of four wheels
-  double brake_bias_front = 0.6;         // paper gamma
+  double brake_bias_front = paper_table1::kBrakeBiasFront;  // paper gamma
   // PI cruise control (paper Section III): a = a_ff + kp e + integral, anti-windup by
   // back-calculation (tracking) with time constant cruise_tracking_time_s.
   double cruise_kp_per_s = 0.8;

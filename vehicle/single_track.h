@@ -37,6 +37,9 @@
 //  - the sqrt argument in zeta is floored smoothly at zeta_min^2 (zeta >= ~zeta_min), so zeta
 //    stays real and differentiable when |Fx| approaches mu_cons m_A g.
 #include <cmath>
+#include <string>
+
+#include "vehicle/paper_table1.h"
 
 namespace teleopsim::vehicle {
 
@@ -44,22 +47,27 @@ enum St9 { kBeta = 0, kYawRate, kYaw, kFyF, kFyR, kPosX, kPosY, kDelta, kSpeed, 
 enum StInput { kSteerRate = 0, kAccel, kStInputSize };
 inline constexpr int kSt7Size = 7;  // the first seven entries of St9 (kBeta .. kPosY)
 
+// Defaults: paper Table I (vehicle/paper_table1.h). A file can give another set
+// (LoadSingleTrackParams, vehicle/params/paper_table1_single_track.yaml).
 struct SingleTrackParams {
-  double m = 1180.0, Iz = 2066.0, lf = 1.515, lr = 1.504;
-  double C_alpha_f = 46000.0, C_alpha_r = 46000.0;  // [N/rad]
-  double relaxation_m = 0.3;                         // lambda
-  double brake_bias = 0.6;                           // gamma
-  double c_aero = 0.4;                               // [N/(m/s)^2]
-  double f_roll = 0.025;
-  double g = 9.81;
+  double m = paper_table1::kMassKg;                             // [kg]
+  double Iz = paper_table1::kYawInertiaKgm2;                    // [kg m^2]
+  double lf = paper_table1::kLfM, lr = paper_table1::kLrM;      // CG -> axle [m]
+  double C_alpha_f = paper_table1::kCorneringStiffnessFrontNPerRad;  // [N/rad]
+  double C_alpha_r = paper_table1::kCorneringStiffnessRearNPerRad;   // [N/rad]
+  double relaxation_m = paper_table1::kRelaxationLengthM;      // lambda [m]
+  double brake_bias = paper_table1::kBrakeBiasFront;            // gamma [-]
+  double c_aero = paper_table1::kAeroDragNPerMps2;              // [N/(m/s)^2]
+  double f_roll = paper_table1::kRollingResistance;             // f_V [-]
+  double g = 9.81;                                              // [m/s^2]
   // Numerical guards (see the header comment).
   double v_floor_mps = 0.01;       // paper: max(0.01, V) in denominators
   double v_floor_smooth_mps = 1e-3;  // width e of the smooth max
   double accel_blend_mps2 = 0.5;   // width of the eq. (Fxf) branch blend below a = 0
   double zeta_min = 0.01;          // floor of the friction reduction factor
 
-  // Paper Table I; equal to the member defaults (kept as a named constructor so call sites
-  // say which parameter set they mean).
+  // Paper Table I: the member defaults (a named constructor so call sites say which
+  // parameter set they mean).
   static SingleTrackParams Paper() { return SingleTrackParams{}; }
   double L() const { return lf + lr; }
   double mF() const { return m * lr / L(); }  // static front-axle mass [kg]
@@ -67,6 +75,14 @@ struct SingleTrackParams {
   // Programmer-error check (aborts): every value positive/in range.
   void Validate() const;
 };
+
+// Reads a single-track parameter file (vehicle/params/paper_table1_single_track.yaml is the
+// shipped one): a flat YAML mapping whose keys are spelled like the fields above (m, Iz, lf,
+// lr, C_alpha_f, C_alpha_r, relaxation_m, brake_bias, c_aero, f_roll, g: required; the
+// numerical guards v_floor_mps, v_floor_smooth_mps, accel_blend_mps2, zeta_min: optional,
+// defaults above). Throws teleopsim::InputError(path, field, message) for a missing,
+// unknown, repeated, non-numeric or out-of-range field.
+SingleTrackParams LoadSingleTrackParams(const std::string& path);
 
 // Quantities of eq. (Fxf), (zeta), (slips) at one state; also used by the NMPC's friction
 // ellipse constraint ||(zeta_A C_alpha_A alpha_A, Fx_A)|| / (m_A g) <= mu_cons.

@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "common/errors.h"
+#include "vehicle/paper_table1.h"
 
 namespace teleopsim::vehicle {
 namespace {
@@ -63,6 +66,39 @@ TEST(VehicleParamsTest, ShippedFileLoadsAndEqualsDefaults) {
   EXPECT_EQ(p.cruise_kp_per_s, d.cruise_kp_per_s);
   EXPECT_EQ(p.steer_servo_gain_per_s, d.steer_servo_gain_per_s);
   EXPECT_NO_THROW(ValidateVehicleParams(d));
+}
+
+// The shipped file repeats the paper's Table I values (users edit that file); every line of
+// it whose comment cites "Table I" must hold the number of vehicle/paper_table1.h, and every
+// VehicleParams field that takes its default from Table I must be such a line. A new
+// "Table I" claim without an entry below fails, as does a value that drifted.
+TEST(VehicleParamsTest, TableILinesAgreeWithPaperTable1) {
+  namespace t1 = paper_table1;
+  const std::map<std::string, std::pair<double VehicleParams::*, double>> table1 = {
+      {"mass_kg", {&VehicleParams::mass_kg, t1::kMassKg}},
+      {"yaw_inertia_kgm2", {&VehicleParams::yaw_inertia_kgm2, t1::kYawInertiaKgm2}},
+      {"lf_m", {&VehicleParams::lf_m, t1::kLfM}},
+      {"lr_m", {&VehicleParams::lr_m, t1::kLrM}},
+      {"aero_drag_n_per_mps2", {&VehicleParams::aero_drag_n_per_mps2, t1::kAeroDragNPerMps2}},
+      {"rolling_resistance", {&VehicleParams::rolling_resistance, t1::kRollingResistance}},
+      {"brake_bias_front", {&VehicleParams::brake_bias_front, t1::kBrakeBiasFront}},
+      {"tyre_relaxation_lateral_m", {&VehicleParams::tyre_relaxation_lateral_m, t1::kRelaxationLengthM}},
+  };
+  const VehicleParams p = LoadVehicleParams(kShipped);
+  const std::regex claim("^([a-z0-9_]+):[^#]*#.*Table I([^I]|$)");
+  std::set<std::string> claimed;
+  std::istringstream in(ReadShipped());
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, claim)) continue;
+    const std::string key = m[1];
+    claimed.insert(key);
+    const auto it = table1.find(key);
+    ASSERT_NE(it, table1.end()) << key << " cites Table I but is not in vehicle/paper_table1.h";
+    EXPECT_EQ(p.*(it->second.first), it->second.second) << key;
+  }
+  for (const auto& [key, unused] : table1) EXPECT_TRUE(claimed.count(key)) << key << " does not cite Table I";
+  EXPECT_EQ(claimed.size(), 8u);
 }
 
 TEST(VehicleParamsTest, MissingFieldNamed) {

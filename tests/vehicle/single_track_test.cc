@@ -2,12 +2,23 @@
 #include "vehicle/single_track.h"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <tuple>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -162,6 +173,92 @@ TEST(SingleTrack9, Rk4StepIsFourthOrder) {
   // 2 half steps: 2 * (1/32) = 1/16 of the error; accept 10..24 (higher-order terms).
   EXPECT_GT(ea / eb, 10.0);
   EXPECT_LT(ea / eb, 24.0);
+}
+
+
+// ---- LoadSingleTrackParams (vehicle/params/paper_table1_single_track.yaml) ----
+
+const std::string kShippedSingleTrack =
+    std::string(TELEOPSIM_SOURCE_DIR) + "/vehicle/params/paper_table1_single_track.yaml";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The shipped file with the line of `key` replaced (or removed if replacement is empty),
+// written into the build tree; returns its path.
+std::string ShippedWithLine(const std::string& name, const std::string& key, const std::string& replacement) {
+  const std::regex line("(^|\n)" + key + ":[^\n]*");
+  const std::string text = std::regex_replace(ReadFile(kShippedSingleTrack), line,
+                                              replacement.empty() ? "$1" : "$1" + replacement);
+  const std::string path = std::string(TELEOPSIM_BINARY_DIR) + "/single_track_test_" + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Loading the shipped file gives exactly SingleTrackParams::Paper(), field by field, and the
+// Table I fields are the numbers of vehicle/paper_table1.h (exact: same decimal literals).
+TEST(LoadSingleTrackParams, ShippedFileIsPaperTableI) {
+  const SingleTrackParams p = LoadSingleTrackParams(kShippedSingleTrack);
+  const SingleTrackParams q = SingleTrackParams::Paper();
+  EXPECT_EQ(p.m, paper_table1::kMassKg);
+  EXPECT_EQ(p.Iz, paper_table1::kYawInertiaKgm2);
+  EXPECT_EQ(p.lf, paper_table1::kLfM);
+  EXPECT_EQ(p.lr, paper_table1::kLrM);
+  EXPECT_EQ(p.C_alpha_f, paper_table1::kCorneringStiffnessFrontNPerRad);
+  EXPECT_EQ(p.C_alpha_r, paper_table1::kCorneringStiffnessRearNPerRad);
+  EXPECT_EQ(p.relaxation_m, paper_table1::kRelaxationLengthM);
+  EXPECT_EQ(p.brake_bias, paper_table1::kBrakeBiasFront);
+  EXPECT_EQ(p.c_aero, paper_table1::kAeroDragNPerMps2);
+  EXPECT_EQ(p.f_roll, paper_table1::kRollingResistance);
+  EXPECT_EQ(p.m, 1180.0);  // and Table I itself, so an edit of paper_table1.h is seen too
+  EXPECT_EQ(p.C_alpha_f, 46000.0);
+  for (const auto& [name, a, b] :
+       {std::tuple{"m", p.m, q.m}, {"Iz", p.Iz, q.Iz}, {"lf", p.lf, q.lf}, {"lr", p.lr, q.lr},
+        {"C_alpha_f", p.C_alpha_f, q.C_alpha_f}, {"C_alpha_r", p.C_alpha_r, q.C_alpha_r},
+        {"relaxation_m", p.relaxation_m, q.relaxation_m}, {"brake_bias", p.brake_bias, q.brake_bias},
+        {"c_aero", p.c_aero, q.c_aero}, {"f_roll", p.f_roll, q.f_roll}, {"g", p.g, q.g},
+        {"v_floor_mps", p.v_floor_mps, q.v_floor_mps},
+        {"v_floor_smooth_mps", p.v_floor_smooth_mps, q.v_floor_smooth_mps},
+        {"accel_blend_mps2", p.accel_blend_mps2, q.accel_blend_mps2},
+        {"zeta_min", p.zeta_min, q.zeta_min}}) {
+    EXPECT_EQ(a, b) << name;
+  }
+}
+
+TEST(LoadSingleTrackParams, MissingKeyNamed) {
+  const std::string path = ShippedWithLine("missing", "Iz", "");
+  EXPECT_THAT([&] { LoadSingleTrackParams(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": Iz: missing")));
+}
+
+TEST(LoadSingleTrackParams, NegativeMassRejected) {
+  const std::string path = ShippedWithLine("negmass", "m", "m: -1180");
+  EXPECT_THAT([&] { LoadSingleTrackParams(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": m: must be > 0 (got -1180)")));
+}
+
+TEST(LoadSingleTrackParams, UnknownKeyAndBadGuardRejected) {
+  std::string path = ShippedWithLine("unknown", "g", "g: 9.81\nC_alpha: 46000");
+  EXPECT_THAT([&] { LoadSingleTrackParams(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": C_alpha: unknown parameter")));
+  path = ShippedWithLine("zeta", "g", "g: 9.81\nzeta_min: 1.0");
+  EXPECT_THAT([&] { LoadSingleTrackParams(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": zeta_min: must be < 1")));
+  path = ShippedWithLine("type", "lf", "lf: long");
+  EXPECT_THAT([&] { LoadSingleTrackParams(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": lf: must be a number (got 'long')")));
+}
+
+// An optional guard given in the file replaces the default; the others keep theirs.
+TEST(LoadSingleTrackParams, OptionalGuardOverrides) {
+  const std::string path = ShippedWithLine("guard", "g", "g: 9.81\naccel_blend_mps2: 0.25");
+  const SingleTrackParams p = LoadSingleTrackParams(path);
+  EXPECT_EQ(p.accel_blend_mps2, 0.25);
+  EXPECT_EQ(p.zeta_min, SingleTrackParams{}.zeta_min);
 }
 
 }  // namespace

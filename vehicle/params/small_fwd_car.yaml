@@ -1,7 +1,10 @@
 # Small front-wheel-drive passenger car for the 14-dof plant (vehicle/plant14.h).
-# Every value: [unit]  source. "paper" = /work/shared/paper (Table I, Section III);
-# "note" = /work/shared/notes/vehicle-model.md (ranges gathered from the CommonRoad Ford
-# Escort 1226 kg FWD data set, the Chrono sedan and the MathWorks 14DOF defaults);
+# Every value: [unit]  source. "paper" = Prakash et al., "Vehicle Teleoperation: Successive
+# Reference-Pose Tracking ..." (Table I, Section III); the Table I values are also in
+# vehicle/paper_table1.h, and tests/vehicle/params_test.cc checks that every line citing
+# "Table I" here agrees with it. "note" = the project's vehicle-model notes (ranges
+# gathered from the CommonRoad Ford Escort 1226 kg FWD data set, the Chrono sedan and the
+# MathWorks 14DOF defaults; docs/vehicle.md);
 # "Pacejka" = H. B. Pacejka, Tire and Vehicle Dynamics, 3rd ed., 2012;
 # "Hucho" = W.-H. Hucho, Aerodynamics of Road Vehicles, 4th ed., SAE 1998.
 # Where a value is chosen inside a range, the reason is given. Keys are flat and spelled
