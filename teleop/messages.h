@@ -3,6 +3,7 @@
 // time it was sent (for frames: the capture time stamp, paper Section II-A), so the
 // receiver knows its downlink delay tau2 = arrival - capture.
 #include "common/sim_time.h"
+#include "teleop/srpt_defaults.h"
 
 namespace teleopsim::teleop {
 
@@ -27,7 +28,7 @@ struct PoseCommand {
   SimTime send_time = 0;
   double x = 0, y = 0, yaw = 0;  // target pose, world frame
   double speed_ref_mps = 0;
-  double mu_cons = 0.9;          // conservative friction the operator assigns
+  double mu_cons = kDefaultMuCons;  // conservative friction the operator assigns
 };
 
 }  // namespace teleopsim::teleop

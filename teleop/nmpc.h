@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include "teleop/srpt_defaults.h"
 #include "teleop/stage_kkt.h"
 #include "vehicle/single_track.h"
 
@@ -137,7 +138,7 @@ struct NmpcProblem {
   std::array<double, vehicle::kSt9Size> x0{};  // St9 order; x0[kPosX,kPosY,kYaw] = 0 (reset)
   Pose2 target_V;         // reference pose in the vehicle frame
   double v_ref_mps = 0;   // operator's speed reference
-  double mu_cons = 0.9;   // conservative friction
+  double mu_cons = kDefaultMuCons;  // conservative friction
 };
 // JSON-lines record: {"x0":[9 numbers],"target":[x,y,yaw],"v_ref":..,"mu_cons":..}.
 std::string ToJsonLine(const NmpcProblem& p);

@@ -85,7 +85,7 @@ NmpcProblem SrptController::MakeProblem(const vs::CarState& s, double yaw_accel)
   p.x0[vs::kSpeed] = V;
   // Axle lateral forces from the measured a_y and yaw acceleration (class comment).
   const double L = params_.L();
-  const double mu = pose_ ? pose_->mu_cons : 0.9;
+  const double mu = pose_ ? pose_->mu_cons : kDefaultMuCons;
   const vs::SingleTrackTyreTerms<double> t =
       vs::SingleTrackTyres<double>(params_, mu, p.x0[vs::kBeta], s.yaw_rate, s.steer, V, 0.0);
   const double front_lat = (params_.m * s.ay * params_.lr + params_.Iz * yaw_accel) / L;

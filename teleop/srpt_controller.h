@@ -37,6 +37,7 @@
 
 #include "teleop/messages.h"
 #include "teleop/nmpc.h"
+#include "teleop/srpt_defaults.h"
 #include "vehicle/car.h"
 #include "common/sim_time.h"
 #include "vehicle/single_track.h"
@@ -44,7 +45,7 @@
 namespace teleopsim::teleop {
 
 struct SrptConfig {
-  double update_period_s = 0.02;     // NMPC rate 50 Hz (paper)
+  double update_period_s = kNmpcPeriodS;  // NMPC rate 50 Hz (paper)
   double time_budget_ms = 20.0;      // a slower solve is not applied (0 = wall time ignored)
   int max_consecutive_failures = 10; // 0.2 s on the fallback plan, then a safe stop
   double pose_timeout_s = 1.0;       // no pose for this long -> safe stop

@@ -146,7 +146,7 @@ double Scenario::SpeedKmh(const std::string& mode) const {
 
 std::string SrptHorizonProblem(double horizon_s) {
   if (!(horizon_s >= 0.1 && horizon_s <= 5.0)) return "must be in [0.1, 5] s";
-  const double intervals = horizon_s / kSrptPeriodS;
+  const double intervals = horizon_s / teleop::kNmpcPeriodS;
   if (std::abs(intervals - std::round(intervals)) > 1e-6)
     return "must be a whole multiple of the 0.02 s NMPC period (e.g. 0.5, 1.0, 1.5)";
   return "";
@@ -233,7 +233,7 @@ Scenario LoadScenario(const std::string& path) {
       if (!(sec.end_m > sec.start_m)) s.Fail("end_m", "must be greater than start_m");
       if (sec.start_m < prev_end) s.Fail("start_m", "sections must be in order and must not overlap (previous ends at " + std::to_string(prev_end) + ")");
       prev_end = sec.end_m;
-      sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, 0.9, true);
+      sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, teleop::kDefaultMuCons, true);
       if (s.Has("maneuver")) {
         sec.maneuver = ParseManeuver(s.Child("maneuver"));
         if (sec.start_m + sec.maneuver.begin_m + sec.maneuver.Length() > sec.end_m + 1e-9)

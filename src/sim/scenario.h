@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "teleop/delay.h"
+#include "teleop/srpt_defaults.h"
 
 namespace teleopsim::sim {
 
@@ -34,7 +35,7 @@ struct Maneuver {
 struct Section {
   std::string id, name, kind;  // kind: cornering, double_lane_change, low_adhesion, crosswind, slalom, straight, urban
   double start_m = 0, end_m = 0;  // along the lane centre line of the ego route [m]
-  double mu_cons = 0.9;           // conservative friction the operator assigns (SRPT)
+  double mu_cons = teleop::kDefaultMuCons;  // conservative friction the operator assigns (SRPT)
   Maneuver maneuver;
 };
 
@@ -114,9 +115,8 @@ struct Scenario {
 Scenario LoadScenario(const std::string& path);
 
 // SRPT settings shared by the scenario loader and `teleopsim run`'s overrides. The NMPC runs
-// every kSrptPeriodS (paper: 50 Hz) and its warm start shifts by one interval per update, so
-// its interval is kSrptPeriodS and N = horizon / kSrptPeriodS.
-inline constexpr double kSrptPeriodS = 0.02;
+// every teleop::kNmpcPeriodS (teleop/srpt_defaults.h, 50 Hz), which is also its interval,
+// so N = horizon / teleop::kNmpcPeriodS.
 // Why horizon_s is unusable ("" if it is usable): outside [0.1, 5] s or not whole intervals.
 std::string SrptHorizonProblem(double horizon_s);
 // The values of srpt.cost_scaling / --srpt-cost-scaling.

@@ -21,7 +21,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr SimTime kRecordPeriod = 10'000;      // 100 Hz trajectory and metrics samples [us]
-constexpr SimTime kNmpcPeriod = 20'000;        // 50 Hz SRPT NMPC (paper Section III) [us]
+using teleop::kNmpcPeriod;                     // 50 Hz SRPT NMPC (teleop/srpt_defaults.h)
 constexpr SimTime kTrafficSnapshotPeriod = 5 * kMicrosPerSecond;  // footprints drawn on overlays
 constexpr double kProjectionWindow = 15.0;     // [m] local Frenet search around the last s
 
@@ -166,8 +166,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   if (mode == Mode::kSrpt) {
     teleop::NmpcConfig nc;
     nc.horizon_s = sc.srpt_horizon_s;
-    // One NMPC interval per update (scenario.h, kSrptPeriodS): N = 50 for the paper's 1 s.
-    nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / kSrptPeriodS));
+    // One NMPC interval per update (teleop/srpt_defaults.h): N = 50 for the paper's 1 s.
+    nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::kNmpcPeriodS));
     nc.stage_cost_times_dt = sc.srpt_cost_scaling == "acados";
     nc.kkt = sc.srpt_kkt_solver == "mumps" ? teleop::NmpcKkt::kMumps : teleop::NmpcKkt::kRiccati;
     nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
@@ -178,7 +178,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     // and `bench nmpc` checks the real-time budget. docs/nmpc.md.
     nc.deadline_ms = 0.0;
     teleop::SrptConfig rc;
-    rc.update_period_s = kSrptPeriodS;
+    rc.update_period_s = teleop::kNmpcPeriodS;
     rc.pose_timeout_s = sc.srpt_pose_timeout_s;
     rc.time_budget_ms = 0.0;
     rc.record_path = options.nmpc_record_path;
@@ -285,7 +285,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
           if (latest_frame) {
             const int sec = world.SectionAt(world.reference.Project(Eigen::Vector2d(latest_frame->x, latest_frame->y),
                                                                     s_hint, 60.0).s);
-            const double mu_cons = sec >= 0 ? sc.sections[static_cast<std::size_t>(sec)].mu_cons : 0.9;
+            const double mu_cons = sec >= 0 ? sc.sections[static_cast<std::size_t>(sec)].mu_cons : teleop::kDefaultMuCons;
             if (uplink_pose.Send(t, selector.Select(*latest_frame, t, v_cmd, mu_cons))) ++res.commands_sent;
           }
           break;
