@@ -4,7 +4,8 @@
 // receiver knows its downlink delay tau2 = arrival - capture.
 #include <variant>
 
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
+#include "teleop/srpt_defaults.h"
 
 namespace teleopsim::teleop {
 
@@ -23,10 +24,6 @@ struct SteerCommand {
   double steer_rad = 0;       // road-wheel angle target
   double speed_ref_mps = 0;   // cruise speed reference
 };
-
-// The conservative friction the srpt operator assigns where a scenario gives none: the
-// paper's value for dry asphalt (Section II-C, "mu_cons = 0.90 or 0.25 ... dry or snowy").
-inline constexpr double kDefaultMuCons = 0.9;
 
 // Uplink, station -> vehicle, 30 Hz: reference pose (srpt mode, paper Section II-C).
 struct PoseCommand {

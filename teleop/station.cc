@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::teleop {
 

@@ -24,7 +24,7 @@
 #include "teleop/pose_selector.h"
 #include "teleop/smith.h"
 #include "teleop/stanley.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

@@ -20,7 +20,7 @@
 #include "teleop/messages.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/car.h"
-#include "vehicle/sim_time.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

@@ -5,12 +5,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/units.h"
 #include "src/cli/commands.h"
 #include "src/sim/modes.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -75,7 +76,7 @@ void Run(const RunArgs& a) {
   const sim::World world = sim::BuildWorld(sc);
   if (a.print_diagram) {
     for (sim::Mode m : modes) {
-      const double v_ref = (a.speed_kmh > 0 ? a.speed_kmh : sc.SpeedKmh(sim::ModeName(m))) / 3.6;
+      const double v_ref = (a.speed_kmh > 0 ? a.speed_kmh : sc.SpeedKmh(sim::ModeName(m))) / kKmhPerMps;
       const sim::ModeDiagram d = sim::MakeModeDiagram(world, m, v_ref, sim::RunOptions{});
       std::printf("%s\n", sim::DescribeModeDiagram(world, m, v_ref, d).c_str());
     }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/units.h"
 #include "src/sumo/footprint.h"
 
 namespace teleopsim::sim {
@@ -165,7 +166,7 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
         for (const auto& v : b.traffic->Vehicles()) {
           if (v.id != who) continue;
           char buf[96];
-          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, v.pose.yaw * 180 / M_PI);
+          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, RadToDeg(v.pose.yaw));
           who += buf;
         }
         event("collision", who, s, s_recorded);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/units.h"
 #include "teleop/delay.h"
 #include "teleop/pose_selector.h"
 #include "teleop/smith.h"
@@ -46,7 +47,7 @@ SimTime NominalUplinkDelay(const LinkConfig& link) {
 teleop::StanleyParams StanleyFor(const World& world) {
   teleop::StanleyParams sp;
   sp.k = world.scenario.stanley_k;
-  sp.steer_max_rad = world.vehicle.steer_max_deg * M_PI / 180.0;
+  sp.steer_max_rad = DegToRad(world.vehicle.steer_max_deg);
   sp.lf_m = world.vehicle.lf_m;
   return sp;
 }
@@ -56,8 +57,8 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   const vehicle::VehicleParams& vp = world.vehicle;
   teleop::NmpcConfig nc;
   nc.horizon_s = sc.srpt_horizon_s;
-  // One NMPC interval per update (scenario.h, kSrptPeriodS): N = 50 for the paper's 1 s.
-  nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / kSrptPeriodS));
+  // One NMPC interval per update (teleop/srpt_defaults.h): N = 50 for the paper's 1 s.
+  nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::kNmpcPeriodS));
   nc.stage_cost_times_dt = sc.srpt_cost_scaling == CostScaling::kAcados;
   nc.kkt = sc.srpt_kkt_solver == KktSolver::kMumps ? teleop::NmpcKkt::kMumps : teleop::NmpcKkt::kRiccati;
   nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
@@ -68,7 +69,7 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   // and `bench nmpc` checks the real-time budget. docs/nmpc.md.
   nc.deadline_ms = 0.0;
   teleop::SrptConfig rc;
-  rc.update_period_s = kSrptPeriodS;
+  rc.update_period_s = teleop::kNmpcPeriodS;
   rc.pose_timeout_s = sc.srpt_pose_timeout_s;
   rc.time_budget_ms = 0.0;
   rc.record_path = options.nmpc_record_path;
@@ -106,7 +107,7 @@ std::string DescribeModeDiagram(const World& world, Mode mode, double v_ref_mps,
   const Scenario& sc = world.scenario;
   std::ostringstream o;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s at %.6g km/h\n", ModeName(mode), v_ref_mps * 3.6);
+  std::snprintf(buf, sizeof buf, "%s at %.6g km/h\n", ModeName(mode), MpsToKmh(v_ref_mps));
   o << buf;
   const bool ideal = mode == Mode::kNoDelay;
   const std::string down = ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.downlink) + DescribeOutages(sc.link, "downlink");

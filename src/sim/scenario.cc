@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/units.h"
 #include "src/sim/yaml_reader.h"
 
 namespace teleopsim::sim {
@@ -10,7 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 
 // Smooth 0 -> 1 ramp over [0, 1] with zero slope at both ends: continuous heading.
 double CosRamp(double u) {
@@ -134,8 +134,8 @@ double Maneuver::Offset(double u) const {
 
 Eigen::Vector2d WindZone::Velocity() const {
   // Blowing FROM compass bearing b (clockwise from north): the air moves towards b + 180.
-  const double v = speed_kmh / 3.6;
-  const double b = from_deg * kDegToRad;
+  const double v = KmhToMps(speed_kmh);
+  const double b = DegToRad(from_deg);
   return Eigen::Vector2d(-v * std::sin(b), -v * std::cos(b));
 }
 
@@ -146,7 +146,7 @@ double Scenario::SpeedKmh(const std::string& mode) const {
 
 std::string SrptHorizonProblem(double horizon_s) {
   if (!(horizon_s >= 0.1 && horizon_s <= 5.0)) return "must be in [0.1, 5] s";
-  const double intervals = horizon_s / kSrptPeriodS;
+  const double intervals = horizon_s / teleop::kNmpcPeriodS;
   if (std::abs(intervals - std::round(intervals)) > 1e-6)
     return "must be a whole multiple of the 0.02 s NMPC period (e.g. 0.5, 1.0, 1.5)";
   return "";
@@ -223,7 +223,7 @@ Scenario LoadScenario(const std::string& path) {
       if (!(sec.end_m > sec.start_m)) s.Fail("end_m", "must be greater than start_m");
       if (sec.start_m < prev_end) s.Fail("start_m", "sections must be in order and must not overlap (previous ends at " + std::to_string(prev_end) + ")");
       prev_end = sec.end_m;
-      sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, 0.9, true);
+      sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, teleop::kDefaultMuCons, true);
       if (s.Has("maneuver")) {
         sec.maneuver = ParseManeuver(s.Child("maneuver"));
         if (sec.start_m + sec.maneuver.begin_m + sec.maneuver.Length() > sec.end_m + 1e-9)

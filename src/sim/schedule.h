@@ -1,5 +1,5 @@
 #pragma once
-// Schedules on the integer microsecond clock (vehicle/sim_time.h), and the loop's one table
+// Schedules on the integer microsecond clock (common/sim_time.h), and the loop's one table
 // of them (docs/architecture.md, "Schedule table").
 //
 // A Schedule is a sequence of event instants e_0 < e_1 < ...; Due(t), called once per tick
@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <string>
 
-#include "vehicle/errors.h"
-#include "vehicle/sim_time.h"
+#include "common/errors.h"
+#include "common/sim_time.h"
 
 namespace teleopsim::sim {
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "common/units.h"
 #include "src/sim/modes.h"
 #include "src/sumo/bridge.h"
 #include "vehicle/car.h"
@@ -54,7 +55,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   RunResult res;
   res.mode = mode;
   res.speed_kmh = options.speed_kmh ? *options.speed_kmh : sc.SpeedKmh(ModeName(mode));
-  const double v_ref = res.speed_kmh / 3.6;
+  const double v_ref = KmhToMps(res.speed_kmh);
 
   // The plant, placed on the reference at start_s, heading along it, at V_ref.
   const teleop::PathSample start = world.reference.At(world.start_s);

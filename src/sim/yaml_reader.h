@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/choices.h"
-#include "vehicle/errors.h"
+#include "common/errors.h"
 
 namespace teleopsim::sim {
 
