@@ -88,8 +88,8 @@ T SmoothMax(const T& v, double lo, double e) {
   return 0.5 * (v + lo + sqrt(d * d + e * e));
 }
 
-// atan for double and for any scalar type T that provides atan via ADL (the NMPC declares
-// one for Eigen::AutoDiffScalar, which Eigen 3.4 lacks).
+// atan for double and for any scalar type T that provides atan via ADL (vehicle/autodiff_atan.h
+// declares one for Eigen::AutoDiffScalar, which Eigen 3.4 lacks).
 template <class T>
 T Atan(const T& z) {
   using std::atan;

@@ -9,14 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <unsupported/Eigen/AutoDiff>
 
-// Eigen 3.4's AutoDiffScalar has no atan; single_track.h finds one by ADL (its comment).
-namespace Eigen {
-template <typename D>
-AutoDiffScalar<D> atan(const AutoDiffScalar<D>& z) {
-  const double v = z.value();
-  return AutoDiffScalar<D>(std::atan(v), z.derivatives() / (1.0 + v * v));
-}
-}  // namespace Eigen
+#include "vehicle/autodiff_atan.h"  // before the model is instantiated on AutoDiffScalar
 
 #include "vehicle/car.h"
 #include "vehicle/single_track.h"
