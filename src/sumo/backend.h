@@ -18,9 +18,21 @@
 
 namespace teleopsim::sumo {
 
-class Backend {
+// The traffic-light calls, on their own so signal pre-emption (sumo/signal_preemption.h) can
+// be driven by a test double as well as by SUMO.
+class TrafficLightApi {
  public:
-  virtual ~Backend() = default;
+  virtual ~TrafficLightApi() = default;
+  virtual std::vector<std::string> TlsIDs() = 0;
+  virtual std::vector<std::vector<libsumo::TraCILink>> TlsLinks(const std::string& tls) = 0;
+  virtual std::string TlsProgram(const std::string& tls) = 0;
+  virtual std::string TlsState(const std::string& tls) = 0;
+  virtual void TlsSetState(const std::string& tls, const std::string& state) = 0;
+  virtual void TlsSetProgram(const std::string& tls, const std::string& program) = 0;
+};
+
+class Backend : public TrafficLightApi {
+ public:
   virtual const char* Name() const = 0;
   // Starts the simulation with SUMO command-line arguments (without the program name).
   virtual void Load(const std::vector<std::string>& args) = 0;
@@ -38,13 +50,7 @@ class Backend {
   virtual int EdgeLaneNumber(const std::string& edge) = 0;
   virtual std::vector<std::string> JunctionIDs() = 0;
   virtual std::vector<std::pair<double, double>> JunctionShape(const std::string& junction) = 0;
-  // Traffic lights.
-  virtual std::vector<std::string> TlsIDs() = 0;
-  virtual std::vector<std::vector<libsumo::TraCILink>> TlsLinks(const std::string& tls) = 0;
-  virtual std::string TlsProgram(const std::string& tls) = 0;
-  virtual std::string TlsState(const std::string& tls) = 0;
-  virtual void TlsSetState(const std::string& tls, const std::string& state) = 0;
-  virtual void TlsSetProgram(const std::string& tls, const std::string& program) = 0;
+  // Traffic lights: TrafficLightApi.
   // Vehicles.
   virtual void AddVehicleType(const std::string& type, double length_m, double width_m, double max_speed_mps) = 0;
   virtual void AddRoute(const std::string& route, const std::vector<std::string>& edges) = 0;

@@ -22,25 +22,6 @@ const char* EgoStatusName(EgoStatus s) {
   return "unknown";
 }
 
-// Signal pre-emption of one junction for one approach of the ego (route edge route_index
-// into route edge route_index + 1).
-struct SumoBridge::SignalApproach {
-  enum class Phase { kIdle, kYellow, kAllRed, kGreen, kDone };
-  std::string tls;
-  int route_index = 0;
-  double stop_s = 0;   // end of the approach lane on the centre line (stop line)
-  double clear_s = 0;  // end of the junction's internal lanes + ego length: the ego has left
-  std::vector<bool> ego_link;  // per link index: leaves the ego's approach edge
-  Phase phase = Phase::kIdle;
-  double t0 = 0;
-  std::string program;       // the fixed-time program to restore
-  std::string entry_state;   // signal state when the pre-emption began
-};
-
-namespace {
-std::string EdgeOfLane(const std::string& lane_id) { return lane_id.substr(0, lane_id.rfind('_')); }
-}  // namespace
-
 void SumoBridge::Config::Validate() const {
   const std::string file = source_file.empty() ? net_file : source_file;
   auto require = [&](bool ok, const std::string& field, const std::string& msg) {
@@ -87,37 +68,13 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   Backend& api = *api_;
   try {
     centre_line_ = ReadRouteCentreLine(api, config_.route_edges, config_.route_lane, file);
-    // Signal approaches on the route.
-    if (config_.ego_signal_priority) {
-      for (const std::string& tls : api.TlsIDs()) {
-        const auto links = api.TlsLinks(tls);
-        for (std::size_t i = 0; i + 1 < config_.route_edges.size(); ++i) {
-          SignalApproach a;
-          a.tls = tls;
-          a.route_index = static_cast<int>(i);
-          a.ego_link.assign(links.size(), false);
-          bool onto_route = false;
-          for (std::size_t k = 0; k < links.size(); ++k) {
-            for (const auto& l : links[k]) {
-              if (EdgeOfLane(l.fromLane) != config_.route_edges[i]) continue;
-              a.ego_link[k] = true;
-              if (EdgeOfLane(l.toLane) == config_.route_edges[i + 1]) onto_route = true;
-            }
-          }
-          if (!onto_route) continue;
-          a.stop_s = a.clear_s = 0;
-          for (const auto& p : centre_line_.pieces) {
-            if (p.route_index != a.route_index) continue;
-            if (!p.internal) a.stop_s = p.s1;
-            a.clear_s = std::max(a.clear_s, p.s1);
-          }
-          a.clear_s += config_.ego_length_m;
-          approaches_.push_back(std::move(a));
-        }
-      }
-      std::sort(approaches_.begin(), approaches_.end(),
-                [](const SignalApproach& a, const SignalApproach& b) { return a.stop_s < b.stop_s; });
-    }
+    SignalPreemption::Config signal_config;
+    signal_config.enabled = config_.ego_signal_priority;
+    signal_config.distance_m = config_.signal_priority_distance_m;
+    signal_config.yellow_s = config_.signal_yellow_s;
+    signal_config.all_red_s = config_.signal_all_red_s;
+    signal_config.ego_length_m = config_.ego_length_m;
+    signals_.emplace(signal_config, api, config_.route_edges, centre_line_);
     // Warm-up without the ego, so the background traffic is in its steady state when the run
     // begins; then wait (at most kMaxExtraWait) until no background vehicle is near the ego's
     // start, so inserting the ego does not place it on top of one.
@@ -155,16 +112,19 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     ego_front_s_ = pr.s;
   } catch (const InputError&) {
     api_ = nullptr;
+    signals_.reset();
     session_.reset();
     throw;
   } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
     api_ = nullptr;
+    signals_.reset();
     session_.reset();
     throw InputError(file, "", std::string("SUMO rejected the ego: ") + e.what());
   }
   if (MoveEgo(ego_cg) != EgoStatus::kOk || Step() != EgoStatus::kOk) {
     const std::string why = last_error_;
     api_ = nullptr;
+    signals_.reset();
     session_.reset();
     throw InputError(file, "start", "the ego could not be placed at its start pose: " + why);
   }
@@ -192,16 +152,7 @@ void SumoBridge::EnterRemoved(EgoStatus status, const std::string& why) {
   }
   ego_in_sumo_ = false;
   // Give junctions still pre-empted for the ego their program back.
-  for (auto& a : approaches_) {
-    if (a.phase != SignalApproach::Phase::kIdle && a.phase != SignalApproach::Phase::kDone && !sim_failed_) {
-      try {
-        api_->TlsSetProgram(a.tls, a.program);
-      } catch (const std::exception&) {
-        // The simulation is failing; nothing left to restore.
-      }
-    }
-    a.phase = SignalApproach::Phase::kDone;
-  }
+  if (signals_) signals_->Release(!sim_failed_);
 }
 
 EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
@@ -225,65 +176,11 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
   }
   try {
     api_->MoveToXY(config_.ego_id, b.x, b.y, b.angle_deg, config_.keep_route_mode);
-    UpdateSignals();
+    if (signals_ && !signals_->Approaches().empty()) signals_->Update(api_->Time(), ego_front_s_);
   } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO rejected moving the ego: ") + e.what());
   }
   return status_;
-}
-
-void SumoBridge::UpdateSignals() {
-  if (approaches_.empty()) return;
-  const double t = api_->Time();
-  using Phase = SignalApproach::Phase;
-  for (auto& a : approaches_) {
-    if (a.phase == Phase::kDone) continue;
-    if (ego_front_s_ >= a.clear_s) {
-      if (a.phase != Phase::kIdle) api_->TlsSetProgram(a.tls, a.program);
-      a.phase = Phase::kDone;
-      continue;
-    }
-    const std::size_t n = a.ego_link.size();
-    auto state = [&](char ego_char, bool others_yellow) {
-      std::string s(n, 'r');
-      for (std::size_t k = 0; k < n; ++k) {
-        const char e = k < a.entry_state.size() ? a.entry_state[k] : 'r';
-        if (a.ego_link[k]) {
-          s[k] = ego_char == 0 ? ((e == 'G' || e == 'g') ? 'G' : 'r') : ego_char;
-        } else if (others_yellow && (e == 'G' || e == 'g' || e == 'y' || e == 'Y')) {
-          s[k] = 'y';
-        }
-      }
-      return s;
-    };
-    switch (a.phase) {
-      case Phase::kIdle:
-        if (ego_front_s_ >= a.stop_s - config_.signal_priority_distance_m) {
-          a.program = api_->TlsProgram(a.tls);
-          a.entry_state = api_->TlsState(a.tls);
-          a.t0 = t;
-          a.phase = Phase::kYellow;
-          ++preemptions_;
-          api_->TlsSetState(a.tls, state(0, true));
-        }
-        break;
-      case Phase::kYellow:
-        if (t - a.t0 >= config_.signal_yellow_s) {
-          a.phase = Phase::kAllRed;
-          api_->TlsSetState(a.tls, state(0, false));
-        }
-        break;
-      case Phase::kAllRed:
-        if (t - a.t0 >= config_.signal_yellow_s + config_.signal_all_red_s) {
-          a.phase = Phase::kGreen;
-          api_->TlsSetState(a.tls, state('G', false));
-        }
-        break;
-      case Phase::kGreen:
-      case Phase::kDone:
-        break;
-    }
-  }
 }
 
 EgoStatus SumoBridge::Step() {

@@ -7,7 +7,8 @@
 //                        footprint centre, size, speed), the simulation time.
 // State:                 the SUMO simulation (process-wide singleton, one bridge at a time),
 //                        the ego's progress s along its route centre line, the signal
-//                        pre-emption state of the junctions on the ego's route.
+//                        pre-emption block of the junctions on the ego's route
+//                        (sumo/signal_preemption.h).
 //
 // Per step (the caller's loop, src/sim/simulation.h):
 //   MoveEgo(pose)  ->  Vehicle::moveToXY(ego, "", -1, x_b, y_b, angle, keep_route_mode)
@@ -44,11 +45,14 @@
 // the end of its approach lane) is pre-empted: links from other approaches go yellow
 // (signal_yellow_s), then all red except the ego's approach (signal_all_red_s), then the ego's
 // approach gets green; once the ego has left the junction the fixed-time program is restored.
+// The bridge owns one SignalPreemption block (sumo/signal_preemption.h) and updates it after
+// each MoveEgo with the SUMO time and EgoFrontS().
 //
 // Collisions are not taken from SUMO (it misses those with remote-controlled vehicles,
 // #6327/#10952): use Vehicles() with sumo/footprint.h, e.g. CollidingVehicles().
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -56,6 +60,7 @@
 #include "src/sumo/footprint.h"
 #include "src/sumo/frames.h"
 #include "src/sumo/network.h"
+#include "src/sumo/signal_preemption.h"
 
 namespace teleopsim::sumo {
 
@@ -147,12 +152,10 @@ class SumoBridge {
   const RouteCentreLine& CentreLine() const { return centre_line_; }
   NetworkGeometry Geometry() const;  // lanes and junctions of the loaded network
   // Number of junction pre-emptions started so far (signal priority).
-  int SignalPreemptions() const { return preemptions_; }
+  int SignalPreemptions() const { return signals_ ? signals_->Preemptions() : 0; }
 
  private:
-  struct SignalApproach;
   void EnterRemoved(EgoStatus status, const std::string& why);
-  void UpdateSignals();
   void ReadVehicles();
   struct Size { double length_m = 0, width_m = 0; };
 
@@ -160,7 +163,7 @@ class SumoBridge {
   std::unique_ptr<SumoSession> session_;
   Backend* api_ = nullptr;  // session_'s backend
   RouteCentreLine centre_line_;
-  std::vector<SignalApproach> approaches_;
+  std::optional<SignalPreemption> signals_;  // from Start on; uses session_'s backend
   std::vector<BackgroundVehicle> vehicles_;
   std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once
   bool sim_failed_ = false;
@@ -168,7 +171,6 @@ class SumoBridge {
   std::string last_error_;
   double ego_front_s_ = 0;
   bool ego_in_sumo_ = false;
-  int preemptions_ = 0;
 };
 
 }  // namespace teleopsim::sumo
