@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "src/render/canvas.h"
+#include "src/render/label_placer.h"
 #include "src/render/plot.h"
 #include "src/render/style.h"
 
@@ -128,68 +129,6 @@ double ScaleBarLength(double target_m) {
 }
 
 
-// Chooses where labels go: among candidate centres, the box that covers the least "ink"
-// (drawn lines, text, markers, asphalt) and no label placed before, inside the map.
-// Ink is the morphological gradient of the image (flat fills have none) plus the asphalt
-// itself, so labels land on open ground next to what they name.
-class LabelPlacer {
- public:
-  // The ink map is built at half resolution (4x fewer pixels; label boxes are tens of
-  // pixels, so the lost detail does not matter).
-  void Build(const cv::Mat& img, const cv::Rect& map) {
-    map_ = map;
-    cv::Mat small, gray, grad, ink, asphalt;
-    cv::resize(img, small, cv::Size(), kScale, kScale, cv::INTER_AREA);
-    cv::cvtColor(small, gray, cv::COLOR_BGR2GRAY);
-    cv::morphologyEx(gray, grad, cv::MORPH_GRADIENT, cv::Mat());
-    cv::threshold(grad, ink, 8, 1, cv::THRESH_BINARY);
-    cv::inRange(small, palette::kAsphalt - cv::Scalar::all(4), palette::kAsphalt + cv::Scalar::all(4), asphalt);
-    ink.setTo(1, asphalt);
-    cv::integral(ink, integral_, CV_32S);
-  }
-  // Candidates in order of preference; returns the chosen box (size incl. padding).
-  cv::Rect Place(const cv::Size& size, const std::vector<Vector2d>& centres) {
-    cv::Rect best;
-    double best_score = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < centres.size(); ++i) {
-      const cv::Rect r(static_cast<int>(std::lround(centres[i].x() - 0.5 * size.width)),
-                       static_cast<int>(std::lround(centres[i].y() - 0.5 * size.height)), size.width, size.height);
-      if ((r & map_) != r) continue;
-      double score = Ink(r) + 2.0 * static_cast<double>(i);  // mild preference for early candidates
-      for (const auto& q : placed_) score += 4.0 * (r & q).area();
-      if (score < best_score) {
-        best_score = score;
-        best = r;
-      }
-    }
-    if (best.area() == 0 && !centres.empty()) {  // nothing fits inside: clamp the first one in
-      best = cv::Rect(static_cast<int>(centres[0].x() - 0.5 * size.width),
-                      static_cast<int>(centres[0].y() - 0.5 * size.height), size.width, size.height);
-      best.x = std::clamp(best.x, map_.x, std::max(map_.x, map_.br().x - size.width));
-      best.y = std::clamp(best.y, map_.y, std::max(map_.y, map_.br().y - size.height));
-    }
-    placed_.push_back(best);
-    return best;
-  }
-  void Reserve(const cv::Rect& r) { placed_.push_back(r); }
-  // Ink pixels in r (full-resolution pixels, estimated from the half-resolution map).
-  double Ink(const cv::Rect& r) const {
-    const cv::Rect rs(static_cast<int>(r.x * kScale), static_cast<int>(r.y * kScale),
-                      static_cast<int>(std::ceil(r.width * kScale)), static_cast<int>(std::ceil(r.height * kScale)));
-    const cv::Rect c = rs & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
-    if (c.area() == 0) return 0;
-    const int n = integral_.at<int>(c.y, c.x) + integral_.at<int>(c.br().y, c.br().x) -
-                  integral_.at<int>(c.y, c.br().x) - integral_.at<int>(c.br().y, c.x);
-    return n / (kScale * kScale);
-  }
-
- private:
-  static constexpr double kScale = 0.5;
-  cv::Rect map_;
-  cv::Mat integral_;
-  std::vector<cv::Rect> placed_;
-};
-
 // Text in a white box with a thin frame, inside `box` (as returned by LabelPlacer).
 void BoxedText(cv::Mat& img, const std::string& s, const cv::Rect& box, const TextStyle& st, bool frame) {
   cv::rectangle(img, box, palette::kWhite, cv::FILLED);
@@ -200,21 +139,6 @@ void BoxedText(cv::Mat& img, const std::string& s, const cv::Rect& box, const Te
 cv::Size PaddedTextSize(const std::string& s, const TextStyle& st, int pad) {
   const cv::Size t = TextSize(s, st);
   return {t.width + 2 * pad, t.height + 2 * pad};
-}
-
-// Candidate centres around a polygon (pixels): its vertices pushed out from the centroid.
-std::vector<Vector2d> AroundPolygon(const Polyline& px, double push_px, const cv::Size& label) {
-  std::vector<Vector2d> out;
-  const Vector2d c = Centroid(px);
-  const std::size_t step = std::max<std::size_t>(1, px.size() / 24);
-  for (std::size_t i = 0; i < px.size(); i += step) {
-    Vector2d d = px[i] - c;
-    if (d.norm() < 1e-9) continue;
-    d.normalize();
-    out.push_back(px[i] + d.cwiseProduct(Vector2d(push_px + 0.5 * label.width, push_px + 0.5 * label.height)));
-  }
-  out.push_back(c);
-  return out;
 }
 
 class OverlayPainter {
