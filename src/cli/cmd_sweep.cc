@@ -9,7 +9,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,12 +16,8 @@
 #include <map>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "src/cli/commands.h"
-#include "src/render/bars.h"
-#include "src/sim/results.h"
-#include "src/sim/sweep_stats.h"
+#include "src/sim/sweep.h"
 #include "vehicle/errors.h"
 
 extern char** environ;
@@ -30,7 +25,6 @@ extern char** environ;
 namespace teleopsim::cli {
 namespace {
 namespace fs = std::filesystem;
-using nlohmann::ordered_json;
 
 struct SweepArgs {
   std::string scenario, seeds = "1-10", modes = "all", out = "out/sweep";
@@ -63,8 +57,8 @@ std::vector<long long> ParseSeeds(const std::string& spec) {
 }
 
 // --vary speed_kmh=12,20,30 -> {"speed_kmh=12", ...} with the values.
-std::vector<std::pair<std::string, double>> ParseVary(const std::string& spec) {
-  std::vector<std::pair<std::string, double>> grid;
+std::vector<sim::SweepPoint> ParseVary(const std::string& spec) {
+  std::vector<sim::SweepPoint> grid;
   if (spec.empty()) return {{"", 0.0}};
   const auto eq = spec.find('=');
   if (eq == std::string::npos || spec.substr(0, eq) != "speed_kmh")
@@ -79,7 +73,7 @@ std::vector<std::pair<std::string, double>> ParseVary(const std::string& spec) {
       throw InputError("", "--vary", "not a number: '" + item + "'");
     }
     if (!(v > 0 && v <= 150)) throw InputError("", "--vary", "speed_kmh must be in (0, 150]");
-    grid.emplace_back("speed_kmh=" + item, v);
+    grid.push_back({"speed_kmh=" + item, v});
   }
   if (grid.empty()) throw InputError("", "--vary", "no values given");
   return grid;
@@ -100,114 +94,6 @@ pid_t Spawn(const Job& j) {
   return pid;
 }
 
-ordered_json Aggregate(const std::vector<std::pair<std::string, double>>& grid, const std::vector<long long>& seeds,
-                       const fs::path& out, std::string& md, std::vector<render::BarGroup>& bars,
-                       std::vector<std::string>& bar_modes) {
-  ordered_json j;
-  j["seeds"] = seeds;
-  ordered_json groups = ordered_json::array();
-  std::ostringstream os;
-  for (const auto& [label, value] : grid) {
-    // mode -> section id -> values; plus the section order and names.
-    std::map<std::string, std::map<std::string, std::vector<double>>> rms;
-    std::map<std::string, std::vector<double>> overall;
-    std::map<std::string, int> completed;
-    std::vector<std::string> section_ids, mode_order;
-    std::map<std::string, int> srpt_beats_smith, compared;
-    int runs = 0;
-    for (long long seed : seeds) {
-      const fs::path dir = (label.empty() ? out : out / label) / ("seed_" + std::to_string(seed));
-      std::ifstream in(dir / "summary.json");
-      if (!in) continue;
-      ordered_json s = ordered_json::parse(in, nullptr, false);
-      if (s.is_discarded()) continue;
-      ++runs;
-      for (auto& [mode, m] : s["modes"].items()) {
-        if (std::find(mode_order.begin(), mode_order.end(), mode) == mode_order.end()) mode_order.push_back(mode);
-        overall[mode].push_back(m["overall_rms_lateral_m"].get<double>());
-        completed[mode] += m["completed"].get<bool>() ? 1 : 0;
-        for (auto& sec : m["sections"]) {
-          const std::string id = sec["id"];
-          if (std::find(section_ids.begin(), section_ids.end(), id) == section_ids.end()) section_ids.push_back(id);
-          if (sec["covered_m"].get<double>() > 0) rms[mode][id].push_back(sec["rms_lateral_m"].get<double>());
-        }
-      }
-      if (s["modes"].contains("smith") && s["modes"].contains("srpt")) {
-        auto& a = s["modes"]["smith"]["sections"];
-        auto& b = s["modes"]["srpt"]["sections"];
-        for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-          if (!a[i]["complete"].get<bool>() || !b[i]["complete"].get<bool>()) continue;
-          const std::string id = a[i]["id"];
-          ++compared[id];
-          if (b[i]["rms_lateral_m"].get<double>() < a[i]["rms_lateral_m"].get<double>()) ++srpt_beats_smith[id];
-        }
-      }
-    }
-    ordered_json g;
-    if (!label.empty()) g["vary"] = label;
-    g["runs"] = runs;
-    ordered_json modes = ordered_json::object();
-    os << "\n## " << (label.empty() ? "all runs" : label) << " (" << runs << " seeds)\n\n";
-    os << "RMS lateral deviation [m]: mean +- std [95 % CI]\n\n| mode | completed |";
-    for (const auto& id : section_ids) os << " " << id << " |";
-    os << " overall |\n|---|---|";
-    for (std::size_t i = 0; i <= section_ids.size(); ++i) os << "---|";
-    os << "\n";
-    char buf[128];
-    for (const auto& mode : mode_order) {
-      ordered_json mj;
-      mj["completed"] = completed[mode];
-      ordered_json secs = ordered_json::array();
-      os << "| " << mode << " | " << completed[mode] << "/" << runs << " |";
-      for (const auto& id : section_ids) {
-        const auto st = sim::ComputeStats(rms[mode][id]);
-        secs.push_back({{"id", id}, {"n", st.n}, {"mean_rms_lateral_m", sim::Round(st.mean, 4)},
-                        {"std_rms_lateral_m", sim::Round(st.stddev, 4)},
-                        {"ci95_low_m", sim::Round(st.ci95_low, 4)}, {"ci95_high_m", sim::Round(st.ci95_high, 4)}});
-        std::snprintf(buf, sizeof buf, " %.3f +- %.3f [%.3f, %.3f] |", st.mean, st.stddev, st.ci95_low, st.ci95_high);
-        os << (st.n ? buf : " - |");
-      }
-      const auto ov = sim::ComputeStats(overall[mode]);
-      mj["overall"] = {{"n", ov.n}, {"mean_rms_lateral_m", sim::Round(ov.mean, 4)},
-                       {"std_rms_lateral_m", sim::Round(ov.stddev, 4)}, {"ci95_low_m", sim::Round(ov.ci95_low, 4)},
-                       {"ci95_high_m", sim::Round(ov.ci95_high, 4)}};
-      std::snprintf(buf, sizeof buf, " %.3f +- %.3f |\n", ov.mean, ov.stddev);
-      os << buf;
-      mj["sections"] = secs;
-      modes[mode] = mj;
-    }
-    g["modes"] = modes;
-    if (!compared.empty()) {
-      ordered_json beat = ordered_json::object();
-      os << "\nSRPT below Smith (runs where both completed the section):";
-      for (const auto& id : section_ids) {
-        if (!compared.count(id)) continue;
-        beat[id] = {{"srpt_better", srpt_beats_smith[id]}, {"compared", compared[id]}};
-        os << " " << id << " " << srpt_beats_smith[id] << "/" << compared[id] << ";";
-      }
-      os << "\n";
-      g["srpt_beats_smith"] = beat;
-    }
-    groups.push_back(g);
-    if (&label == &grid.front().first) {  // bar chart of the first grid point
-      bar_modes = mode_order;
-      for (const auto& id : section_ids) {
-        render::BarGroup bg;
-        bg.section = id;
-        for (const auto& mode : mode_order) {
-          const auto st = sim::ComputeStats(rms[mode][id]);
-          bg.values.push_back(st.n ? st.mean : std::nan(""));
-          bg.errors.push_back(st.n > 1 ? st.ci95_high - st.mean : std::nan(""));
-        }
-        bars.push_back(bg);
-      }
-    }
-  }
-  j["groups"] = groups;
-  md = os.str();
-  return j;
-}
-
 void Sweep(const SweepArgs& a) {
   const auto seeds = ParseSeeds(a.seeds);
   const auto grid = ParseVary(a.vary);
@@ -219,7 +105,7 @@ void Sweep(const SweepArgs& a) {
   int skipped = 0;
   for (const auto& [label, value] : grid) {
     for (long long seed : seeds) {
-      const fs::path dir = (label.empty() ? out : out / label) / ("seed_" + std::to_string(seed));
+      const fs::path dir = sim::SweepRunDir(out, label, seed);
       if (fs::exists(dir / "summary.json")) {
         ++skipped;
         continue;
@@ -265,18 +151,9 @@ void Sweep(const SweepArgs& a) {
       if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
     }
   }
-  std::string md;
-  std::vector<render::BarGroup> bars;
-  std::vector<std::string> bar_modes;
-  ordered_json j = Aggregate(grid, seeds, out, md, bars, bar_modes);
-  j["scenario"] = a.scenario;
-  fs::create_directories(out);
-  std::ofstream(out / "sweep.json") << j.dump(2) << "\n";
-  std::ofstream(out / "sweep.md") << "# Sweep of " << a.scenario << "\n" << md;
-  if (!bars.empty())
-    render::RenderRmsBars(bar_modes, bars, (out / "rms_by_section.png").string(),
-                          "RMS lateral deviation by section, mean and 95 % CI over seeds");
-  std::cout << md << "\nresults in " << out.string() << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
+  const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
+  sim::WriteSweepResults(agg, a.scenario, out);
+  std::cout << agg.markdown << "\nresults in " << out.string() << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
   if (failed) throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
 }
 

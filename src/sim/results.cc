@@ -183,13 +183,7 @@ void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::strin
   WriteText(path, os.str());
 }
 
-std::optional<RunResult> LoadRunResult(const World& world, const std::string& dir, Mode mode) {
-  const fs::path md = fs::path(dir) / ModeName(mode);
-  std::ifstream mj(md / "metrics.json");
-  std::ifstream tj(md / "trajectory.csv");
-  if (!mj || !tj) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(mj, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.contains("sections") || j["sections"].size() != world.sections.size()) return std::nullopt;
+std::optional<RunResult> ParseModeMetrics(const ordered_json& j, Mode mode) {
   RunResult r;
   try {
     r.mode = mode;
@@ -199,11 +193,13 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
     r.sim_s = j.at("sim_s").get<double>();
     r.wall_s = j.at("wall_s").get<double>();
     r.collisions = j.at("collisions").get<int>();
-    for (std::size_t i = 0; i < world.sections.size(); ++i) {
-      const auto& sj = j["sections"][i];
-      if (sj.at("id").get<std::string>() != world.sections[i].id) return std::nullopt;
+    for (const auto& sj : j.at("sections")) {
       SectionResult sr;
-      sr.range = world.sections[i];
+      sr.range.id = sj.at("id").get<std::string>();
+      sr.range.name = sj.value("name", "");
+      sr.range.kind = sj.value("kind", "");
+      sr.range.start_m = sj.value("start_m", 0.0);
+      sr.range.end_m = sj.value("end_m", 0.0);
       sr.metrics.rms_lateral_m = sj.at("rms_lateral_m").get<double>();
       sr.metrics.max_abs_lateral_m = sj.at("max_abs_lateral_m").get<double>();
       sr.metrics.covered_m = sj.at("covered_m").get<double>();
@@ -220,6 +216,39 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+  return r;
+}
+
+std::optional<std::vector<RunResult>> LoadSummary(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "summary.json");
+  if (!in) return std::nullopt;
+  const ordered_json j = ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.contains("modes") || !j["modes"].is_object()) return std::nullopt;
+  std::vector<RunResult> runs;
+  for (const auto& [name, m] : j["modes"].items()) {
+    const std::optional<Mode> mode = ParseMode(name);
+    if (!mode) return std::nullopt;
+    std::optional<RunResult> r = ParseModeMetrics(m, *mode);
+    if (!r) return std::nullopt;
+    runs.push_back(std::move(*r));
+  }
+  return runs;
+}
+
+std::optional<RunResult> LoadRunResult(const World& world, const std::string& dir, Mode mode) {
+  const fs::path md = fs::path(dir) / ModeName(mode);
+  std::ifstream mj(md / "metrics.json");
+  std::ifstream tj(md / "trajectory.csv");
+  if (!mj || !tj) return std::nullopt;
+  const ordered_json j = ordered_json::parse(mj, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return std::nullopt;
+  std::optional<RunResult> parsed = ParseModeMetrics(j, mode);
+  if (!parsed || parsed->sections.size() != world.sections.size()) return std::nullopt;
+  RunResult& r = *parsed;
+  for (std::size_t i = 0; i < world.sections.size(); ++i) {
+    if (r.sections[i].range.id != world.sections[i].id) return std::nullopt;
+    r.sections[i].range = world.sections[i];
+  }
   std::string line;
   std::getline(tj, line);  // header
   while (std::getline(tj, line)) {
@@ -232,7 +261,7 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
     q.section = world.SectionAt(q.s_m);
     r.trajectory.push_back(q);
   }
-  return r;
+  return parsed;
 }
 
 void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir) {

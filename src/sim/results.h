@@ -28,6 +28,18 @@ void WriteResults(const World& world, const std::vector<RunResult>& runs, const 
 // Renders the images for the runs; returns the wall time spent [s].
 double RenderResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
 
+// The result readers. One parser, ParseModeMetrics, reads a mode's metrics object back,
+// wherever it is stored: DIR/<mode>/metrics.json (LoadRunResult) or under "modes" in
+// DIR/summary.json (LoadSummary, used by the sweep aggregation, sim/sweep.h).
+//
+// Parses a mode's metrics object as ModeMetricsJson writes it: outcome, completion, times,
+// collisions, overall and per-section metrics, events (not the trajectory, the NMPC
+// statistics, the link counters or the time breakdown). Sections carry the id, name, kind and
+// range stored with them. nullopt when a metric field is missing or of the wrong type.
+std::optional<RunResult> ParseModeMetrics(const nlohmann::ordered_json& j, Mode mode);
+// Reads DIR/summary.json back: every mode in the order of the file. nullopt when the file is
+// missing or not JSON, or when a mode is unknown or malformed.
+std::optional<std::vector<RunResult>> LoadSummary(const std::string& dir);
 // Reads back a mode written earlier into dir (DIR/<mode>/metrics.json and trajectory.csv),
 // so that a later `run --mode X --out DIR` shows every mode present in DIR. Returns nullopt
 // when the files are missing or belong to another scenario layout (different sections).
