@@ -30,6 +30,7 @@ struct SweepArgs {
   std::string scenario, seeds = "1-10", modes = "all", out = "out/sweep";
   int jobs = 2;
   std::string vary;
+  bool quiet = false;  // as for `run`: no progress lines and no summary (failures still reported)
 };
 
 std::vector<long long> ParseSeeds(const std::string& spec) {
@@ -122,7 +123,8 @@ void Sweep(const SweepArgs& a) {
       todo.push_back(std::move(j));
     }
   }
-  std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(), skipped, a.jobs);
+  if (!a.quiet)
+    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(), skipped, a.jobs);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   int failed = 0;
@@ -143,7 +145,7 @@ void Sweep(const SweepArgs& a) {
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
       fs::remove_all(j.final_dir);
       fs::rename(j.tmp, j.final_dir);
-      std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, todo.size(), j.label.c_str());
+      if (!a.quiet) std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, todo.size(), j.label.c_str());
     } else {
       ++failed;
       std::fprintf(stderr, "  [%zu/%zu] %s FAILED (exit %d)\n", done, todo.size(), j.label.c_str(),
@@ -153,7 +155,8 @@ void Sweep(const SweepArgs& a) {
   }
   const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
   sim::WriteSweepResults(agg, a.scenario, out);
-  std::cout << agg.markdown << "\nresults in " << out.string() << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
+  if (!a.quiet)
+    std::cout << agg.markdown << "\nresults in " << out.string() << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
   if (failed) throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
 }
 
@@ -171,6 +174,7 @@ void AddSweepCommand(CLI::App& app) {
   sw->add_option("--jobs,-j", args->jobs, "runs at a time (default: 2)");
   sw->add_option("--out,-o", args->out, "output directory (default: out/sweep)");
   sw->add_option("--vary", args->vary, "parameter grid: speed_kmh=V1,V2,... (overrides every mode's speed)");
+  sw->add_flag("--quiet,-q", args->quiet, "no progress or summary output (failed runs are still reported)");
   sw->callback([args] { Sweep(*args); });
 }
 
