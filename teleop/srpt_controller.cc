@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "teleop/nmpc_io.h"
 #include "vehicle/errors.h"
 
 namespace teleopsim::teleop {

@@ -1,20 +1,21 @@
-// Riccati solution of the KKT systems of a multiple-shooting optimal-control problem, and
-// the Ipopt augmented-system solver built on it (docs/nmpc.md, "Structured KKT solver").
+// StageRiccati: the Riccati solution of the KKT system of an equality-constrained,
+// stage-structured LQ problem (the Newton step of a multiple-shooting optimal-control
+// problem). Pure linear algebra: no Ipopt. How Ipopt's augmented systems are reduced to this
+// form: teleop/stage_kkt_map.h; the Ipopt plug-in: teleop/stage_kkt_ipopt.h (docs/nmpc.md,
+// "Structured KKT solver").
 //
-// Ipopt's search direction needs, at every iteration, the solution of its augmented
-// system (teleop/ipopt_abi.h). With MUMPS (the only sparse solver of the Debian package)
-// a solve of our NMPC costs ~1 ms of symbolic analysis redone at every ReOptimizeTNLP and
-// ~0.4 ms per factorisation of the 1 318 x 1 318 system. The system has stage structure:
-// the Hessian is block diagonal over (x_k, w_k), each dynamics row block couples only
-// (x_k, w_k, x_{k+1}), each inequality row lies in one stage. Eliminating the inequality
-// rows stage by stage and then the dynamics backwards (a Riccati recursion) solves it in
-// O(N (nx + nw)^3) with fixed-size blocks, no fill-in and no symbolic phase.
+// Inputs: System (stage Hessians H_k, dynamics blocks G_k, L_k, F_k, C0) to Factorize;
+//   right-hand sides (r, b) to Solve. Outputs: (z, y); Factorize's verdict on the inertia.
+// Equations (stage-major z = [x_0 w_0 ... x_{N-1} w_{N-1} x_N]): see the class comment and
+// the recursion in stage_kkt.cc. Cost O(N (nx + nw)^3) with fixed-size blocks, no fill-in
+// and no symbolic phase (with MUMPS a solve of our NMPC cost ~1 ms of symbolic analysis
+// redone at every ReOptimizeTNLP and ~0.4 ms per factorisation of the 1 318 x 1 318 system).
 //
-// Inertia: the reduced system has the inertia Ipopt asks for (n positive, m negative) if
+// Inertia: the KKT matrix has the inertia Ipopt asks for (n positive, m negative) if
 // and only if every Riccati block R + B'PB is positive definite (the recursion is a block
 // LDL' of the reduced Hessian on the null space of the dynamics, whose rows have full rank
-// because their x_{k+1} block is invertible). A block that is not positive definite is
-// reported as "wrong inertia, too many negative eigenvalues", which makes Ipopt add
+// because their x_{k+1} block is invertible). Factorize returns false otherwise, which the
+// plug-in reports as "wrong inertia, too many negative eigenvalues", so that Ipopt adds
 // delta_x I, exactly as with MUMPS.
 #pragma once
 
@@ -22,7 +23,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-#include <cstdint>
 #include <vector>
 
 namespace teleopsim::teleop {
@@ -103,21 +103,5 @@ class StageRiccati {
 };
 
 extern template class StageRiccati<9, 4>;
-
-// Which NLP variable sits where in the stage-major vector z of StageRiccati<9, 4>:
-// z_index[j] for every NLP variable j (nx = 9 states and nw = 4 stage variables per stage).
-struct StageLayout {
-  int N = 0;
-  std::vector<int> z_index;
-};
-
-// Counters of the Ipopt KKT solver (all solves since construction).
-struct KktSolverStats {
-  std::int64_t riccati_factorizations = 0;
-  std::int64_t riccati_not_positive_definite = 0;  // reported to Ipopt as wrong inertia
-  std::int64_t general_factorizations = 0;  // regularised / restoration systems (sparse LDL')
-  std::int64_t solves = 0;                  // right-hand sides
-  bool structure_ok = false;                // Ipopt's matrices matched StageLayout
-};
 
 }  // namespace teleopsim::teleop

@@ -1,5 +1,5 @@
 // `teleopsim bench`: JSON benchmarks. `bench nmpc --problems FILE` replays recorded NMPC
-// problems (JSON lines written by SrptConfig::record_path, teleop/nmpc.h NmpcProblem) in
+// problems (JSON lines written by SrptConfig::record_path, teleop/nmpc_io.h) in
 // order through one warm-started Nmpc and prints the solve-time distribution, iterations and
 // failures as JSON on stdout (docs/nmpc.md), over wall time and over thread CPU time (the
 // latter is what an idle core would take: robust to other load). Thin: the solver lives in
@@ -18,6 +18,7 @@
 
 #include "src/cli/commands.h"
 #include "teleop/nmpc.h"
+#include "teleop/nmpc_io.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/errors.h"
 

@@ -1,14 +1,15 @@
-// Tests of the SRPT NMPC (teleop/nmpc.h): NLP derivatives, solutions, constraints, failures.
+// Tests of the SRPT NMPC block (teleop/nmpc.h): solutions, constraints, warm starts, failures.
+// The OCP's functions and derivatives: nmpc_ocp_test.cc and nmpc_hessian_test.cc.
 #include "teleop/nmpc.h"
 
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "teleop/cubic_spline.h"
+#include "tests/teleop/nmpc_test_util.h"
 #include "vehicle/errors.h"
 
 namespace teleopsim::teleop {
@@ -18,24 +19,10 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 using vehicle::SingleTrackParams;
 namespace vs = vehicle;
+using testing_problems::Straight;
+using testing_problems::TestConfig;
 
 constexpr double kDeg = M_PI / 180.0;
-
-NmpcProblem Straight(double V, Pose2 target, double v_ref, double mu = 0.9) {
-  NmpcProblem p;
-  p.x0.fill(0.0);
-  p.x0[vs::kSpeed] = V;
-  p.target_V = target;
-  p.v_ref_mps = v_ref;
-  p.mu_cons = mu;
-  return p;
-}
-
-NmpcConfig TestConfig() {
-  NmpcConfig c;
-  c.deadline_ms = 0;  // tests must not depend on machine speed
-  return c;
-}
 
 TEST(PoseFrames, VehicleFrameWorkedExample) {
   // Vehicle at (10, 5) heading 90 deg (north); a target 3 m north and 1 m west of it, heading
@@ -50,220 +37,6 @@ TEST(PoseFrames, VehicleFrameWorkedExample) {
   EXPECT_NEAR(back.y, 8.0, 1e-12);
   // Yaw is wrapped: 350 deg relative heading is -10 deg.
   EXPECT_NEAR(ToVehicleFrame(Pose2{0, 0, 0.0}, Pose2{1, 0, 350.0 * kDeg}).yaw, -10.0 * kDeg, 1e-12);
-}
-
-// A problem in the middle of a left turn, used for the derivative checks.
-NmpcProblem Cornering() {
-  NmpcProblem p = Straight(5.5, Pose2{5.0, 1.5, 0.5}, 6.0, 0.9);
-  p.x0[vs::kBeta] = 0.01;
-  p.x0[vs::kYawRate] = 0.2;
-  p.x0[vs::kFyF] = 700.0;
-  p.x0[vs::kFyR] = 600.0;
-  p.x0[vs::kDelta] = 0.06;
-  return p;
-}
-
-// Random points near a rollout: every variable perturbed (seeded, so reproducible).
-std::vector<Eigen::VectorXd> RandomPoints(const NmpcNlpProbe& probe) {
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
-  std::vector<Eigen::VectorXd> pts;
-  for (int t = 0; t < 3; ++t) {
-    Eigen::VectorXd w = probe.Rollout(0.05 * (t - 1), 0.3 * (t - 1) + 0.05);
-    for (int i = 0; i < w.size(); ++i) w[i] += 0.02 * uni(rng) * (1.0 + std::abs(w[i]));
-    pts.push_back(w);
-  }
-  return pts;
-}
-
-// Central differences have error h^2 f'''/6 + eps f / h ~ 1e-7 relative at h = 1e-5 for
-// these O(1)-scaled variables; 2e-5 relative (+2e-6 absolute) covers the worst entries.
-constexpr double kFdStep = 1e-5;
-constexpr double kFdRelTol = 2e-5, kFdAbsTol = 2e-6;
-
-TEST(NmpcNlp, GradientMatchesFiniteDifferences) {
-  const NmpcNlpProbe probe(SingleTrackParams::Paper(), TestConfig(), Cornering());
-  for (const Eigen::VectorXd& w : RandomPoints(probe)) {
-    const Eigen::VectorXd g = probe.Gradient(w);
-    for (int i = 0; i < w.size(); ++i) {
-      Eigen::VectorXd a = w, b = w;
-      a[i] += kFdStep;
-      b[i] -= kFdStep;
-      const double fd = (probe.Objective(a) - probe.Objective(b)) / (2 * kFdStep);
-      ASSERT_NEAR(g[i], fd, kFdAbsTol + kFdRelTol * std::abs(fd)) << "variable " << i;
-    }
-  }
-}
-
-// The sparse Jacobian (structure kDep in nmpc.cc) against a dense finite-difference one: an
-// entry missing from the sparsity pattern would show up as a mismatch here.
-TEST(NmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
-  const NmpcNlpProbe probe(SingleTrackParams::Paper(), TestConfig(), Cornering());
-  for (const Eigen::VectorXd& w : RandomPoints(probe)) {
-    const Eigen::MatrixXd J = probe.ConstraintJacobian(w);
-    ASSERT_EQ(J.rows(), probe.num_constraints());
-    double worst = 0.0;
-    for (int i = 0; i < w.size(); ++i) {
-      Eigen::VectorXd a = w, b = w;
-      a[i] += kFdStep;
-      b[i] -= kFdStep;
-      const Eigen::VectorXd fd = (probe.Constraints(a) - probe.Constraints(b)) / (2 * kFdStep);
-      for (int r = 0; r < fd.size(); ++r) {
-        const double err = std::abs(J(r, i) - fd[r]) / (kFdAbsTol + kFdRelTol * std::abs(fd[r]));
-        worst = std::max(worst, err);
-        ASSERT_LE(err, 1.0) << "row " << r << " col " << i << " J " << J(r, i) << " fd " << fd[r];
-      }
-    }
-    EXPECT_LE(worst, 1.0);
-  }
-}
-
-// Where the terminal residuals vanish the Gauss-Newton Hessian equals the exact Hessian of
-// the cost (the stage terms are quadratic), so it must match finite differences of the
-// gradient there.
-TEST(NmpcNlp, GaussNewtonHessianIsExactAtZeroResidual) {
-  const NmpcProblem prob = Cornering();
-  NmpcConfig config = TestConfig();
-  config.hessian = NmpcHessian::kGaussNewton;
-  const NmpcNlpProbe probe(SingleTrackParams::Paper(), config, prob);
-  Eigen::VectorXd w = probe.Rollout(0.02, 0.1);
-  const int n = probe.num_variables();
-  // Terminal node: the last 9 state variables before the 2N slacks.
-  const int xN = n - 2 * TestConfig().num_intervals - vs::kSt9Size;
-  const CubicSpline s = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y,
-                                                    prob.target_V.yaw, prob.x0[vs::kBeta]);
-  w[xN + vs::kPosY] = s.Value(w[xN + vs::kPosX]);
-  w[xN + vs::kYaw] = std::atan(s.Slope(w[xN + vs::kPosX]));
-  const Eigen::MatrixXd H = probe.Hessian(w, Eigen::VectorXd::Zero(probe.num_constraints()));
-  for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd a = w, b = w;
-    a[i] += kFdStep;
-    b[i] -= kFdStep;
-    const Eigen::VectorXd fd = (probe.Gradient(a) - probe.Gradient(b)) / (2 * kFdStep);
-    for (int j = 0; j < n; ++j)
-      ASSERT_NEAR(H(j, i), fd[j], 1e-4 * (1.0 + std::abs(fd[j]))) << j << "," << i;
-  }
-}
-
-// The kinematic curvature term approximates lambda' d2g for the position rows at Euler level;
-// against the exact curvature of the RK4 step (finite differences of J' lambda) the
-// (beta, yaw, V) blocks agree within 10 % (h = 20 ms: the RK4 stages move theta by h r, V by
-// h a, and beta/yaw also enter through the other rows of the step).
-TEST(NmpcNlp, KinematicCurvatureApproximatesPositionRows) {
-  const NmpcProblem prob = Cornering();
-  const NmpcNlpProbe probe(SingleTrackParams::Paper(), TestConfig(), prob);
-  const Eigen::VectorXd w = probe.Rollout(0.02, 0.1);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(probe.num_constraints());
-  const int k = 10, row_x = (k + 1) * vs::kSt9Size + vs::kPosX;  // node k+1's x, y rows
-  lambda[row_x] = 30.0;
-  lambda[row_x + 1] = -20.0;
-  const Eigen::MatrixXd H = probe.Hessian(w, lambda) - probe.Hessian(w, 0 * lambda);
-  const int base = k * (vs::kSt9Size + vs::kStInputSize);
-  const int idx[3] = {base + vs::kBeta, base + vs::kYaw, base + vs::kSpeed};
-  for (int a : idx) {
-    Eigen::VectorXd p = w, m = w;
-    p[a] += kFdStep;
-    m[a] -= kFdStep;
-    const Eigen::VectorXd fd = (probe.ConstraintJacobian(p).transpose() * lambda -
-                                probe.ConstraintJacobian(m).transpose() * lambda) / (2 * kFdStep);
-    for (int b : idx) {
-      if (a == idx[2] && b == idx[2]) continue;  // d2/dV2 = 0 in both
-      EXPECT_NEAR(H(b, a), fd[b], 0.1 * std::abs(fd[b]) + 1e-6) << a << "," << b;
-    }
-  }
-}
-
-// kEulerExact: the dynamics block equals -h S (sum_j lambda_j / S_j d2 f_j) S with f the
-// continuous eq. (statesDot), checked against second central differences of f (step 1e-4:
-// truncation ~1e-8 relative, round-off eps |f| / step^2 ~ 1e-6 N-scale, hence the tolerance);
-// and it approximates the exact curvature of the RK4 step (finite differences of J' lambda)
-// only to the O(h) error of the Euler-level model: measured 51 % worst entrywise on the
-// entries above 10 % of the largest (h V / lambda = 0.37 for the tyre lag at 5.5 m/s, so
-// the RK4 stages' higher-order terms are not small); 60 % is asserted. It is a Hessian
-// approximation for Ipopt's Newton steps, not a derivative Ipopt relies on for feasibility.
-TEST(NmpcNlp, EulerExactCurvatureMatchesContinuousModel) {
-  const SingleTrackParams p = SingleTrackParams::Paper();
-  const NmpcProblem prob = Cornering();
-  NmpcConfig config = TestConfig();
-  config.hessian = NmpcHessian::kEulerExact;
-  const NmpcNlpProbe probe(p, config, prob);
-  const Eigen::VectorXd w = probe.Rollout(0.05, -0.3);
-  constexpr int kNx = vs::kSt9Size, kNz = vs::kSt9Size + vs::kStInputSize;
-  const int k = 7;
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(probe.num_constraints());
-  const double lam_node[kNx] = {3.0, -2.0, 1.5, 0.7, -0.4, 20.0, -15.0, 0.5, 2.0};
-  for (int j = 0; j < kNx; ++j) lambda[(k + 1) * kNx + j] = lam_node[j];
-  const Eigen::MatrixXd H = probe.Hessian(w, lambda) - probe.Hessian(w, 0 * lambda);
-  const double scale[kNz] = {1, 1, 1, 1000, 1000, 1, 1, 1, 1, 1, 1};
-  const int base = k * kNz;
-  // phi(z) = sum_j (lambda_j / S_j) f_j(S z)
-  const auto phi = [&](const Eigen::VectorXd& ww) {
-    double x[kNx], u[2], fx[kNx];
-    for (int j = 0; j < kNx; ++j) x[j] = ww[base + j] * scale[j];
-    u[0] = ww[base + kNx];
-    u[1] = ww[base + kNx + 1];
-    vs::SingleTrack9Derivative(p, prob.mu_cons, x, u, fx);
-    double s = 0;
-    for (int j = 0; j < kNx; ++j) s += lam_node[j] / scale[j] * fx[j];
-    return s;
-  };
-  const double h = config.dt(), st = 1e-4;
-  const int curved[9] = {vs::kBeta, vs::kYawRate, vs::kYaw, vs::kFyF, vs::kFyR, vs::kDelta,
-                         vs::kSpeed, kNx + vs::kSteerRate, kNx + vs::kAccel};
-  double worst_rk4 = 0;
-  for (int a : curved)
-    for (int b : curved) {
-      Eigen::VectorXd pp = w, pm = w, mp = w, mm = w;
-      pp[base + a] += st, pp[base + b] += st;
-      pm[base + a] += st, pm[base + b] -= st;
-      mp[base + a] -= st, mp[base + b] += st;
-      mm[base + a] -= st, mm[base + b] -= st;
-      const double d2 = (phi(pp) - phi(pm) - phi(mp) + phi(mm)) / (4 * st * st);
-      EXPECT_NEAR(H(base + a, base + b), -h * d2, 1e-6 + 1e-4 * std::abs(h * d2)) << a << "," << b;
-    }
-  // Against the RK4 step's exact curvature on the dominant (largest) entries.
-  Eigen::MatrixXd exact(kNz, kNz);
-  for (int a = 0; a < kNz; ++a) {
-    Eigen::VectorXd pa = w, ma = w;
-    pa[base + a] += kFdStep;
-    ma[base + a] -= kFdStep;
-    const Eigen::VectorXd g = (probe.ConstraintJacobian(pa).transpose() * lambda -
-                               probe.ConstraintJacobian(ma).transpose() * lambda) / (2 * kFdStep);
-    exact.col(a) = g.segment(base, kNz);
-  }
-  const double big = exact.cwiseAbs().maxCoeff();
-  for (int a = 0; a < kNz; ++a)
-    for (int b = 0; b < kNz; ++b)
-      if (std::abs(exact(a, b)) > 0.1 * big)
-        worst_rk4 = std::max(worst_rk4, std::abs(H(base + a, base + b) - exact(a, b)) / std::abs(exact(a, b)));
-  EXPECT_LT(worst_rk4, 0.6);
-  RecordProperty("worst_relative_vs_rk4", std::to_string(worst_rk4));
-}
-
-// The Jet2 evaluation of the dynamics curvature (teleop/jet2.h, used) against Eigen's
-// nested AutoDiffScalar over the same 9 variables (the reference, kept for this test): the
-// same derivatives by two implementations of the same rules, so they agree to round-off;
-// 1e-12 relative to the largest entry (measured differences ~1e-15).
-TEST(NmpcNlp, JetCurvatureEqualsNestedAutoDiff) {
-  NmpcConfig config = TestConfig();
-  config.hessian = NmpcHessian::kEulerExact;
-  NmpcNlpProbe probe(SingleTrackParams::Paper(), config, Cornering());
-  std::mt19937 rng(99);
-  std::uniform_real_distribution<double> uni(-3.0, 3.0);
-  Eigen::VectorXd lambda(probe.num_constraints());
-  for (int i = 0; i < lambda.size(); ++i) lambda[i] = uni(rng);
-  std::vector<double> fast(probe.num_hessian_entries()), ref(fast.size());
-  for (const Eigen::VectorXd& w : RandomPoints(probe)) {
-    probe.set_reference_curvature(false);
-    probe.HessianValues(w, lambda, fast.data());
-    probe.set_reference_curvature(true);
-    probe.HessianValues(w, lambda, ref.data());
-    double big = 0, worst = 0;
-    for (std::size_t e = 0; e < ref.size(); ++e) big = std::max(big, std::abs(ref[e]));
-    for (std::size_t e = 0; e < ref.size(); ++e) worst = std::max(worst, std::abs(fast[e] - ref[e]));
-    EXPECT_GT(big, 1e-3);
-    EXPECT_LT(worst, 1e-12 * big);
-  }
 }
 
 // Reference pose straight ahead at the distance covered in the horizon at the current speed,
@@ -444,26 +217,6 @@ TEST(Nmpc, DeadlineGivesTimeLimitOnWarmSolves) {
   EXPECT_TRUE(IsUsable(nmpc.Solve(Straight(5.56, Pose2{5.6, 0.0, 0.0}, 5.56)).status));
   const NmpcResult r = nmpc.Solve(Straight(5.56, Pose2{5.6, 0.8, 0.2}, 5.56));
   EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << r.reason;
-}
-
-TEST(NmpcProblemJson, RoundTripsExactly) {
-  NmpcProblem p = Cornering();
-  p.x0[vs::kFyF] = 1234.5678901234567;
-  const NmpcProblem q = NmpcProblemFromJsonLine(ToJsonLine(p));
-  for (int i = 0; i < vs::kSt9Size; ++i) EXPECT_EQ(p.x0[i], q.x0[i]);
-  EXPECT_EQ(p.target_V.x, q.target_V.x);
-  EXPECT_EQ(p.target_V.yaw, q.target_V.yaw);
-  EXPECT_EQ(p.v_ref_mps, q.v_ref_mps);
-  EXPECT_EQ(p.mu_cons, q.mu_cons);
-}
-
-TEST(NmpcProblemJson, BadLinesNameTheField) {
-  EXPECT_THAT([] { NmpcProblemFromJsonLine(R"({"x0":[1,2],"target":[1,2,3],"v_ref":1,"mu_cons":0.9})", "p.jsonl", 3); },
-              ThrowsMessage<InputError>(HasSubstr("p.jsonl: line 3: x0")));
-  EXPECT_THAT([] { NmpcProblemFromJsonLine(R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":1,"mu_cons":0})", "p.jsonl", 4); },
-              ThrowsMessage<InputError>(HasSubstr("line 4: mu_cons")));
-  EXPECT_THAT([] { NmpcProblemFromJsonLine("{not json", "p.jsonl", 5); },
-              ThrowsMessage<InputError>(HasSubstr("line 5")));
 }
 
 TEST(NmpcConfig, ValidateNamesTheField) {

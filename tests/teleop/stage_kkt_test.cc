@@ -1,5 +1,6 @@
-// Tests of the Riccati KKT solver (teleop/stage_kkt.h) against dense linear algebra, and of
-// the Ipopt integration against Ipopt's own MUMPS path.
+// Tests of the Riccati recursion (teleop/stage_kkt.h) against dense linear algebra, and of
+// the Ipopt plug-in (teleop/stage_kkt_ipopt.h) against Ipopt's own MUMPS path. The stage map
+// between them: stage_kkt_map_test.cc.
 #include "teleop/stage_kkt.h"
 
 #include <cmath>
@@ -8,8 +9,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "teleop/ipopt_abi.h"
 #include "teleop/nmpc.h"
+#include "teleop/stage_kkt_ipopt.h"
 
 namespace teleopsim::teleop {
 namespace {
@@ -135,7 +136,7 @@ TEST(StageKktInIpopt, SameIterationsAndPlansAsMumps) {
   cm.kkt = NmpcKkt::kMumps;
   Nmpc riccati(vehicle::SingleTrackParams::Paper(), c), mumps(vehicle::SingleTrackParams::Paper(), cm);
   // With Ipopt 3.11.9 (Debian 12, what tools/setup installs) the Riccati path must be on.
-  ASSERT_EQ(riccati.uses_riccati_kkt(), TELEOPSIM_IPOPT_CUSTOM_KKT == 1);
+  ASSERT_EQ(riccati.uses_riccati_kkt(), StageKktPlugin::Available());
   if (!riccati.uses_riccati_kkt()) GTEST_SKIP() << "Ipopt is not 3.11.9: MUMPS only";
   EXPECT_FALSE(mumps.uses_riccati_kkt());
   NmpcProblem prob;
@@ -180,7 +181,7 @@ TEST(StageKktInIpopt, ExtraOptionsReadOnceAndLinearSolverWins) {
     prob.target_V = Pose2{5.5, 0.2, 0.05};
     prob.v_ref_mps = 5.0;
     EXPECT_TRUE(IsUsable(nmpc.Solve(prob).status));
-    EXPECT_EQ(nmpc.uses_riccati_kkt(), TELEOPSIM_IPOPT_CUSTOM_KKT == 1);
+    EXPECT_EQ(nmpc.uses_riccati_kkt(), StageKktPlugin::Available());
   }
   const std::string out = testing::internal::GetCapturedStdout();
   EXPECT_EQ(out.find("WARNING"), std::string::npos) << out;

@@ -21,6 +21,9 @@
 #include <vector>
 
 #include "teleop/nmpc.h"
+#include "teleop/nmpc_hessian.h"
+#include "teleop/nmpc_io.h"
+#include "teleop/nmpc_ocp.h"
 #include "teleop/path.h"
 #include "teleop/pose_selector.h"
 #include "teleop/srpt_controller.h"
@@ -253,13 +256,16 @@ void BM_HessianEuler(benchmark::State& state) {
   p.x0[vs::kSpeed] = 20.0 / 3.6;
   p.target_V = {5.6, 0.4, 0.1};
   p.v_ref_mps = 20.0 / 3.6;
-  NmpcNlpProbe probe(vs::SingleTrackParams::Paper(), NmpcConfig{}, p);
-  probe.set_reference_curvature(state.range(0) == 1);
-  const Eigen::VectorXd w = probe.Rollout(0.05, 0.2);
-  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(probe.num_constraints());
-  std::vector<double> v(probe.num_hessian_entries());
+  NmpcOcp ocp(vs::SingleTrackParams::Paper(), NmpcConfig{});
+  ocp.SetProblem(p);
+  NmpcLagrangianHessian hessian(&ocp);
+  hessian.set_reference_curvature(state.range(0) == 1);
+  std::vector<double> w(ocp.layout().n());
+  ocp.Rollout(0.05, 0.2, 0.1, w.data());
+  const std::vector<double> lambda(ocp.layout().m(), 1.0);
+  std::vector<double> v(hessian.num_entries());
   for (auto _ : state) {
-    probe.HessianValues(w, lambda, v.data());
+    hessian.Values(w.data(), 1.0, lambda.data(), v.data());
     benchmark::DoNotOptimize(v.data());
   }
 }
