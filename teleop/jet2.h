@@ -5,7 +5,7 @@
 // Why not Eigen's nested AutoDiffScalar<Matrix<AutoDiffScalar<...>>>: it carries the full
 // N x N second derivatives (81 entries for N = 9 where 45 are distinct) through nested
 // expression templates and temporaries. The NMPC's whole Euler-exact Hessian evaluation
-// (teleop/nmpc.cc, DynamicsCurvature, with the tyre terms in 5 directions) is ~1.8x faster
+// (teleop/nmpc_hessian.cc, DynamicsCurvature, with the tyre terms in 5 directions) is ~1.8x faster
 // with this type (BM_HessianEuler in tools/bench/teleop_nmpc_bench.cc: 195 against 355 us;
 // docs/nmpc.md). Tests compare both to 1e-12.
 #pragma once
