@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "common/errors.h"
+#include "teleop/nmpc_io.h"
 
 namespace teleopsim::teleop {
 

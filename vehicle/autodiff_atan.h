@@ -10,6 +10,7 @@
 // the scalar type of the derivative vector is itself an AutoDiffScalar then.
 #include <cmath>
 
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace Eigen {

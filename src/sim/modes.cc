@@ -60,7 +60,7 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   // One NMPC interval per update (teleop/srpt_defaults.h): N = 50 for the paper's 1 s.
   nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::kNmpcPeriodS));
   nc.stage_cost_times_dt = sc.srpt_cost_scaling == CostScaling::kAcados;
-  nc.kkt = sc.srpt_kkt_solver == KktSolver::kMumps ? teleop::NmpcKkt::kMumps : teleop::NmpcKkt::kRiccati;
+  nc.kkt = sc.srpt_kkt_solver;
   nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
   nc.steer_max_deg = vp.steer_max_deg;
   // Reproducibility: a wall-clock deadline would make the applied plan depend on the

@@ -101,7 +101,7 @@ struct Scenario {
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as
   // written, stage terms summed; "acados" = stage terms times h, as acados solves it.
   CostScaling srpt_cost_scaling = CostScaling::kSum;
-  // Who solves Ipopt's KKT systems (teleop::NmpcKkt): "riccati" (stage-wise, the default;
+  // Who solves Ipopt's KKT systems (teleop::NmpcKkt = KktSolver): "riccati" (stage-wise, the default;
   // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
   KktSolver srpt_kkt_solver = KktSolver::kRiccati;
   // End conditions
