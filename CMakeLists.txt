@@ -41,6 +41,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(SUMO REQUIRED HINTS /usr/share/sumo/cmake)
+# Does teleop/ipopt_abi.h match the linked libipopt? Decides the NMPC's KKT path (docs/nmpc.md).
+include(cmake/IpoptAbiProbe.cmake)
 
 # Common warning set for the project's own targets.
 add_library(teleopsim_warnings INTERFACE)

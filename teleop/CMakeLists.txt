@@ -2,3 +2,22 @@
 # Depends on vehicle, Eigen, Ipopt, nlohmann-json (NMPC problem records). No libsumo, no OpenCV.
 teleopsim_library(teleopsim_teleop ${CMAKE_CURRENT_SOURCE_DIR} teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT
                   nlohmann_json::nlohmann_json)
+
+# The Riccati KKT solver is compiled in only if the configure-time Ipopt ABI probe passed
+# (cmake/IpoptAbiProbe.cmake; teleop/ipopt_abi.h). The generated teleopsim/build_info.h says
+# what was built, for `teleopsim --version`.
+target_compile_definitions(teleopsim_teleop PUBLIC TELEOPSIM_IPOPT_ABI=${TELEOPSIM_IPOPT_ABI})
+if(TELEOPSIM_IPOPT_ABI)
+  set(TELEOPSIM_KKT_LINE "kkt: riccati (Ipopt ABI probe passed at configure time)")
+else()
+  string(REGEX REPLACE "^failed: " "" _reason "${TELEOPSIM_IPOPT_ABI_SUMMARY}")
+  set(TELEOPSIM_KKT_LINE "kkt: mumps only (probe failed: ${_reason})")
+endif()
+set(TELEOPSIM_PROBE_LINE "ipopt abi probe: ${TELEOPSIM_IPOPT_ABI_SUMMARY}")
+foreach(_v TELEOPSIM_KKT_LINE TELEOPSIM_PROBE_LINE)
+  string(REPLACE "\\" "\\\\" ${_v} "${${_v}}")
+  string(REPLACE "\"" "\\\"" ${_v} "${${_v}}")
+endforeach()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/build_info.h.in
+               ${PROJECT_BINARY_DIR}/generated/teleopsim/build_info.h @ONLY)
+target_include_directories(teleopsim_teleop PUBLIC ${PROJECT_BINARY_DIR}/generated)

@@ -13,14 +13,17 @@
 //   IpoptCalculatedQuantities pointers and a flag, which libipopt's inline Initialize()
 //   writes before it calls InitializeImpl();
 // - ESymSolverStatus keeps Ipopt's order of values.
-// They are used only for that exact version (TELEOPSIM_IPOPT_CUSTOM_KKT below); any other
-// Ipopt keeps its own MUMPS path. docs/nmpc.md, "Structured KKT solver", says why.
+// They are used only when cmake/IpoptAbiProbe.cmake proved them at configure time against
+// the libipopt being linked (TELEOPSIM_IPOPT_ABI=1, compile definition of teleopsim_teleop;
+// TELEOPSIM_IPOPT_CUSTOM_KKT below); otherwise Ipopt keeps its own MUMPS path. docs/nmpc.md,
+// "Structured KKT solver", says why.
 #pragma once
 
-#include <coin/IpoptConfig.h>
+#ifndef TELEOPSIM_IPOPT_ABI
+#error "TELEOPSIM_IPOPT_ABI (0 or 1) comes from cmake/IpoptAbiProbe.cmake via teleopsim_teleop"
+#endif
 
-#if defined(IPOPT_VERSION_MAJOR) && IPOPT_VERSION_MAJOR == 3 && IPOPT_VERSION_MINOR == 11 && \
-    IPOPT_VERSION_RELEASE == 9
+#if TELEOPSIM_IPOPT_ABI
 #define TELEOPSIM_IPOPT_CUSTOM_KKT 1
 #else
 #define TELEOPSIM_IPOPT_CUSTOM_KKT 0
