@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "src/cli/commands.h"
+#include "teleopsim/build_info.h"  // generated at configure time (cmake/build_info.h.in)
 #include "vehicle/errors.h"
 
 int main(int argc, char** argv) {
@@ -13,7 +14,9 @@ int main(int argc, char** argv) {
                "Compares nodelay, delayed, smith (Smith predictor) and srpt (successive\n"
                "reference-pose tracking with an on-vehicle NMPC) on SUMO scenarios."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "teleopsim 0.1.0");
+  // The version and the build configuration, including the NMPC's KKT path.
+  app.set_version_flag("--version", "teleopsim " TELEOPSIM_VERSION "\n" TELEOPSIM_BUILD_LINE
+                                    "\n" TELEOPSIM_KKT_LINE "\n" TELEOPSIM_PROBE_LINE);
   teleopsim::cli::AddRunCommand(app);
   teleopsim::cli::AddManeuverCommand(app);
   teleopsim::cli::AddDelayCommand(app);
