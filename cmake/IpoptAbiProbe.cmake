@@ -116,6 +116,6 @@ else()
   message(STATUS "teleopsim: Ipopt ABI probe (${_teleopsim_probe_how}): ${_teleopsim_probe_line} -> MUMPS only")
   if(TELEOPSIM_REQUIRE_RICCATI_KKT)
     message(FATAL_ERROR "teleopsim: TELEOPSIM_REQUIRE_RICCATI_KKT is ON but the Ipopt ABI probe "
-                        "did not pass: ${TELEOPSIM_IPOPT_ABI_SUMMARY}")
+                        "${_teleopsim_probe_line} (the Riccati KKT path cannot be built)")
   endif()
 endif()

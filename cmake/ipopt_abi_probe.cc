@@ -605,6 +605,7 @@ void Compare(const char* name, const PathRun& c, const PathRun& m, Totals* total
 }  // namespace
 
 int main() {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // lines so far reach run.log even if we crash
   std::printf("teleopsim Ipopt ABI probe: Ipopt %s (IpoptConfig.h), declarations from "
               "teleop/ipopt_abi.h\n", IPOPT_VERSION);
   Totals totals;

@@ -79,7 +79,7 @@ enum class NmpcHessian {
 enum class NmpcKkt {
   // Stage-wise Riccati elimination (teleop/stage_kkt.h) plugged into Ipopt as its
   // augmented-system solver; same Ipopt iterations, no MUMPS symbolic analysis per solve.
-  // Needs Ipopt 3.11.9 (teleop/ipopt_abi.h); with any other version it is MUMPS.
+  // Needs the configure-time Ipopt ABI probe to pass (teleop/ipopt_abi.h); else it is MUMPS.
   kRiccati,
   kMumps,  // Ipopt's own path: MUMPS on the whole sparse system
 };
