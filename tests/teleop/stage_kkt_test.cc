@@ -134,9 +134,9 @@ TEST(StageKktInIpopt, SameIterationsAndPlansAsMumps) {
   NmpcConfig cm = c;
   cm.kkt = NmpcKkt::kMumps;
   Nmpc riccati(vehicle::SingleTrackParams::Paper(), c), mumps(vehicle::SingleTrackParams::Paper(), cm);
-  // With Ipopt 3.11.9 (Debian 12, what tools/setup installs) the Riccati path must be on.
+  // When the configure-time Ipopt ABI probe passed (it does on Debian 12) the Riccati path is on.
   ASSERT_EQ(riccati.uses_riccati_kkt(), TELEOPSIM_IPOPT_CUSTOM_KKT == 1);
-  if (!riccati.uses_riccati_kkt()) GTEST_SKIP() << "Ipopt is not 3.11.9: MUMPS only";
+  if (!riccati.uses_riccati_kkt()) GTEST_SKIP() << "the Ipopt ABI probe failed at configure time: MUMPS only";
   EXPECT_FALSE(mumps.uses_riccati_kkt());
   NmpcProblem prob;
   prob.x0[vehicle::kSpeed] = 5.56;
