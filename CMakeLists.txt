@@ -42,20 +42,29 @@ find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(SUMO REQUIRED HINTS /usr/share/sumo/cmake)
 
-# Common warning set for the project's own targets.
+# Common warning set for every project target (libraries, the CLI, tests, benches, fuzzers).
+# TELEOPSIM_WERROR (ON in the `ci` preset) turns every warning into an error.
+option(TELEOPSIM_WERROR "Treat warnings as errors in the project's own targets" OFF)
 add_library(teleopsim_warnings INTERFACE)
 target_compile_options(teleopsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(TELEOPSIM_WERROR)
+  target_compile_options(teleopsim_warnings INTERFACE -Werror)
+endif()
 
-# teleopsim_library(NAME DIR DEPS...): a static library from DIR/*.cc, include root = repo.
-function(teleopsim_library name dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cc)
-  if(NOT srcs)
-    message(STATUS "teleopsim: ${name} has no sources yet, skipped")
-    return()
+# teleopsim_library(NAME SOURCES a.cc b.cc ... [DEPS dep ...]): a static library from the
+# listed sources (relative to the calling directory), include root = repo. The list is
+# explicit so a library that loses its sources fails the configure instead of vanishing.
+function(teleopsim_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPS")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "teleopsim_library(${name}): unexpected arguments ${arg_UNPARSED_ARGUMENTS}")
   endif()
-  add_library(${name} STATIC ${srcs})
+  if(NOT arg_SOURCES)
+    message(FATAL_ERROR "teleopsim_library(${name}): no SOURCES")
+  endif()
+  add_library(${name} STATIC ${arg_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE teleopsim_warnings)
+  target_link_libraries(${name} PUBLIC ${arg_DEPS} PRIVATE teleopsim_warnings)
 endfunction()
 
 add_subdirectory(vehicle)

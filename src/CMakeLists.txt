@@ -3,15 +3,50 @@
 #   teleopsim_render (src/render/) OpenCV bird's-eye overlays and plots
 #   teleopsim_sim    (src/sim/)    scenario loading, the simulation loop, metrics, results
 #   teleopsim        (src/cli/)    the command-line tool
-teleopsim_library(teleopsim_sumo ${CMAKE_CURRENT_SOURCE_DIR}/sumo teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)
-teleopsim_library(teleopsim_render ${CMAKE_CURRENT_SOURCE_DIR}/render teleopsim_teleop
-                  opencv_core opencv_imgproc opencv_imgcodecs)
-teleopsim_library(teleopsim_sim ${CMAKE_CURRENT_SOURCE_DIR}/sim teleopsim_sumo teleopsim_render
-                  nlohmann_json::nlohmann_json yaml-cpp)
+# Source lists are explicit (one file per line, sorted): add a new .cc here.
+teleopsim_library(teleopsim_sumo
+  SOURCES
+    sumo/backend_libsumo.cc
+    sumo/backend_libtraci.cc
+    sumo/bridge.cc
+    sumo/footprint.cc
+    sumo/frames.cc
+    sumo/network.cc
+    sumo/session.cc
+  DEPS teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)
 
-if(TARGET teleopsim_sim)
-  file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
-  add_executable(teleopsim ${CLI_SOURCES})
-  target_link_libraries(teleopsim PRIVATE teleopsim_sim CLI11::CLI11 teleopsim_warnings)
-  set_target_properties(teleopsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-endif()
+teleopsim_library(teleopsim_render
+  SOURCES
+    render/bars.cc
+    render/canvas.cc
+    render/overlay.cc
+    render/plot.cc
+    render/signals.cc
+    render/style.cc
+    render/world_to_pixel.cc
+  DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs)
+
+teleopsim_library(teleopsim_sim
+  SOURCES
+    sim/environment_field.cc
+    sim/metrics.cc
+    sim/render_results.cc
+    sim/results.cc
+    sim/scenario.cc
+    sim/simulation.cc
+    sim/sweep_stats.cc
+    sim/world.cc
+    sim/yaml_reader.cc
+  DEPS teleopsim_sumo teleopsim_render nlohmann_json::nlohmann_json yaml-cpp)
+
+add_executable(teleopsim
+  cli/cmd_bench.cc
+  cli/cmd_bench_run.cc
+  cli/cmd_delay.cc
+  cli/cmd_maneuver.cc
+  cli/cmd_run.cc
+  cli/cmd_sweep.cc
+  cli/main.cc
+)
+target_link_libraries(teleopsim PRIVATE teleopsim_sim CLI11::CLI11 teleopsim_warnings)
+set_target_properties(teleopsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
