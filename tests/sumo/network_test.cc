@@ -154,7 +154,9 @@ TEST(NetworkTest, GeometryListsLanesAndJunctions) {
   // J1..J4 (with outlines) plus the 2 track ends and 8 side-road ends.
   EXPECT_EQ(g.junctions.size(), 14u);
   for (const auto& j : g.junctions) {
-    if (j.id == "J2") EXPECT_GE(j.polygon.size(), 4u);
+    if (j.id == "J2") {
+      EXPECT_GE(j.polygon.size(), 4u);
+    }
   }
 }
 

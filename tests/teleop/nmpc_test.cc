@@ -158,7 +158,7 @@ TEST(NmpcNlp, KinematicCurvatureApproximatesPositionRows) {
   lambda[row_x] = 30.0;
   lambda[row_x + 1] = -20.0;
   const Eigen::MatrixXd H = probe.Hessian(w, lambda) - probe.Hessian(w, 0 * lambda);
-  const int base = k * (vs::kSt9Size + vs::kStInputSize);
+  const int base = k * (vs::kSt9Size + int{vs::kStInputSize});
   const int idx[3] = {base + vs::kBeta, base + vs::kYaw, base + vs::kSpeed};
   for (int a : idx) {
     Eigen::VectorXd p = w, m = w;
@@ -188,11 +188,11 @@ TEST(NmpcNlp, EulerExactCurvatureMatchesContinuousModel) {
   config.hessian = NmpcHessian::kEulerExact;
   const NmpcNlpProbe probe(p, config, prob);
   const Eigen::VectorXd w = probe.Rollout(0.05, -0.3);
-  constexpr int kNx = vs::kSt9Size, kNz = vs::kSt9Size + vs::kStInputSize;
+  constexpr int kNx = vs::kSt9Size, kNu = vs::kStInputSize, kNz = kNx + kNu;
   const int k = 7;
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(probe.num_constraints());
   const double lam_node[kNx] = {3.0, -2.0, 1.5, 0.7, -0.4, 20.0, -15.0, 0.5, 2.0};
-  for (int j = 0; j < kNx; ++j) lambda[(k + 1) * kNx + j] = lam_node[j];
+  lambda.segment<kNx>((k + 1) * kNx) = Eigen::Map<const Eigen::Matrix<double, kNx, 1>>(lam_node);
   const Eigen::MatrixXd H = probe.Hessian(w, lambda) - probe.Hessian(w, 0 * lambda);
   const double scale[kNz] = {1, 1, 1, 1000, 1000, 1, 1, 1, 1, 1, 1};
   const int base = k * kNz;

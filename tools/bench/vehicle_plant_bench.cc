@@ -76,16 +76,17 @@ void BM_SingleTrack9Derivative(benchmark::State& state) {
 BENCHMARK(BM_SingleTrack9Derivative);
 
 void BM_SingleTrack9DerivativeJacobian(benchmark::State& state) {
-  using Deriv = Eigen::Matrix<double, kSt9Size + kStInputSize, 1>;
+  constexpr int kNz = kSt9Size + int{kStInputSize};  // (x, u): 11 derivative directions
+  using Deriv = Eigen::Matrix<double, kNz, 1>;
   using AD = Eigen::AutoDiffScalar<Deriv>;
   const SingleTrackParams p = SingleTrackParams::Paper();
   double x0[kSt9Size], u0[kStInputSize];
   SingleTrackState(x0, u0);
-  Eigen::Matrix<double, kSt9Size, kSt9Size + kStInputSize> jac;
+  Eigen::Matrix<double, kSt9Size, kNz> jac;
   for (auto _ : state) {
     AD x[kSt9Size], u[kStInputSize], xd[kSt9Size];
-    for (int i = 0; i < kSt9Size; ++i) x[i] = AD(x0[i], kSt9Size + kStInputSize, i);
-    for (int i = 0; i < kStInputSize; ++i) u[i] = AD(u0[i], kSt9Size + kStInputSize, kSt9Size + i);
+    for (int i = 0; i < kSt9Size; ++i) x[i] = AD(x0[i], kNz, i);
+    for (int i = 0; i < kStInputSize; ++i) u[i] = AD(u0[i], kNz, kSt9Size + i);
     SingleTrack9Derivative<AD>(p, 0.8, x, u, xd);
     for (int i = 0; i < kSt9Size; ++i) jac.row(i) = xd[i].derivatives().transpose();
     benchmark::DoNotOptimize(jac.data());
