@@ -1,31 +1,100 @@
-# One GoogleTest executable per module. Files named *_test.cc are unit tests (label `unit`,
+# One GoogleTest executable per module. tests/MODULE/*_test.cc are unit tests (label `unit`,
 # seconds in total); tests/regression/*_test.cc are closed-loop runs (label `regression`).
+# Source lists are explicit (one file per line, sorted): add a new *_test.cc to its suite.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-function(teleopsim_test_suite name dir label lib)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
-  if(NOT srcs OR NOT TARGET ${lib})
-    return()
+# Per-test time limits [s] (ctest TIMEOUT on every discovered test). Unit tests take at most a
+# few seconds each, regression tests (one closed-loop run, or a few) at most a few minutes;
+# the limits are several times the slowest measured (docs/regression.md, "Time limits") so
+# that a shared, loaded machine does not trip them but a hang fails in minutes, not hours.
+set(TELEOPSIM_UNIT_TEST_TIMEOUT 60 CACHE STRING "ctest TIMEOUT [s] of each unit test")
+set(TELEOPSIM_REGRESSION_TEST_TIMEOUT 600 CACHE STRING "ctest TIMEOUT [s] of each regression test")
+
+# teleopsim_test_suite(NAME LABEL unit|regression LIBS lib ... SOURCES a_test.cc ...)
+function(teleopsim_test_suite name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LIBS;SOURCES")
+  if(arg_UNPARSED_ARGUMENTS OR NOT arg_SOURCES OR NOT arg_LIBS)
+    message(FATAL_ERROR "teleopsim_test_suite(${name}): needs LABEL, LIBS and SOURCES")
   endif()
-  add_executable(${name} ${srcs})
-  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest GTest::gmock GTest::gtest_main teleopsim_warnings)
+  if(arg_LABEL STREQUAL "unit")
+    set(timeout ${TELEOPSIM_UNIT_TEST_TIMEOUT})
+  elseif(arg_LABEL STREQUAL "regression")
+    set(timeout ${TELEOPSIM_REGRESSION_TEST_TIMEOUT})
+  else()
+    message(FATAL_ERROR "teleopsim_test_suite(${name}): LABEL must be unit or regression")
+  endif()
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
+                        teleopsim_warnings)
   target_compile_definitions(${name} PRIVATE TELEOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TELEOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${timeout}
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-teleopsim_test_suite(vehicle_tests vehicle unit teleopsim_vehicle)
-teleopsim_test_suite(teleop_tests teleop unit teleopsim_teleop)
-teleopsim_test_suite(sumo_tests sumo unit teleopsim_sumo)
-teleopsim_test_suite(render_tests render unit teleopsim_render)
-teleopsim_test_suite(sim_tests sim unit teleopsim_sim)
-teleopsim_test_suite(regression_tests regression regression teleopsim_sim)
+teleopsim_test_suite(vehicle_tests LABEL unit LIBS teleopsim_vehicle
+  SOURCES
+    vehicle/actuators_test.cc
+    vehicle/car_test.cc
+    vehicle/maneuvers_test.cc
+    vehicle/params_test.cc
+    vehicle/plant14_test.cc
+    vehicle/single_track_test.cc
+)
+
+teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
+  SOURCES
+    teleop/channel_test.cc
+    teleop/cubic_spline_test.cc
+    teleop/delay_test.cc
+    teleop/gev_test.cc
+    teleop/nmpc_test.cc
+    teleop/path_test.cc
+    teleop/pose_selector_test.cc
+    teleop/smith_test.cc
+    teleop/srpt_controller_test.cc
+    teleop/stage_kkt_test.cc
+    teleop/stanley_test.cc
+)
+
+teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
+  SOURCES
+    sumo/bridge_test.cc
+    sumo/footprint_test.cc
+    sumo/frames_test.cc
+    sumo/network_test.cc
+)
+
+teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
+  SOURCES
+    render/bars_test.cc
+    render/example_images_test.cc
+    render/overlay_test.cc
+    render/plot_test.cc
+    render/signals_test.cc
+    render/world_to_pixel_test.cc
+)
+
+teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
+  SOURCES
+    sim/metrics_test.cc
+    sim/scenario_test.cc
+    sim/sweep_stats_test.cc
+)
+
+teleopsim_test_suite(regression_tests LABEL regression LIBS teleopsim_sim
+  SOURCES
+    regression/connection_loss_test.cc
+    regression/determinism_test.cc
+    regression/paper_track_test.cc
+    regression/urban_test.cc
+)
 
 # CLI error handling (issue 7, tests/cli/): runs the built `teleopsim` binary on bad input
 # and checks exit code 2 and the one-line message. Needs the binary, so it depends on it.
-teleopsim_test_suite(cli_tests cli unit teleopsim_vehicle)
-if(TARGET cli_tests AND TARGET teleopsim)
-  add_dependencies(cli_tests teleopsim)
-endif()
+teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
+  SOURCES
+    cli/cli_errors_test.cc
+)
+add_dependencies(cli_tests teleopsim)
