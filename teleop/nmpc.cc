@@ -64,7 +64,7 @@ constexpr double kInf = 2e19;   // beyond Ipopt's nlp_upper_bound_inf (1e19)
 constexpr double kDeg = M_PI / 180.0;
 
 // NLP variable = physical state / scale: tyre forces in kN so every variable is O(1)
-// (/work/shared/notes/ipopt-3.11.md: "scale tyre-force states").
+// (docs/nmpc.md, "Ipopt 3.11.9 facts relied on").
 constexpr std::array<double, kNx> kScale = {1, 1, 1, 1000, 1000, 1, 1, 1, 1};
 
 // Structural dependencies of one RK4 interval x_{k+1} = F(x_k, u_k): row = component of
@@ -696,7 +696,7 @@ class Nmpc::Nlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     // Wall-clock deadline: max_cpu_time accumulates across ReOptimizeTNLP in Ipopt 3.11.9
-    // and there is no max_wall_time (/work/shared/notes/ipopt-3.11.md).
+    // and there is no max_wall_time (docs/nmpc.md).
     if (c_.deadline_ms > 0 && std::chrono::steady_clock::now() > deadline_) {
       deadline_hit_ = true;
       return false;

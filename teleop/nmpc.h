@@ -109,7 +109,7 @@ struct NmpcConfig {
   double ellipse_penalty = 1000.0;     // rho of the soft friction ellipse [cost / (mu^2)]
   NmpcHessian hessian = NmpcHessian::kEulerExact;
   NmpcKkt kkt = NmpcKkt::kRiccati;  // kLimitedMemory always uses MUMPS
-  // Ipopt settings (docs/nmpc.md and /work/shared/notes/ipopt-3.11.md for the reasons).
+  // Ipopt settings (docs/nmpc.md, "Ipopt options and why", for the reasons).
   int max_iter = 50;
   double tol = 1e-4;           // scaled NLP error; 1e-6 cost 2.4x the iterations (docs/nmpc.md)
   double mu_init_warm = 1e-6;  // barrier start with a warm start (monotone strategy)
@@ -171,7 +171,7 @@ class Nmpc {
 
   // Never throws: Ipopt exceptions, NaN data and degenerate targets become a status.
   // Not thread-safe, and no two Nmpc objects may solve at once in one process (MUMPS in
-  // Ipopt 3.11.9 is not thread-safe; /work/shared/notes/ipopt-3.11.md).
+  // Ipopt 3.11.9 is not thread-safe; docs/nmpc.md).
   NmpcResult Solve(const NmpcProblem& problem);
   // Forget the previous solution: the next solve starts cold.
   void ResetWarmStart();

@@ -1,7 +1,7 @@
 // teleopsim sweep: one scenario over many seeds (delay realisations) and an optional
 // parameter grid. Every run is a separate `teleopsim run` process: deterministic per seed,
 // isolated (libsumo is a process-wide singleton and MUMPS in Ipopt 3.11.9 is not thread-safe,
-// ../shared/notes/ipopt-3.11.md), and a finished run survives an interrupted sweep. A run
+// docs/nmpc.md), and a finished run survives an interrupted sweep. A run
 // writes into DIR/.../seed_N.tmp and is renamed to seed_N when complete; re-running the
 // sweep skips every seed_N that has a summary.json.
 #include <signal.h>

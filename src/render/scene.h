@@ -4,7 +4,7 @@
 // ModeTrace per control mode); the render functions only read them. No SUMO, no YAML here.
 //
 // Frames and units: world frame W, x east, y north, metres, yaw counter-clockwise from east
-// in radians (../shared/DESIGN.md, "Time, units, frames"). Every series in a ModeTrace is
+// in radians (docs/architecture.md, "Frames and units"). Every series in a ModeTrace is
 // sampled at the same instants; series of unequal length are drawn up to the shortest one
 // they are paired with, and an empty series is simply not drawn.
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Result writers: the files under --out, whose names and keys are a contract
-// (docs/results.md; /work/shared/DESIGN.md "Results"):
+// (docs/results.md):
 //   DIR/reference.csv, DIR/<mode>/trajectory.csv, DIR/<mode>/metrics.json,
 //   DIR/summary.json, DIR/summary.md, and the images (overlay_all.png,
 //   overlay_<section>.png, signals.png, rms_by_section.png).

@@ -12,7 +12,7 @@
 // Per step (the caller's loop, src/sim/simulation.h):
 //   MoveEgo(pose)  ->  Vehicle::moveToXY(ego, "", -1, x_b, y_b, angle, keep_route_mode)
 //                      with (x_b, y_b, angle) = CgToSumo(pose, cg_to_front_bumper_m)
-//                      (sumo/frames.h; ../shared/notes/sumo-cosim.md "moveToXY")
+//                      (sumo/frames.h; docs/networks.md "SUMO facts ...")
 //   Step()         ->  Simulation::step() once, then reads the background vehicles.
 //
 // Keeping the ego's route ahead (sumo-cosim.md: after a remap the route is just the current

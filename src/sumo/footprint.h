@@ -1,7 +1,7 @@
 #pragma once
 // Vehicle footprints as oriented rectangles in the world frame, and the overlap test used for
 // ego-to-traffic collision detection. SUMO misses collisions with remote-controlled vehicles
-// (../shared/notes/sumo-cosim.md, #6327, #10952), so teleopsim checks footprints itself.
+// (docs/networks.md, #6327, #10952), so teleopsim checks footprints itself.
 //
 //           width
 //        +---------+  <- front (along heading)

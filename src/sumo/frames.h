@@ -1,14 +1,14 @@
 #pragma once
 // The one conversion between the plant's pose and SUMO's view of a vehicle.
 //
-//   plant (world frame W, ../shared/DESIGN.md "Time, units, frames"):
+//   plant (world frame W, docs/architecture.md "Frames and units"):
 //     (x, y) = centre of gravity [m], x east, y north; yaw [rad] counter-clockwise from east.
 //   SUMO (Vehicle::moveToXY / getPosition / getAngle):
 //     (x, y) = centre of the FRONT BUMPER [m], same axes; angle [deg] navigational:
 //     0 = north, clockwise, in [0, 360).
 //
 //   Equations (d = cg_to_front_bumper_m, distance from the CG to the front bumper along the
-//   heading; ../shared/notes/sumo-cosim.md, "moveToXY"):
+//   heading; docs/networks.md, "SUMO facts the bridge relies on"):
 //     angle_deg = 90 - yaw * 180/pi            (wrapped into [0, 360))
 //     x_bumper  = x_cg + d cos(yaw),  y_bumper = y_cg + d sin(yaw)
 //   and back:

@@ -38,7 +38,7 @@ TEST(SingleTrackParams, PaperUndersteerGradientAndAxleMasses) {
 }
 
 // Steady-state yaw-rate gain r/delta vs the linear bicycle V/(L + K V^2)
-// (/work/shared/notes/vehicle-model.md: 1.842, 4.628, 7.475 1/s at 20, 50, 80 km/h).
+// (docs/vehicle.md, reference values: 1.842, 4.628, 7.475 1/s at 20, 50, 80 km/h).
 // delta = 0.5 deg keeps a_y <= 1.5 m/s^2 (linear range). The model differs from the linear
 // bicycle only by the Fx_F sin(delta) term (Fx_F = f_V m_R g + C_aero V^2 = 157..342 N at a = 0,
 // i.e. +0.34 % .. +0.74 % front steer force relative to C_alpha_F) and by zeta < 1 (< 0.05 %),

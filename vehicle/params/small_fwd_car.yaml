@@ -1,6 +1,6 @@
 # Small front-wheel-drive passenger car for the 14-dof plant (vehicle/plant14.h).
-# Every value: [unit]  source. "paper" = /work/shared/paper (Table I, Section III);
-# "note" = /work/shared/notes/vehicle-model.md (ranges gathered from the CommonRoad Ford
+# Every value: [unit]  source. "paper" = the paper (docs/architecture.md; Table I, Section III);
+# "note" = docs/vehicle.md, "Parameter ranges" (ranges gathered from the CommonRoad Ford
 # Escort 1226 kg FWD data set, the Chrono sedan and the MathWorks 14DOF defaults);
 # "Pacejka" = H. B. Pacejka, Tire and Vehicle Dynamics, 3rd ed., 2012;
 # "Hucho" = W.-H. Hucho, Aerodynamics of Road Vehicles, 4th ed., SAE 1998.
