@@ -1,7 +1,28 @@
 # teleop: delay models, FIFO channel, Stanley operator, Smith predictor, pose selector, NMPC.
 # Depends on vehicle, Eigen, Ipopt, nlohmann-json (NMPC problem records). No libsumo, no OpenCV.
-teleopsim_library(teleopsim_teleop ${CMAKE_CURRENT_SOURCE_DIR} teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT
-                  nlohmann_json::nlohmann_json)
+# Source lists are explicit (one file per line, sorted): add a new .cc here.
+teleopsim_library(teleopsim_teleop
+  SOURCES
+    delay.cc
+    gev.cc
+    nmpc.cc
+    nmpc_hessian.cc
+    nmpc_io.cc
+    nmpc_ipopt.cc
+    nmpc_ocp.cc
+    nmpc_problem.cc
+    nmpc_warm_start.cc
+    path.cc
+    pose_selector.cc
+    smith.cc
+    srpt_controller.cc
+    stage_kkt.cc
+    stage_kkt_ipopt.cc
+    stage_kkt_map.cc
+    stanley.cc
+    station.cc
+    vehicle_side.cc
+  DEPS teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 
 # The Riccati KKT solver is compiled in only if the configure-time Ipopt ABI probe passed
 # (cmake/IpoptAbiProbe.cmake; teleop/ipopt_abi.h). The generated teleopsim/build_info.h says
