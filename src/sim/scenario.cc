@@ -181,8 +181,9 @@ Scenario LoadScenario(const std::string& path) {
   if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
 
   const YamlReader ego = root.Child("ego");
-  ego.AllowOnly({"vehicle", "route", "start_m", "end_m", "reference"});
+  ego.AllowOnly({"vehicle", "controller_model", "route", "start_m", "end_m", "reference"});
   sc.vehicle_file = RequireFile(ego, "vehicle");
+  if (ego.Has("controller_model")) sc.controller_model_file = RequireFile(ego, "controller_model");
   const YamlReader route = ego.Child("route");
   route.AllowOnly({"edges", "lane"});
   sc.route_edges = route.Strings("edges");

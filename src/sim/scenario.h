@@ -79,6 +79,9 @@ struct Scenario {
   std::vector<std::string> sumo_options;
   // Ego
   std::string vehicle_file;
+  // The single-track model of the station's Smith predictor and of the SRPT NMPC: a file
+  // (vehicle::LoadSingleTrackParams), or "" for the paper's Table I.
+  std::string controller_model_file;
   std::vector<std::string> route_edges;
   int route_lane = 0;
   double start_m = 5.0;              // initial position along the reference

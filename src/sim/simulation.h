@@ -39,7 +39,8 @@ struct LaneGeometry {
 struct World {
   Scenario scenario;
   vehicle::VehicleParams vehicle;
-  // The single-track model the station's predictor and the NMPC use (paper Table I).
+  // The single-track model the station's predictor and the NMPC use: the paper's Table I,
+  // or the scenario's ego.controller_model file.
   vehicle::SingleTrackParams controller_model = vehicle::SingleTrackParams::Paper();
   teleop::ReferencePath centre_line;  // lane centre line of the ego route
   teleop::ReferencePath reference;    // centre line + section manoeuvres: what is tracked

@@ -16,6 +16,8 @@ World BuildWorld(const Scenario& sc) {
   World w;
   w.scenario = sc;
   w.vehicle = vehicle::LoadVehicleParams(sc.vehicle_file);
+  w.controller_model = sc.controller_model_file.empty() ? vehicle::SingleTrackParams::Paper()
+                                                        : vehicle::LoadSingleTrackParams(sc.controller_model_file);
 
   // Geometry from SUMO: every lane (rendering) and the route's lane centre line, junction
   // internal lanes included (the route is validated there: edges exist, are connected).

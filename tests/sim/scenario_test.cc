@@ -51,6 +51,17 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_EQ(sc.srpt_kkt_solver, KktSolver::kRiccati);
 }
 
+TEST(Scenario, ControllerModelIsTableIUnlessTheScenarioNamesAFile) {
+  EXPECT_EQ(LoadScenario(Write(Base())).controller_model_file, "");  // World: Paper()
+  const std::string file = kSrc + "/vehicle/params/paper_table1_single_track.yaml";
+  const std::string with =
+      Base() + "  controller_model: " + file + "\n";
+  EXPECT_EQ(LoadScenario(Write(with)).controller_model_file, file);
+  const std::string missing = Base() + "  controller_model: /nonexistent/model.yaml\n";
+  EXPECT_THAT([&] { LoadScenario(Write(missing)); },
+              ThrowsMessage<InputError>(HasSubstr("ego.controller_model: file not found")));
+}
+
 TEST(Scenario, ManeuverProfiles) {
   Maneuver dlc;
   dlc.type = Maneuver::Type::kDoubleLaneChange;
