@@ -34,16 +34,15 @@
 #error "the probe is compiled with TELEOPSIM_IPOPT_ABI=1"
 #endif
 
+#include <coin/IpoptConfig.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 #include <coin/IpTNLPAdapter.hpp>
-#include <coin/IpoptConfig.h>
-
-#include <Eigen/Dense>
-
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +59,7 @@ namespace heap_guard {
 constexpr std::size_t kHead = 16;  // keeps malloc's 16-byte alignment; holds the block size
 constexpr std::size_t kTail = 64;  // more than any member a wrong declaration could miss
 constexpr unsigned char kFill = 0xA5;
-long overwritten = 0;              // blocks whose guard zone was found changed
+long overwritten = 0;  // blocks whose guard zone was found changed
 std::size_t first_overwritten_size = 0;
 
 void* Alloc(std::size_t n) {
@@ -137,17 +136,14 @@ class DenseKkt final : public Ipopt::AugSystemSolver {
     return true;
   }
 
-  Ipopt::ESymSolverStatus Solve(const Ipopt::SymMatrix* W, Number W_factor,
-                                const Ipopt::Vector* D_x, Number delta_x,
-                                const Ipopt::Vector* D_s, Number delta_s,
-                                const Ipopt::Matrix* J_c, const Ipopt::Vector* D_c,
-                                Number delta_c, const Ipopt::Matrix* J_d,
-                                const Ipopt::Vector* D_d, Number delta_d,
+  Ipopt::ESymSolverStatus Solve(const Ipopt::SymMatrix* W, Number W_factor, const Ipopt::Vector* D_x,
+                                Number delta_x, const Ipopt::Vector* D_s, Number delta_s,
+                                const Ipopt::Matrix* J_c, const Ipopt::Vector* D_c, Number delta_c,
+                                const Ipopt::Matrix* J_d, const Ipopt::Vector* D_d, Number delta_d,
                                 const Ipopt::Vector& rhs_x, const Ipopt::Vector& rhs_s,
-                                const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d,
-                                Ipopt::Vector& sol_x, Ipopt::Vector& sol_s, Ipopt::Vector& sol_c,
-                                Ipopt::Vector& sol_d, bool check_NegEVals,
-                                Index numberOfNegEVals) override {
+                                const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d, Ipopt::Vector& sol_x,
+                                Ipopt::Vector& sol_s, Ipopt::Vector& sol_c, Ipopt::Vector& sol_d,
+                                bool check_NegEVals, Index numberOfNegEVals) override {
     ++calls_->solve;
     CheckGuard();
     const int nx = rhs_x.Dim(), ns = rhs_s.Dim(), nc = rhs_c.Dim(), nd = rhs_d.Dim();
@@ -209,8 +205,8 @@ class DenseKkt final : public Ipopt::AugSystemSolver {
 
   // Adds factor * M at (row0, col0) from the 1-based triplets; symmetric ones are stored as
   // one triangle, so their off-diagonal entries go to both sides.
-  static void AddTriplets(const Ipopt::Matrix& M, double factor, int row0, int col0,
-                          bool symmetric, Eigen::MatrixXd* K) {
+  static void AddTriplets(const Ipopt::Matrix& M, double factor, int row0, int col0, bool symmetric,
+                          Eigen::MatrixXd* K) {
     const Index nnz = Ipopt::TripletHelper::GetNumberEntries(M);
     std::vector<Index> rows(nnz), cols(nnz);
     std::vector<Number> vals(nnz);
@@ -224,8 +220,7 @@ class DenseKkt final : public Ipopt::AugSystemSolver {
     }
   }
 
-  static void AddDiagonal(const Ipopt::Vector* D, double delta, int at, int n,
-                          Eigen::MatrixXd* K) {
+  static void AddDiagonal(const Ipopt::Vector* D, double delta, int at, int n, Eigen::MatrixXd* K) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
     if (D != nullptr) Ipopt::TripletHelper::FillValuesFromVector(n, *D, d.data());
     for (int i = 0; i < n; ++i) (*K)(at + i, at + i) += d[i] + delta;
@@ -267,7 +262,7 @@ class Problem : public Ipopt::TNLP {
   virtual double F(const double* x) const = 0;
   virtual void GradF(const double* x, double* g) const = 0;
   virtual void G(const double* x, double* g) const = 0;
-  virtual void JacG(const double* x, double* J) const = 0;                       // m x n
+  virtual void JacG(const double* x, double* J) const = 0;                                // m x n
   virtual void Hess(const double* x, double sf, const double* lam, double* H) const = 0;  // n x n
 
  private:
@@ -284,8 +279,8 @@ class Problem : public Ipopt::TNLP {
     Bounds(xl, xu, gl, gu);
     return true;
   }
-  bool get_starting_point(Index, bool init_x, Number* x0, bool init_z, Number* zl, Number* zu,
-                          Index, bool init_lambda, Number* lam) override {
+  bool get_starting_point(Index, bool init_x, Number* x0, bool init_z, Number* zl, Number* zu, Index,
+                          bool init_lambda, Number* lam) override {
     if (init_x) {
       if (warm)
         std::copy(x.begin(), x.end(), x0);
@@ -328,8 +323,8 @@ class Problem : public Ipopt::TNLP {
     }
     return true;
   }
-  bool eval_h(Index, const Number* xv, bool, Number sf, Index, const Number* lam, bool, Index,
-              Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index, const Number* xv, bool, Number sf, Index, const Number* lam, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
     if (values == nullptr) {
       for (int i = 0, e = 0; i < n_; ++i)
         for (int j = 0; j <= i; ++j, ++e) {
@@ -344,18 +339,17 @@ class Problem : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* xv, const Number* zl,
-                         const Number* zu, Index m, const Number*, const Number* lam, Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* xv, const Number* zl, const Number* zu,
+                         Index m, const Number*, const Number* lam, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     x.assign(xv, xv + n);
     z_L.assign(zl, zl + n);
     z_U.assign(zu, zu + n);
     lambda.assign(lam, lam + m);
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number obj, Number inf_pr,
-                             Number inf_du, Number, Number, Number regularization, Number,
-                             Number, Index ls_trials, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number obj, Number inf_pr, Number inf_du, Number,
+                             Number, Number regularization, Number, Number, Index ls_trials,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     trace.push_back({obj, inf_pr, inf_du, regularization, ls_trials});
     return true;
   }
@@ -531,16 +525,17 @@ PathRun RunPath(bool custom, int resolves, Change change) {
         run.error = "libipopt never called the custom AugSystemSolver (initialize " +
                     std::to_string(calls.initialize) + ", solve " + std::to_string(calls.solve) + ")";
       else if (calls.journalist != GetRawPtr(app->Jnlst()))
-        run.error = "AlgorithmStrategyObject layout: the journalist read back is not the "
-                    "application's";
+        run.error =
+            "AlgorithmStrategyObject layout: the journalist read back is not the "
+            "application's";
       else if (!calls.guard_intact)
         run.error = "AlgorithmStrategyObject layout: libipopt wrote past the declared members";
       else if (calls.provides_inertia == 0)
         run.error = "libipopt never asked ProvidesInertia (vtable order?)";
-      std::printf("  custom solver calls: initialize %d, solve %d, provides_inertia %d, "
-                  "neg_evals %d, increase_quality %d\n",
-                  calls.initialize, calls.solve, calls.provides_inertia, calls.neg_evals,
-                  calls.increase_quality);
+      std::printf(
+          "  custom solver calls: initialize %d, solve %d, provides_inertia %d, "
+          "neg_evals %d, increase_quality %d\n",
+          calls.initialize, calls.solve, calls.provides_inertia, calls.neg_evals, calls.increase_quality);
     }
   }  // app, builder, solver and problem freed here: their guard zones are checked
   return run;
@@ -572,18 +567,19 @@ void Compare(const char* name, const PathRun& c, const PathRun& m, Totals* total
     const double dx = std::max(MaxAbsDiff(a.x, b.x), MaxAbsDiff(a.lambda, b.lambda));
     int regularized = 0;
     for (const Iterate& it : a.trace) regularized += it.regularization > 0;
-    std::printf("  %s solve %zu: custom KKT status %d, %d iterations (%d regularised); MUMPS "
-                "status %d, %d iterations; max |dx|, |dlambda| %.1e\n",
-                name, k + 1, static_cast<int>(a.status), a.iterations, regularized,
-                static_cast<int>(b.status), b.iterations, dx);
+    std::printf(
+        "  %s solve %zu: custom KKT status %d, %d iterations (%d regularised); MUMPS "
+        "status %d, %d iterations; max |dx|, |dlambda| %.1e\n",
+        name, k + 1, static_cast<int>(a.status), a.iterations, regularized, static_cast<int>(b.status),
+        b.iterations, dx);
     const std::string which = "solve " + std::to_string(k + 1) + ": ";
     if (b.status != Ipopt::Solve_Succeeded)
       return fail(which + "MUMPS did not converge (status " + std::to_string(b.status) + ")");
     if (a.status != Ipopt::Solve_Succeeded)
       return fail(which + "custom KKT did not converge (status " + std::to_string(a.status) + ")");
     if (a.iterations != b.iterations || a.trace.size() != b.trace.size())
-      return fail(which + "iterations differ (custom " + std::to_string(a.iterations) +
-                  ", MUMPS " + std::to_string(b.iterations) + ")");
+      return fail(which + "iterations differ (custom " + std::to_string(a.iterations) + ", MUMPS " +
+                  std::to_string(b.iterations) + ")");
     for (std::size_t i = 0; i < a.trace.size(); ++i) {
       const Iterate &p = a.trace[i], &q = b.trace[i];
       if (p.ls_trials != q.ls_trials || (p.regularization > 0) != (q.regularization > 0) ||
@@ -606,27 +602,26 @@ void Compare(const char* name, const PathRun& c, const PathRun& m, Totals* total
 
 int main() {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // lines so far reach run.log even if we crash
-  std::printf("teleopsim Ipopt ABI probe: Ipopt %s (IpoptConfig.h), declarations from "
-              "teleop/ipopt_abi.h\n", IPOPT_VERSION);
+  std::printf(
+      "teleopsim Ipopt ABI probe: Ipopt %s (IpoptConfig.h), declarations from "
+      "teleop/ipopt_abi.h\n",
+      IPOPT_VERSION);
   Totals totals;
   auto raise_bound = [](Hs071& p, int i) { p.product_min = 25.0 + i; };
   auto no_change = [](Hs036&, int) {};
-  Compare("HS071", RunPath<Hs071>(true, 2, raise_bound), RunPath<Hs071>(false, 2, raise_bound),
-          &totals);
-  Compare("HS036", RunPath<Hs036>(true, 0, no_change), RunPath<Hs036>(false, 0, no_change),
-          &totals);
+  Compare("HS071", RunPath<Hs071>(true, 2, raise_bound), RunPath<Hs071>(false, 2, raise_bound), &totals);
+  Compare("HS036", RunPath<Hs036>(true, 0, no_change), RunPath<Hs036>(false, 0, no_change), &totals);
   if (totals.failure.empty() && totals.regularized == 0)
     totals.failure = "no iteration was regularised: the inertia path went untested";
   if (totals.failure.empty() && heap_guard::overwritten > 0)
-    totals.failure = "a heap block's guard zone was overwritten (" +
-                     std::to_string(heap_guard::overwritten) + " blocks, the first of " +
-                     std::to_string(heap_guard::first_overwritten_size) +
+    totals.failure = "a heap block's guard zone was overwritten (" + std::to_string(heap_guard::overwritten) +
+                     " blocks, the first of " + std::to_string(heap_guard::first_overwritten_size) +
                      " bytes): a declared size is too small";
   if (!totals.failure.empty()) {
     std::printf("failed: %s\n", totals.failure.c_str());
     return 1;
   }
-  std::printf("passed: custom KKT: %d iterations, MUMPS: %d, max |dx| %.0e\n",
-              totals.custom_iterations, totals.mumps_iterations, totals.max_dx);
+  std::printf("passed: custom KKT: %d iterations, MUMPS: %d, max |dx| %.0e\n", totals.custom_iterations,
+              totals.mumps_iterations, totals.max_dx);
   return 0;
 }

@@ -43,8 +43,10 @@ std::string ChoiceList(const std::array<Choice<E>, N>& table) {
 
 // The four ways of driving the car (docs/operators.md).
 enum class Mode { kNoDelay, kDelayed, kSmith, kSrpt };
-inline constexpr std::array<Choice<Mode>, 4> kModeNames{
-    {{Mode::kNoDelay, "nodelay"}, {Mode::kDelayed, "delayed"}, {Mode::kSmith, "smith"}, {Mode::kSrpt, "srpt"}}};
+inline constexpr std::array<Choice<Mode>, 4> kModeNames{{{Mode::kNoDelay, "nodelay"},
+                                                         {Mode::kDelayed, "delayed"},
+                                                         {Mode::kSmith, "smith"},
+                                                         {Mode::kSrpt, "srpt"}}};
 
 // How the SRPT NMPC weights its stage costs (docs/nmpc.md): "sum" = the paper's eq. (cost0)
 // as printed, stage terms summed; "acados" = each stage term times its interval h, as

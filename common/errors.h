@@ -20,8 +20,7 @@ class InputError : public std::runtime_error {
   const std::string& field() const { return field_; }
 
  private:
-  static std::string Compose(const std::string& file, const std::string& field,
-                             const std::string& message) {
+  static std::string Compose(const std::string& file, const std::string& field, const std::string& message) {
     std::string s = file.empty() ? std::string("<input>") : file;
     if (!field.empty()) s += ": " + field;
     return s + ": " + message;

@@ -13,7 +13,7 @@ namespace teleopsim {
 
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;  // 0.017453292519943295
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;  // 57.295779513082323
-inline constexpr double kKmhPerMps = 3.6;  // exact: 3600 s/h / 1000 m/km
+inline constexpr double kKmhPerMps = 3.6;                       // exact: 3600 s/h / 1000 m/km
 
 constexpr double DegToRad(double deg) { return deg * kRadPerDeg; }
 constexpr double RadToDeg(double rad) { return rad * kDegPerRad; }

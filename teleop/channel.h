@@ -26,9 +26,9 @@
 #include <utility>
 #include <vector>
 
-#include "teleop/delay.h"
 #include "common/errors.h"
 #include "common/sim_time.h"
+#include "teleop/delay.h"
 
 namespace teleopsim::teleop {
 

@@ -32,11 +32,17 @@ struct CubicSpline {
 
   // Templated so the NMPC can evaluate it on automatic-differentiation scalars.
   template <class T>
-  T Value(const T& x) const { return ((A * x + B) * x + C) * x + D; }
+  T Value(const T& x) const {
+    return ((A * x + B) * x + C) * x + D;
+  }
   template <class T>
-  T Slope(const T& x) const { return (3.0 * A * x + 2.0 * B) * x + C; }
+  T Slope(const T& x) const {
+    return (3.0 * A * x + 2.0 * B) * x + C;
+  }
   template <class T>
-  T SecondDerivative(const T& x) const { return 6.0 * A * x + 2.0 * B; }
+  T SecondDerivative(const T& x) const {
+    return 6.0 * A * x + 2.0 * B;
+  }
 };
 
 }  // namespace teleopsim::teleop

@@ -12,7 +12,9 @@
 namespace teleopsim::teleop {
 
 void DelaySpec::Validate(const std::string& file, const std::string& field_prefix) const {
-  auto field = [&](const char* name) { return field_prefix.empty() ? std::string(name) : field_prefix + "." + name; };
+  auto field = [&](const char* name) {
+    return field_prefix.empty() ? std::string(name) : field_prefix + "." + name;
+  };
   switch (kind) {
     case Kind::kConstant:
       if (!std::isfinite(constant_ms) || constant_ms < 0)
@@ -24,7 +26,8 @@ void DelaySpec::Validate(const std::string& file, const std::string& field_prefi
       if (!std::isfinite(sigma_ms) || sigma_ms <= 0) throw InputError(file, field("sigma_ms"), "must be > 0");
       break;
     case Kind::kTrace:
-      if (trace_path.empty()) throw InputError(file, field("trace_path"), "is required for a trace delay model");
+      if (trace_path.empty())
+        throw InputError(file, field("trace_path"), "is required for a trace delay model");
       break;
   }
 }
@@ -101,10 +104,11 @@ std::vector<TracePoint> LoadDelayTrace(const std::string& path) {
     std::string cell;
     while (std::getline(ss, cell, ',')) cells.push_back(Trim(cell));
     if (line.back() == ',') cells.push_back("");
-    const bool header = first_content_line && std::none_of(cells.begin(), cells.end(), [](const std::string& c) {
-                          double v;
-                          return ParseNumber(c, &v);
-                        });
+    const bool header =
+        first_content_line && std::none_of(cells.begin(), cells.end(), [](const std::string& c) {
+          double v;
+          return ParseNumber(c, &v);
+        });
     first_content_line = false;
     if (header) continue;
     if (cells.size() != 2)
@@ -120,12 +124,14 @@ std::vector<TracePoint> LoadDelayTrace(const std::string& path) {
     // loop period and send time + delay; a one-way delay of a minute is an outage
     // (network.outages), not a delay.
     if (p.delay_ms > kMaxTraceDelayMs)
-      throw InputError(path, Where(line_no, 2), "delay_ms must be <= 60000 (use network.outages for a lost link), found " + cells[1]);
+      throw InputError(path, Where(line_no, 2),
+                       "delay_ms must be <= 60000 (use network.outages for a lost link), found " + cells[1]);
     if (std::abs(p.send_time_s) > kMaxTraceTimeS)
       throw InputError(path, Where(line_no, 1), "|send_time_s| must be <= 1e12 s, found " + cells[0]);
     if (!points.empty() && p.send_time_s < points.back().send_time_s)
       throw InputError(path, Where(line_no, 1),
-                       "send_time_s decreases (" + cells[0] + " after " + std::to_string(points.back().send_time_s) +
+                       "send_time_s decreases (" + cells[0] + " after " +
+                           std::to_string(points.back().send_time_s) +
                            "); the trace must be sorted by send time");
     points.push_back(p);
   }

@@ -15,18 +15,18 @@
 #include <string>
 #include <vector>
 
-#include "teleop/gev.h"
 #include "common/sim_time.h"
+#include "teleop/gev.h"
 
 namespace teleopsim::teleop {
 
 struct DelaySpec {
   enum class Kind { kConstant, kGev, kTrace };
   Kind kind = Kind::kConstant;
-  double constant_ms = 60;                    // kConstant [ms], >= 0
+  double constant_ms = 60;                      // kConstant [ms], >= 0
   double xi = 0.29, mu_ms = 200, sigma_ms = 9;  // kGev; sigma_ms > 0
-  std::string trace_path;                     // kTrace
-  bool trace_loop = true;                     // kTrace: loop at its end, else hold the last delay
+  std::string trace_path;                       // kTrace
+  bool trace_loop = true;                       // kTrace: loop at its end, else hold the last delay
 
   // Throws InputError(file, field_prefix + ".<field>", ...) for a bad value, e.g.
   // "scenarios/x.yaml: network.downlink.sigma_ms: must be > 0".

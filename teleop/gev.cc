@@ -1,12 +1,11 @@
 #include "teleop/gev.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
-
-#include <Eigen/Dense>
 
 #include "common/errors.h"
 
@@ -56,7 +55,9 @@ double GevMean(const GevParams& p) {
   return p.mu + p.sigma * (std::tgamma(1.0 - p.xi) - 1.0) / p.xi;
 }
 
-double GevLowerBound(const GevParams& p) { return p.xi > 0 && !IsGumbel(p.xi) ? p.mu - p.sigma / p.xi : -kInf; }
+double GevLowerBound(const GevParams& p) {
+  return p.xi > 0 && !IsGumbel(p.xi) ? p.mu - p.sigma / p.xi : -kInf;
+}
 
 double GevMedian(const GevParams& p) { return GevQuantile(p, 0.5); }
 
@@ -121,7 +122,8 @@ GevParams FromVec(const Vec3& v) { return GevParams{v[0], v[1], std::exp(v[2])};
 
 // Nelder-Mead (Lagarias et al. 1998 coefficients: reflection 1, expansion 2, contraction
 // 0.5, shrink 0.5). Returns the best vertex; adds the iterations done.
-Vec3 NelderMead(const std::vector<double>& data, Vec3 start, const Vec3& step, int max_iter, int* iterations) {
+Vec3 NelderMead(const std::vector<double>& data, Vec3 start, const Vec3& step, int max_iter,
+                int* iterations) {
   auto f = [&](const Vec3& v) { return GevNegLogLikelihood(FromVec(v), data); };
   std::array<Vec3, 4> x;
   std::array<double, 4> fx;

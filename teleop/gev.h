@@ -52,7 +52,7 @@ GevParams GevFitPwm(std::vector<double> data);
 
 struct GevFit {
   GevParams params;
-  GevParams pwm_start;          // where Nelder-Mead started
+  GevParams pwm_start;  // where Nelder-Mead started
   double neg_log_likelihood = 0;
   // Asymptotic standard errors from the inverse of the numerical Hessian of the negative
   // log-likelihood at the optimum (NaN if it is not positive definite).

@@ -41,7 +41,6 @@
 #include <coin/IpSmartPtr.hpp>
 #include <coin/IpSymMatrix.hpp>
 #include <coin/IpVector.hpp>
-
 #include <string>
 #include <vector>
 
@@ -87,10 +86,9 @@ class AugSystemSolver : public AlgorithmStrategyObject {
 
   bool InitializeImpl(const OptionsList& options, const std::string& prefix) override = 0;
 
-  virtual ESymSolverStatus Solve(const SymMatrix* W, Number W_factor, const Vector* D_x,
-                                 Number delta_x, const Vector* D_s, Number delta_s,
-                                 const Matrix* J_c, const Vector* D_c, Number delta_c,
-                                 const Matrix* J_d, const Vector* D_d, Number delta_d,
+  virtual ESymSolverStatus Solve(const SymMatrix* W, Number W_factor, const Vector* D_x, Number delta_x,
+                                 const Vector* D_s, Number delta_s, const Matrix* J_c, const Vector* D_c,
+                                 Number delta_c, const Matrix* J_d, const Vector* D_d, Number delta_d,
                                  const Vector& rhs_x, const Vector& rhs_s, const Vector& rhs_c,
                                  const Vector& rhs_d, Vector& sol_x, Vector& sol_s, Vector& sol_c,
                                  Vector& sol_d, bool check_NegEVals, Index numberOfNegEVals) = 0;
@@ -106,9 +104,9 @@ class AugSystemSolver : public AlgorithmStrategyObject {
       std::vector<SmartPtr<Vector> >& sol_dV, bool check_NegEVals, Index numberOfNegEVals) {
     ESymSolverStatus st = SYMSOLVER_SUCCESS;
     for (std::size_t i = 0; i < rhs_xV.size() && st == SYMSOLVER_SUCCESS; ++i)
-      st = Solve(W, W_factor, D_x, delta_x, D_s, delta_s, J_c, D_c, delta_c, J_d, D_d, delta_d,
-                 *rhs_xV[i], *rhs_sV[i], *rhs_cV[i], *rhs_dV[i], *sol_xV[i], *sol_sV[i],
-                 *sol_cV[i], *sol_dV[i], check_NegEVals, numberOfNegEVals);
+      st = Solve(W, W_factor, D_x, delta_x, D_s, delta_s, J_c, D_c, delta_c, J_d, D_d, delta_d, *rhs_xV[i],
+                 *rhs_sV[i], *rhs_cV[i], *rhs_dV[i], *sol_xV[i], *sol_sV[i], *sol_cV[i], *sol_dV[i],
+                 check_NegEVals, numberOfNegEVals);
     return st;
   }
 
@@ -128,8 +126,7 @@ class AlgorithmBuilder : public ReferencedObject {
                                  const std::string& prefix, const SmartPtr<NLP>& nlp,
                                  SmartPtr<IpoptNLP>& ip_nlp, SmartPtr<IpoptData>& ip_data,
                                  SmartPtr<IpoptCalculatedQuantities>& ip_cq);
-  virtual SmartPtr<IpoptAlgorithm> BuildBasicAlgorithm(const Journalist& jnlst,
-                                                       const OptionsList& options,
+  virtual SmartPtr<IpoptAlgorithm> BuildBasicAlgorithm(const Journalist& jnlst, const OptionsList& options,
                                                        const std::string& prefix);
   AlgorithmBuilder(const AlgorithmBuilder&) = delete;
   AlgorithmBuilder& operator=(const AlgorithmBuilder&) = delete;

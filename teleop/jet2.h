@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cmath>
 
 namespace teleopsim::teleop {
@@ -81,23 +80,46 @@ Jet2<N> operator-(const Jet2<N>& a) {
   return r;
 }
 template <int N>
-Jet2<N> operator+(Jet2<N> a, const Jet2<N>& b) { return a += b; }
+Jet2<N> operator+(Jet2<N> a, const Jet2<N>& b) {
+  return a += b;
+}
 template <int N>
-Jet2<N> operator-(Jet2<N> a, const Jet2<N>& b) { return a -= b; }
+Jet2<N> operator-(Jet2<N> a, const Jet2<N>& b) {
+  return a -= b;
+}
 template <int N>
-Jet2<N> operator+(Jet2<N> a, double s) { a.v += s; return a; }
+Jet2<N> operator+(Jet2<N> a, double s) {
+  a.v += s;
+  return a;
+}
 template <int N>
-Jet2<N> operator+(double s, Jet2<N> a) { a.v += s; return a; }
+Jet2<N> operator+(double s, Jet2<N> a) {
+  a.v += s;
+  return a;
+}
 template <int N>
-Jet2<N> operator-(Jet2<N> a, double s) { a.v -= s; return a; }
+Jet2<N> operator-(Jet2<N> a, double s) {
+  a.v -= s;
+  return a;
+}
 template <int N>
-Jet2<N> operator-(double s, const Jet2<N>& a) { Jet2<N> r = -a; r.v += s; return r; }
+Jet2<N> operator-(double s, const Jet2<N>& a) {
+  Jet2<N> r = -a;
+  r.v += s;
+  return r;
+}
 template <int N>
-Jet2<N> operator*(Jet2<N> a, double s) { return a *= s; }
+Jet2<N> operator*(Jet2<N> a, double s) {
+  return a *= s;
+}
 template <int N>
-Jet2<N> operator*(double s, Jet2<N> a) { return a *= s; }
+Jet2<N> operator*(double s, Jet2<N> a) {
+  return a *= s;
+}
 template <int N>
-Jet2<N> operator/(Jet2<N> a, double s) { return a *= 1.0 / s; }
+Jet2<N> operator/(Jet2<N> a, double s) {
+  return a *= 1.0 / s;
+}
 
 template <int N>
 Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
@@ -114,9 +136,13 @@ Jet2<N> Inverse(const Jet2<N>& b) {
   return Jet2<N>::Chain(b, i, -i * i, 2.0 * i * i * i);
 }
 template <int N>
-Jet2<N> operator/(const Jet2<N>& a, const Jet2<N>& b) { return a * Inverse(b); }
+Jet2<N> operator/(const Jet2<N>& a, const Jet2<N>& b) {
+  return a * Inverse(b);
+}
 template <int N>
-Jet2<N> operator/(double s, const Jet2<N>& b) { return s * Inverse(b); }
+Jet2<N> operator/(double s, const Jet2<N>& b) {
+  return s * Inverse(b);
+}
 
 template <int N>
 Jet2<N> sin(const Jet2<N>& x) {
@@ -146,12 +172,20 @@ Jet2<N> sqrt(const Jet2<N>& x) {
 
 // Comparisons act on the value (the model's branches, e.g. eq. (Fxf) by the sign of a).
 template <int N>
-bool operator>=(const Jet2<N>& a, double b) { return a.v >= b; }
+bool operator>=(const Jet2<N>& a, double b) {
+  return a.v >= b;
+}
 template <int N>
-bool operator<=(const Jet2<N>& a, double b) { return a.v <= b; }
+bool operator<=(const Jet2<N>& a, double b) {
+  return a.v <= b;
+}
 template <int N>
-bool operator>(const Jet2<N>& a, double b) { return a.v > b; }
+bool operator>(const Jet2<N>& a, double b) {
+  return a.v > b;
+}
 template <int N>
-bool operator<(const Jet2<N>& a, double b) { return a.v < b; }
+bool operator<(const Jet2<N>& a, double b) {
+  return a.v < b;
+}
 
 }  // namespace teleopsim::teleop

@@ -11,18 +11,18 @@ namespace teleopsim::teleop {
 
 // Downlink, vehicle -> station, 30 fps (the "image frame" with its pose telemetry).
 struct StateFrame {
-  SimTime capture_time = 0;  // [us]
-  double x = 0, y = 0, yaw = 0;  // CG pose, world frame
-  double speed = 0;              // [m/s]
-  double beta = 0, yaw_rate = 0; // for the Smith predictor's P' initial state
-  double steer = 0;              // road-wheel angle [rad]
+  SimTime capture_time = 0;       // [us]
+  double x = 0, y = 0, yaw = 0;   // CG pose, world frame
+  double speed = 0;               // [m/s]
+  double beta = 0, yaw_rate = 0;  // for the Smith predictor's P' initial state
+  double steer = 0;               // road-wheel angle [rad]
 };
 
 // Uplink, station -> vehicle, 30 Hz: steer command (nodelay, delayed, smith modes).
 struct SteerCommand {
   SimTime send_time = 0;
-  double steer_rad = 0;       // road-wheel angle target
-  double speed_ref_mps = 0;   // cruise speed reference
+  double steer_rad = 0;      // road-wheel angle target
+  double speed_ref_mps = 0;  // cruise speed reference
 };
 
 // Uplink, station -> vehicle, 30 Hz: reference pose (srpt mode, paper Section II-C).

@@ -1,11 +1,11 @@
 #include "teleop/nmpc.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
-
-#include <time.h>
 
 #include "teleop/nmpc_hessian.h"
 #include "teleop/nmpc_ipopt.h"
@@ -84,9 +84,8 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     }
     // The deadline applies to warm-started solves; a cold solve is the initialisation (first
     // call, or after N/2 intervals without a solution) and may take several times longer.
-    const auto deadline =
-        warm ? t0 + std::chrono::microseconds(static_cast<long>(config_.deadline_ms * 1000))
-             : std::chrono::steady_clock::time_point::max();
+    const auto deadline = warm ? t0 + std::chrono::microseconds(static_cast<long>(config_.deadline_ms * 1000))
+                               : std::chrono::steady_clock::time_point::max();
     const NmpcIpoptRun run = solver_->Solve(start_, warm, deadline);
     r.linear_solver_ms = run.linear_solver_ms;
     r.iterations = run.iterations;

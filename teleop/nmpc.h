@@ -47,17 +47,17 @@ class NmpcIpoptSolver;
 
 struct NmpcResult {
   SolveStatus status = SolveStatus::kNumericalFailure;
-  std::string reason;      // Ipopt's return status or our check that failed
+  std::string reason;  // Ipopt's return status or our check that failed
   int iterations = 0;
-  double wall_ms = 0;      // whole Solve() call
-  double cpu_ms = 0;       // its thread CPU time (what an idle core would take; robust to load)
-  double eval_ms = 0;      // of which in our function/derivative evaluations
+  double wall_ms = 0;           // whole Solve() call
+  double cpu_ms = 0;            // its thread CPU time (what an idle core would take; robust to load)
+  double eval_ms = 0;           // of which in our function/derivative evaluations
   double linear_solver_ms = 0;  // of which in Ipopt's KKT factorisation + back-solves (CPU)
   double steer_rate_radps = 0;  // u_0
   double accel_mps2 = 0;
   double cost = 0;
-  double max_ellipse_slack = 0;  // largest s (0 when the hard ellipse held)
-  std::vector<std::array<double, vehicle::kSt9Size>> states;  // x_0..x_N (vehicle frame)
+  double max_ellipse_slack = 0;                                   // largest s (0 when the hard ellipse held)
+  std::vector<std::array<double, vehicle::kSt9Size>> states;      // x_0..x_N (vehicle frame)
   std::vector<std::array<double, vehicle::kStInputSize>> inputs;  // u_0..u_{N-1}
 };
 

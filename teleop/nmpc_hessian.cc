@@ -28,8 +28,8 @@ constexpr std::array<int, 5> kEllipseDeps = NmpcOcp::kEllipseDeps;
 
 // Components of z_k that enter eq. (statesDot) nonlinearly (x, y do not enter it at all).
 constexpr int kNc = 9;
-constexpr std::array<int, kNc> kCurvedVars = {kBeta, kYawRate, kYaw, kFyF, kFyR, kDelta, kSpeed,
-                                              L::kZSteerRate, L::kZAccel};
+constexpr std::array<int, kNc> kCurvedVars = {kBeta,  kYawRate, kYaw,           kFyF,      kFyR,
+                                              kDelta, kSpeed,   L::kZSteerRate, L::kZAccel};
 // Where each tyre-model input (kEllipseDeps) sits among kCurvedVars (increasing).
 constexpr std::array<int, 5> kTyreInCurved = [] {
   std::array<int, 5> r{};
@@ -62,8 +62,7 @@ void NmpcLagrangianHessian::BuildStructure() {
     cols_.push_back(std::min(r, c));
   };
   for (int k = 0; k < ly.N; ++k) {
-    for (int idx : {ly.U(k, vehicle::kSteerRate), ly.U(k, vehicle::kAccel), ly.X(k, kSpeed)})
-      add(idx, idx);
+    for (int idx : {ly.U(k, vehicle::kSteerRate), ly.U(k, vehicle::kAccel), ly.X(k, kSpeed)}) add(idx, idx);
     if (mode == NmpcHessian::kGaussNewtonKinematic) {
       add(ly.X(k, kBeta), ly.X(k, kBeta));
       add(ly.X(k, kYaw), ly.X(k, kBeta));
@@ -125,8 +124,7 @@ void NmpcLagrangianHessian::Values(const double* w, double obj_factor, const dou
 // g = |v|^2 with v = (lat, lon) / (m_A g), so lambda d2g ~ 2 lambda J_v' J_v, PSD for the
 // lambda >= 0 of an active upper bound): the dropped curvature of active ellipse rows made
 // Ipopt cycle on low-friction problems. 15 lower-triangle entries over kEllipseDeps.
-int NmpcLagrangianHessian::EllipseCurvature(const double* w, int k, const double* lambda,
-                                            double* v) const {
+int NmpcLagrangianHessian::EllipseCurvature(const double* w, int k, const double* lambda, double* v) const {
   const NmpcLayout& ly = ocp_->layout();
   const vehicle::SingleTrackParams& p = ocp_->params();
   AdEllipse in[5];
@@ -135,13 +133,11 @@ int NmpcLagrangianHessian::EllipseCurvature(const double* w, int k, const double
     in[d].derivatives().setZero();
     in[d].derivatives()[d] = 1.0;
   }
-  const vehicle::SingleTrackTyreTerms<AdEllipse> t = vehicle::SingleTrackTyres<AdEllipse>(
-      p, ocp_->problem().mu_cons, in[0], in[1], in[2], in[3], in[4]);
+  const vehicle::SingleTrackTyreTerms<AdEllipse> t =
+      vehicle::SingleTrackTyres<AdEllipse>(p, ocp_->problem().mu_cons, in[0], in[1], in[2], in[3], in[4]);
   const double nf = 1.0 / (p.mF() * p.g), nr = 1.0 / (p.mR() * p.g);
-  const AdEllipse comp[4] = {AdEllipse(t.zeta_F * p.C_alpha_f * t.alpha_F * nf),
-                             AdEllipse(t.Fx_F * nf),
-                             AdEllipse(t.zeta_R * p.C_alpha_r * t.alpha_R * nr),
-                             AdEllipse(t.Fx_R * nr)};
+  const AdEllipse comp[4] = {AdEllipse(t.zeta_F * p.C_alpha_f * t.alpha_F * nf), AdEllipse(t.Fx_F * nf),
+                             AdEllipse(t.zeta_R * p.C_alpha_r * t.alpha_R * nr), AdEllipse(t.Fx_R * nr)};
   const double lf = std::max(0.0, lambda[ly.RowEllipse(k, L::kFront)]);
   const double lr = std::max(0.0, lambda[ly.RowEllipse(k, L::kRear)]);
   int e = 0;
@@ -158,8 +154,7 @@ int NmpcLagrangianHessian::EllipseCurvature(const double* w, int k, const double
 // Euler-level exact curvature of the dynamics rows: with F ~ x + h f(x, u) (continuous
 // eq. statesDot) and g_j = z_{k+1,j} - F_j / S_j, lambda' d2g = -h S (d2 sum_j (lambda_j /
 // S_j) f_j) S. The RK4 step's exact Hessian differs by O(h). 45 entries over kCurvedVars.
-int NmpcLagrangianHessian::DynamicsCurvature(const double* w, int k, const double* lambda,
-                                             double* v) const {
+int NmpcLagrangianHessian::DynamicsCurvature(const double* w, int k, const double* lambda, double* v) const {
   if (reference_curvature_) return DynamicsCurvatureNested(w, k, lambda, v);
   const NmpcLayout& ly = ocp_->layout();
   const vehicle::SingleTrackParams& p = ocp_->params();
@@ -179,8 +174,8 @@ int NmpcLagrangianHessian::DynamicsCurvature(const double* w, int k, const doubl
     const int c = kEllipseDeps[i];
     in[i] = J5::Variable(z[c].v, i, L::ZScale(c));
   }
-  const vehicle::SingleTrackTyreTerms<J5> t5 = vehicle::SingleTrackTyres<J5>(
-      p, ocp_->problem().mu_cons, in[0], in[1], in[2], in[3], in[4]);
+  const vehicle::SingleTrackTyreTerms<J5> t5 =
+      vehicle::SingleTrackTyres<J5>(p, ocp_->problem().mu_cons, in[0], in[1], in[2], in[3], in[4]);
   const auto lift = [](const J5& a) {
     J b(a.v);
     for (int i = 0, e = 0; i < 5; ++i) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "common/errors.h"
@@ -19,8 +18,7 @@ std::string ToJsonLine(const NmpcProblem& p) {
   return j.dump();
 }
 
-NmpcProblem NmpcProblemFromJsonLine(const std::string& line, const std::string& source,
-                                    int line_number) {
+NmpcProblem NmpcProblemFromJsonLine(const std::string& line, const std::string& source, int line_number) {
   const std::string where = "line " + std::to_string(line_number);
   nlohmann::json j;
   try {
@@ -55,8 +53,7 @@ NmpcProblem NmpcProblemFromJsonLine(const std::string& line, const std::string& 
   p.target_V = Pose2{t[0], t[1], t[2]};
   p.v_ref_mps = numbers("v_ref", 1)[0];
   p.mu_cons = numbers("mu_cons", 1)[0];
-  if (p.mu_cons <= 0 || p.mu_cons > 2)
-    throw InputError(source, where + ": mu_cons", "must be in (0, 2]");
+  if (p.mu_cons <= 0 || p.mu_cons > 2) throw InputError(source, where + ": mu_cons", "must be in (0, 2]");
   if (p.v_ref_mps < 0) throw InputError(source, where + ": v_ref", "must be >= 0");
   return p;
 }

@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-#include <string>
-
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpIpoptData.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 #include <coin/IpTNLPAdapter.hpp>
 #include <coin/IpTimingStatistics.hpp>
+#include <sstream>
+#include <string>
 
-#include "teleop/stage_kkt_ipopt.h"
 #include "common/errors.h"
+#include "teleop/stage_kkt_ipopt.h"
 
 namespace teleopsim::teleop {
 
@@ -31,15 +30,21 @@ bool AllFinite(const double* v, int n) {
 
 SolveStatus ToSolveStatus(Ipopt::ApplicationReturnStatus st) {
   switch (st) {
-    case Ipopt::Solve_Succeeded: return SolveStatus::kConverged;
-    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::kAcceptable;
-    case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::kIterationLimit;
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::kConverged;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolveStatus::kAcceptable;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolveStatus::kIterationLimit;
     case Ipopt::User_Requested_Stop:
-    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::kTimeLimit;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::kTimeLimit;
     case Ipopt::Infeasible_Problem_Detected:
     case Ipopt::Restoration_Failed:
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return SolveStatus::kInfeasible;
-    default: return SolveStatus::kNumericalFailure;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return SolveStatus::kInfeasible;
+    default:
+      return SolveStatus::kNumericalFailure;
   }
 }
 
@@ -79,8 +84,8 @@ class NmpcTnlp : public Ipopt::TNLP {
     ocp_.Bounds(x_l, x_u, g_l, g_u);
     return true;
   }
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
-                          Index, bool init_lambda, Number* lambda) override {
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index,
+                          bool init_lambda, Number* lambda) override {
     if (init_x) std::copy(start_->primal.begin(), start_->primal.end(), x);
     if (init_z) {
       std::copy(start_->z_L.begin(), start_->z_L.end(), z_L);
@@ -132,10 +137,9 @@ class NmpcTnlp : public Ipopt::TNLP {
     eval_ms_ += MsSince(t0);
     return AllFinite(values, nele_hess);
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
-                         const Number* z_U, Index m, const Number*, const Number* lambda,
-                         Number obj_value, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number*, const Number* lambda, Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     NmpcWarmStart& p = solution_.point;
     p.primal.assign(x, x + n);
     p.z_L.assign(z_L, z_L + n);
@@ -144,8 +148,8 @@ class NmpcTnlp : public Ipopt::TNLP {
     solution_.objective = obj_value;
     have_solution_ = true;
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     // Wall-clock deadline: max_cpu_time accumulates across ReOptimizeTNLP in Ipopt 3.11.9

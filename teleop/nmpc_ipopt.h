@@ -27,7 +27,7 @@ namespace teleopsim::teleop {
 
 struct NmpcIpoptRun {
   SolveStatus status = SolveStatus::kNumericalFailure;
-  int ipopt_status = 0;         // Ipopt's ApplicationReturnStatus
+  int ipopt_status = 0;  // Ipopt's ApplicationReturnStatus
   int iterations = 0;
   double eval_ms = 0;           // in our function and derivative evaluations
   double linear_solver_ms = 0;  // Ipopt's KKT factorisations and back-solves (CPU)
@@ -48,8 +48,7 @@ class NmpcIpoptSolver {
   NmpcIpoptSolver& operator=(const NmpcIpoptSolver&) = delete;
 
   // May throw what Ipopt throws (the caller turns it into a status).
-  NmpcIpoptRun Solve(const NmpcWarmStart& start, bool warm,
-                     std::chrono::steady_clock::time_point deadline);
+  NmpcIpoptRun Solve(const NmpcWarmStart& start, bool warm, std::chrono::steady_clock::time_point deadline);
   // The last Solve's final iterate; nullptr if Ipopt did not report one. The caller may
   // take its vectors (swap): the next Solve overwrites them.
   NmpcIpoptSolution* solution();

@@ -38,9 +38,9 @@ struct NmpcLayout {
 
   int N = 0;  // intervals
 
-  int Z(int k, int c) const { return k * kNz + c; }     // component c of z_k (k = N: c < kNx)
-  int X(int k, int j) const { return Z(k, j); }         // state j of node k, k = 0..N
-  int U(int k, int j) const { return Z(k, kNx + j); }   // input j of interval k < N
+  int Z(int k, int c) const { return k * kNz + c; }                     // component c of z_k (k = N: c < kNx)
+  int X(int k, int j) const { return Z(k, j); }                         // state j of node k, k = 0..N
+  int U(int k, int j) const { return Z(k, kNx + j); }                   // input j of interval k < N
   int S(int k, int a) const { return N * kNz + kNx + k * kAxles + a; }  // ellipse slack
   int n() const { return N * kNz + kNx + N * kAxles; }
   int RowNode(int k, int j) const { return k * kNx + j; }  // k = 0: x_0 = x0; else defect

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/errors.h"
 #include "common/units.h"
 #include "vehicle/autodiff_atan.h"  // before the model is instantiated on AutoDiffScalar
-#include "common/errors.h"
 
 namespace teleopsim::teleop {
 
@@ -49,8 +49,7 @@ using AdEllipse = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
 template <class T>
 void Utilisation(const vehicle::SingleTrackParams& p, double mu_cons, const T& beta, const T& r,
                  const T& delta, const T& V, const T& a, T* util) {
-  const vehicle::SingleTrackTyreTerms<T> t =
-      vehicle::SingleTrackTyres<T>(p, mu_cons, beta, r, delta, V, a);
+  const vehicle::SingleTrackTyreTerms<T> t = vehicle::SingleTrackTyres<T>(p, mu_cons, beta, r, delta, V, a);
   const double nf = 1.0 / (p.mF() * p.g), nr = 1.0 / (p.mR() * p.g);
   const T lat_f = t.zeta_F * p.C_alpha_f * t.alpha_F * nf, lon_f = t.Fx_F * nf;
   const T lat_r = t.zeta_R * p.C_alpha_r * t.alpha_R * nr, lon_r = t.Fx_R * nr;
@@ -71,8 +70,7 @@ void NmpcOcp::SetProblem(const NmpcProblem& prob) {
   prob_ = prob;
   const double psi_max = c_.max_target_heading_deg * kRadPerDeg;
   const double psi_ref = std::clamp(prob.target_V.yaw, -psi_max, psi_max);
-  spline_ = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, psi_ref,
-                                        prob.x0[kBeta]);
+  spline_ = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, psi_ref, prob.x0[kBeta]);
 }
 
 // ------------------------------------------------------------------------------------------
@@ -146,12 +144,10 @@ void NmpcOcp::Gradient(const double* w, double* g) const {
   TerminalResiduals(w, &r1, &r2, J1, J2);
   const int idx[3] = {ly.X(ly.N, kPosX), ly.X(ly.N, kPosY), ly.X(ly.N, kYaw)};
   const double tw = c_.TerminalCostScale();
-  for (int i = 0; i < 3; ++i)
-    g[idx[i]] += tw * 2.0 * (c_.p_lateral * r1 * J1[i] + c_.p_heading * r2 * J2[i]);
+  for (int i = 0; i < 3; ++i) g[idx[i]] += tw * 2.0 * (c_.p_lateral * r1 * J1[i] + c_.p_heading * r2 * J2[i]);
 }
 
-void NmpcOcp::TerminalResiduals(const double* w, double* r1, double* r2, double* J1,
-                                double* J2) const {
+void NmpcOcp::TerminalResiduals(const double* w, double* r1, double* r2, double* J1, double* J2) const {
   const NmpcLayout& ly = layout_;
   const double xN = w[ly.X(ly.N, kPosX)];
   const double slope = spline_.Slope(xN);
@@ -175,8 +171,8 @@ void NmpcOcp::Constraints(const double* w, double* g) const {
     IntervalValue(&w[ly.Z(k, 0)], next);
     for (int j = 0; j < kNx; ++j) g[ly.RowNode(k + 1, j)] = w[ly.X(k + 1, j)] - next[j];
     double util[L::kAxles];
-    Utilisation<double>(p_, prob_.mu_cons, w[ly.X(k, kBeta)], w[ly.X(k, kYawRate)],
-                        w[ly.X(k, kDelta)], w[ly.X(k, kSpeed)], w[ly.U(k, kAccel)], util);
+    Utilisation<double>(p_, prob_.mu_cons, w[ly.X(k, kBeta)], w[ly.X(k, kYawRate)], w[ly.X(k, kDelta)],
+                        w[ly.X(k, kSpeed)], w[ly.U(k, kAccel)], util);
     for (int a = 0; a < L::kAxles; ++a) g[ly.RowEllipse(k, a)] = util[a] - w[ly.S(k, a)];
   }
 }
@@ -253,8 +249,7 @@ void NmpcOcp::Bounds(double* x_l, double* x_u, double* g_l, double* g_u) const {
     x_u[ly.X(k, kDelta)] = steer_max;
     x_l[ly.X(k, kSpeed)] = 0.0;
   }
-  for (int j = 0; j < kNx; ++j)
-    g_l[ly.RowNode(0, j)] = g_u[ly.RowNode(0, j)] = prob_.x0[j] / L::kScale[j];
+  for (int j = 0; j < kNx; ++j) g_l[ly.RowNode(0, j)] = g_u[ly.RowNode(0, j)] = prob_.x0[j] / L::kScale[j];
   for (int k = 1; k <= ly.N; ++k)
     for (int j = 0; j < kNx; ++j) g_l[ly.RowNode(k, j)] = g_u[ly.RowNode(k, j)] = 0.0;
   const double mu2 = prob_.mu_cons * prob_.mu_cons;

@@ -38,9 +38,8 @@ class NmpcOcp {
  public:
   using L = NmpcLayout;
   // The ellipse rows of node k depend on these components of z_k (beta, r, delta, V, a).
-  static constexpr std::array<int, 5> kEllipseDeps = {vehicle::kBeta, vehicle::kYawRate,
-                                                      vehicle::kDelta, vehicle::kSpeed,
-                                                      L::kZAccel};
+  static constexpr std::array<int, 5> kEllipseDeps = {vehicle::kBeta, vehicle::kYawRate, vehicle::kDelta,
+                                                      vehicle::kSpeed, L::kZAccel};
 
   NmpcOcp(const vehicle::SingleTrackParams& params, const NmpcConfig& config);
 

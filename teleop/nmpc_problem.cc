@@ -21,12 +21,18 @@ Pose2 ToWorldFrame(const Pose2& vehicle_W, const Pose2& pose_V) {
 
 const char* ToString(SolveStatus s) {
   switch (s) {
-    case SolveStatus::kConverged: return "converged";
-    case SolveStatus::kAcceptable: return "acceptable";
-    case SolveStatus::kIterationLimit: return "iteration_limit";
-    case SolveStatus::kTimeLimit: return "time_limit";
-    case SolveStatus::kInfeasible: return "infeasible";
-    case SolveStatus::kNumericalFailure: return "numerical_failure";
+    case SolveStatus::kConverged:
+      return "converged";
+    case SolveStatus::kAcceptable:
+      return "acceptable";
+    case SolveStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolveStatus::kTimeLimit:
+      return "time_limit";
+    case SolveStatus::kInfeasible:
+      return "infeasible";
+    case SolveStatus::kNumericalFailure:
+      return "numerical_failure";
   }
   return "unknown";
 }

@@ -35,12 +35,10 @@ enum class SolveStatus {
 };
 const char* ToString(SolveStatus s);
 // The solution can be applied (converged or acceptable).
-inline bool IsUsable(SolveStatus s) {
-  return s == SolveStatus::kConverged || s == SolveStatus::kAcceptable;
-}
+inline bool IsUsable(SolveStatus s) { return s == SolveStatus::kConverged || s == SolveStatus::kAcceptable; }
 
 enum class NmpcHessian {
-  kGaussNewton,    // cost Gauss-Newton, zero constraint curvature
+  kGaussNewton,  // cost Gauss-Newton, zero constraint curvature
   // Gauss-Newton plus the curvature of the position rows' kinematics V cos(psi + beta),
   // V sin(psi + beta) (Euler-level, weighted by their multipliers) and the generalised
   // Gauss-Newton curvature of the friction-ellipse rows.
@@ -61,9 +59,9 @@ enum class NmpcHessian {
 using NmpcKkt = KktSolver;
 
 struct NmpcConfig {
-  int num_intervals = 50;      // N (paper)
-  double horizon_s = 1.0;      // T (paper)
-  int rk4_substeps = 1;        // RK4 steps per interval (h = T / N / substeps)
+  int num_intervals = 50;              // N (paper)
+  double horizon_s = 1.0;              // T (paper)
+  int rk4_substeps = 1;                // RK4 steps per interval (h = T / N / substeps)
   double steer_rate_max_deg_s = 10.0;  // paper eq. (inputConstraints)
   double steer_max_deg = 25.0;         // paper eq. (constraints)
   double accel_max_per_mu = 1.0;       // a_max = mu_cons * 1 m/s^2
@@ -82,7 +80,7 @@ struct NmpcConfig {
   // terms' curvature (and Ipopt's scaled tolerances) as they were; the soft-ellipse penalty
   // (ours, not the paper's) stays as it is against the stage terms.
   bool stage_cost_times_dt = false;
-  double ellipse_penalty = 1000.0;     // rho of the soft friction ellipse [cost / (mu^2)]
+  double ellipse_penalty = 1000.0;  // rho of the soft friction ellipse [cost / (mu^2)]
   NmpcHessian hessian = NmpcHessian::kEulerExact;
   NmpcKkt kkt = NmpcKkt::kRiccati;  // kLimitedMemory always uses MUMPS
   // Ipopt settings (docs/nmpc.md, "Ipopt options and why", for the reasons).
@@ -111,9 +109,9 @@ struct NmpcConfig {
 // One NMPC problem, as recorded by runs and replayed by `teleopsim bench nmpc`.
 struct NmpcProblem {
   std::array<double, vehicle::kSt9Size> x0{};  // St9 order; x0[kPosX,kPosY,kYaw] = 0 (reset)
-  Pose2 target_V;         // reference pose in the vehicle frame
-  double v_ref_mps = 0;   // operator's speed reference
-  double mu_cons = kDefaultMuCons;  // conservative friction (teleop/srpt_defaults.h)
+  Pose2 target_V;                              // reference pose in the vehicle frame
+  double v_ref_mps = 0;                        // operator's speed reference
+  double mu_cons = kDefaultMuCons;             // conservative friction (teleop/srpt_defaults.h)
 };
 
 }  // namespace teleopsim::teleop

@@ -35,9 +35,9 @@ void NmpcWarmStart::Shift(const NmpcOcp& ocp) {
       std::copy(&v[first + (k + 1) * stride], &v[first + (k + 1) * stride] + len, &v[first + k * stride]);
   };
   for (std::vector<double>* v : {&primal, &z_L, &z_U}) {
-    shift_block(*v, ly.X(0, 0), L::kNx, L::kNz, ly.N + 1);       // states: node k <- node k+1
-    shift_block(*v, ly.U(0, 0), L::kNu, L::kNz, ly.N);           // inputs: u_k <- u_{k+1}, last kept
-    shift_block(*v, ly.S(0, 0), L::kAxles, L::kAxles, ly.N);     // slacks
+    shift_block(*v, ly.X(0, 0), L::kNx, L::kNz, ly.N + 1);    // states: node k <- node k+1
+    shift_block(*v, ly.U(0, 0), L::kNu, L::kNz, ly.N);        // inputs: u_k <- u_{k+1}, last kept
+    shift_block(*v, ly.S(0, 0), L::kAxles, L::kAxles, ly.N);  // slacks
   }
   for (int k = 0; k < ly.N; ++k) {  // re-express nodes 0..N-1 in the new frame
     const double dx = w[ly.X(k, kPosX)] - px, dy = w[ly.X(k, kPosY)] - py;

@@ -141,8 +141,8 @@ PathProjection ReferencePath::Project(const Eigen::Vector2d& p, double s_hint, d
     auto last = std::upper_bound(samples_.begin(), samples_.end(), s_hint + window,
                                  [](double v, const PathSample& q) { return v < q.s; });
     lo = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (first - samples_.begin()) - 1));
-    hi = static_cast<std::size_t>(std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(samples_.size()) - 1,
-                                                           last - samples_.begin()));
+    hi = static_cast<std::size_t>(
+        std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(samples_.size()) - 1, last - samples_.begin()));
     if (hi <= lo) hi = std::min(lo + 1, samples_.size() - 1), lo = hi - 1;
   }
   double best_d2 = std::numeric_limits<double>::infinity();

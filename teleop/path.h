@@ -8,11 +8,10 @@
 // Samples are spaced at most `spacing` apart; between samples position is interpolated
 // linearly and heading/curvature linearly in s. Lateral deviation is positive to the left of
 // the direction of travel.
+#include <Eigen/Core>
 #include <functional>
 #include <limits>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace teleopsim::teleop {
 

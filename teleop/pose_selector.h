@@ -22,17 +22,17 @@
 // lie outside (-pi, pi]; the NMPC works with differences).
 #include <limits>
 
+#include "common/sim_time.h"
 #include "teleop/messages.h"
 #include "teleop/path.h"
-#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 
 struct PoseSelectorConfig {
   enum class SpeedSource { kReceived, kReference };
-  SimTime tau1 = 60'000;        // known uplink delay [us] (paper: 60 ms)
-  double horizon_s = 1.0;       // dt_Horizon, the NMPC prediction horizon (paper: 1 s)
-  double min_lookahead_m = 3.0; // L_min [m]
+  SimTime tau1 = 60'000;         // known uplink delay [us] (paper: 60 ms)
+  double horizon_s = 1.0;        // dt_Horizon, the NMPC prediction horizon (paper: 1 s)
+  double min_lookahead_m = 3.0;  // L_min [m]
   SpeedSource speed_source = SpeedSource::kReceived;
   double search_window_m = 30.0;  // projection window around the last s [m]
   void Check() const;             // programmer check (aborts)

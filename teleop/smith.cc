@@ -17,7 +17,8 @@ using vehicle::kYawRate;
 void SmithConfig::Check() const {
   TELEOPSIM_CHECK(tau1 >= 0, "SmithConfig.tau1 must be >= 0");
   TELEOPSIM_CHECK(step > 0, "SmithConfig.step must be > 0");
-  TELEOPSIM_CHECK(history_s * 1e6 > static_cast<double>(tau1 + step), "SmithConfig.history_s must exceed tau1");
+  TELEOPSIM_CHECK(history_s * 1e6 > static_cast<double>(tau1 + step),
+                  "SmithConfig.history_s must exceed tau1");
   TELEOPSIM_CHECK(mu > 0, "SmithConfig.mu must be > 0");
   TELEOPSIM_CHECK(initial_speed_mps >= 0, "SmithConfig.initial_speed_mps must be >= 0");
 }
@@ -45,7 +46,8 @@ SmithPredictor::SmithPredictor(const vehicle::SingleTrackParams& model, const ve
     : model_(model), config_(config), servo_(vehicle), h_(ToSeconds(config.step)) {
   model_.Validate();
   config_.Check();
-  const auto n = static_cast<std::size_t>(std::ceil(config_.history_s * 1e6 / static_cast<double>(config_.step))) + 1;
+  const auto n =
+      static_cast<std::size_t>(std::ceil(config_.history_s * 1e6 / static_cast<double>(config_.step))) + 1;
   history_.resize(n);
   history_[0].t = t0;
   count_ = 1;

@@ -40,23 +40,23 @@
 #include <optional>
 #include <vector>
 
+#include "common/sim_time.h"
 #include "teleop/messages.h"
 #include "vehicle/actuators.h"
 #include "vehicle/params.h"
-#include "common/sim_time.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::teleop {
 
 struct SmithConfig {
-  SimTime tau1 = 60'000;         // known constant uplink delay [us] (paper: 60 ms)
-  SimTime step = kPlantTick;     // P' integration step [us] (RK4); divides the caller's ticks
-  double history_s = 5.0;        // ring buffer length [s]; must exceed tau1 + max tau2
-  double mu = 1.0;               // friction P' assumes (enters only zeta, ~1 at a = 0)
+  SimTime tau1 = 60'000;      // known constant uplink delay [us] (paper: 60 ms)
+  SimTime step = kPlantTick;  // P' integration step [us] (RK4); divides the caller's ticks
+  double history_s = 5.0;     // ring buffer length [s]; must exceed tau1 + max tau2
+  double mu = 1.0;            // friction P' assumes (enters only zeta, ~1 at a = 0)
   // V' before the first frame arrives [m/s]: the car's known start speed (e.g. when a run
   // starts at V_ref), so that P' does not stand still while the car moves.
   double initial_speed_mps = 0.0;
-  void Check() const;            // programmer check (aborts)
+  void Check() const;  // programmer check (aborts)
 };
 
 // One sample of P' (world frame of P').
@@ -74,8 +74,8 @@ StateFrame ComposeSmithPrediction(const StateFrame& delayed, const SmithModelSam
 class SmithPredictor {
  public:
   // `model` is P' (paper Table I by default); `vehicle` gives the steer servo of the car.
-  SmithPredictor(const vehicle::SingleTrackParams& model, const vehicle::VehicleParams& vehicle, SmithConfig config,
-                 SimTime t0 = 0);
+  SmithPredictor(const vehicle::SingleTrackParams& model, const vehicle::VehicleParams& vehicle,
+                 SmithConfig config, SimTime t0 = 0);
 
   // Keeps the frame if it is not older than the one held (the FIFO channel delivers in order).
   void OnFrame(const StateFrame& frame);
@@ -100,8 +100,8 @@ class SmithPredictor {
   vehicle::SingleTrackParams model_;
   SmithConfig config_;
   vehicle::SteerActuator servo_;
-  double h_;                 // step [s]
-  double target_ = 0;        // last steer command [rad]
+  double h_;           // step [s]
+  double target_ = 0;  // last steer command [rad]
   std::optional<StateFrame> frame_;
   std::vector<SmithModelSample> history_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;

@@ -15,8 +15,7 @@ void SrptConfig::Validate() const {
   if (!(update_period_s > 0 && update_period_s <= 1.0))
     throw InputError("srpt", "update_period_s", "must be in (0, 1] s");
   if (!(time_budget_ms >= 0)) throw InputError("srpt", "time_budget_ms", "must be >= 0");
-  if (max_consecutive_failures < 1)
-    throw InputError("srpt", "max_consecutive_failures", "must be >= 1");
+  if (max_consecutive_failures < 1) throw InputError("srpt", "max_consecutive_failures", "must be >= 1");
   if (!(pose_timeout_s > 0)) throw InputError("srpt", "pose_timeout_s", "must be > 0");
 }
 
@@ -78,9 +77,8 @@ NmpcProblem SrptController::MakeProblem(const vs::CarState& s, double yaw_accel)
   constexpr double kKinematicSpeedMps = 0.5;
   const double V = s.vx > 0.0 ? std::hypot(s.vx, s.vy) : 0.0;
   p.x0.fill(0.0);
-  p.x0[vs::kBeta] = V >= kKinematicSpeedMps
-                        ? std::atan2(s.vy, s.vx)
-                        : std::atan(params_.lr * std::tan(s.steer) / params_.L());
+  p.x0[vs::kBeta] = V >= kKinematicSpeedMps ? std::atan2(s.vy, s.vx)
+                                            : std::atan(params_.lr * std::tan(s.steer) / params_.L());
   p.x0[vs::kYawRate] = s.yaw_rate;
   p.x0[vs::kDelta] = s.steer;
   p.x0[vs::kSpeed] = V;

@@ -35,32 +35,32 @@
 #include <string>
 #include <vector>
 
+#include "common/sim_time.h"
 #include "teleop/messages.h"
 #include "teleop/nmpc.h"
 #include "teleop/srpt_defaults.h"
 #include "vehicle/car.h"
-#include "common/sim_time.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::teleop {
 
 struct SrptConfig {
   double update_period_s = kNmpcPeriodS;  // NMPC rate 50 Hz (paper)
-  double time_budget_ms = 20.0;      // a slower solve is not applied (0 = wall time ignored)
-  int max_consecutive_failures = 10; // 0.2 s on the fallback plan, then a safe stop
-  double pose_timeout_s = 1.0;       // no pose for this long -> safe stop
-  std::string record_path;           // NmpcProblem JSON lines for `bench nmpc` ("" = off)
+  double time_budget_ms = 20.0;           // a slower solve is not applied (0 = wall time ignored)
+  int max_consecutive_failures = 10;      // 0.2 s on the fallback plan, then a safe stop
+  double pose_timeout_s = 1.0;            // no pose for this long -> safe stop
+  std::string record_path;                // NmpcProblem JSON lines for `bench nmpc` ("" = off)
   // Throws teleopsim::InputError("srpt", field, message).
   void Validate() const;
 };
 
 // Counters and the solve-time distribution of one run (summary.json "nmpc" block).
 struct NmpcStats {
-  int solves = 0;        // NMPC solves attempted (Ipopt called or data rejected)
-  int failures = 0;      // solves whose status was not usable
-  int over_budget = 0;   // usable solves rejected for exceeding time_budget_ms
-  int fallbacks = 0;     // updates that applied the shifted previous plan
-  int safe_stops = 0;    // transitions into brake_to_stop
+  int solves = 0;       // NMPC solves attempted (Ipopt called or data rejected)
+  int failures = 0;     // solves whose status was not usable
+  int over_budget = 0;  // usable solves rejected for exceeding time_budget_ms
+  int fallbacks = 0;    // updates that applied the shifted previous plan
+  int safe_stops = 0;   // transitions into brake_to_stop
   long total_iterations = 0;
   std::array<int, 6> status_counts{};  // indexed by SolveStatus
   std::vector<double> solve_ms;        // wall time of every solve
@@ -101,11 +101,11 @@ class SrptController {
   NmpcResult last_result_;
   std::optional<PoseCommand> pose_;
   SimTime pose_time_ = 0;
-  bool pose_fresh_ = false;           // a pose arrived since the last safe stop
+  bool pose_fresh_ = false;  // a pose arrived since the last safe stop
   std::optional<SimTime> first_update_;
   std::optional<double> prev_yaw_rate_;
   SimTime prev_update_ = 0;
-  NmpcResult plan_;                   // last usable plan
+  NmpcResult plan_;  // last usable plan
   SimTime plan_time_ = 0;
   bool have_plan_ = false;
   int consecutive_failures_ = 0;

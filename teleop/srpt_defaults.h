@@ -15,7 +15,7 @@ inline constexpr double kDefaultMuCons = 0.9;
 
 // NMPC update period: 50 Hz (paper Section III: real time at 50 Hz). The NMPC's interval
 // equals it, since the warm start shifts by one interval per update: N = horizon / period.
-inline constexpr SimTime kNmpcPeriod = 20'000;                 // [us]
+inline constexpr SimTime kNmpcPeriod = 20'000;                  // [us]
 inline constexpr double kNmpcPeriodS = ToSeconds(kNmpcPeriod);  // [s]; rounds to the double 0.02
 
 }  // namespace teleopsim::teleop

@@ -19,10 +19,9 @@
 // delta_x I, exactly as with MUMPS.
 #pragma once
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <Eigen/LU>
-
 #include <vector>
 
 namespace teleopsim::teleop {
@@ -92,11 +91,11 @@ class StageRiccati {
   };
   int N_ = 0;
   Block c0_;
-  std::vector<Block> f_;  // F[k]
-  std::vector<MatX> A_, P_;                   // A_k = -F^-1 G_k; P_k, k = 0..N
-  std::vector<MatXW> B_;                      // B_k = -F^-1 L_k
-  std::vector<MatWX> K_, Mt_;                 // K_k = Rt^-1 Mt_k, Mt_k = S_k + B'P_{k+1}A
-  std::vector<Eigen::LLT<MatW>> rt_llt_;      // Rt_k = R_k + B'P_{k+1}B
+  std::vector<Block> f_;                  // F[k]
+  std::vector<MatX> A_, P_;               // A_k = -F^-1 G_k; P_k, k = 0..N
+  std::vector<MatXW> B_;                  // B_k = -F^-1 L_k
+  std::vector<MatWX> K_, Mt_;             // K_k = Rt^-1 Mt_k, Mt_k = S_k + B'P_{k+1}A
+  std::vector<Eigen::LLT<MatW>> rt_llt_;  // Rt_k = R_k + B'P_{k+1}B
   // Work vectors for Solve.
   mutable std::vector<VecX> c_, p_, x_;
   mutable std::vector<VecW> kff_, w_;

@@ -2,10 +2,9 @@
 // plain triplets of teleop/stage_kkt_map.h and answers Ipopt's AugSystemSolver interface.
 #include "teleop/stage_kkt_ipopt.h"
 
-#include <coin/IpIpoptApplication.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <coin/IpIpoptApplication.hpp>
 #include <string>
 #include <utility>
 
@@ -23,8 +22,7 @@ using Ipopt::Number;
 
 class StageKktAugSolver final : public Ipopt::AugSystemSolver {
  public:
-  StageKktAugSolver(StageLayout layout, KktSolverStats* stats)
-      : layout_(std::move(layout)), stats_(stats) {}
+  StageKktAugSolver(StageLayout layout, KktSolverStats* stats) : layout_(std::move(layout)), stats_(stats) {}
 
   bool InitializeImpl(const Ipopt::OptionsList&, const std::string&) override {
     have_factor_ = false;
@@ -34,15 +32,13 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
   }
 
   // A function-try-block: no exception may cross into Ipopt.
-  ESymSolverStatus Solve(const Ipopt::SymMatrix* W, Number W_factor, const Ipopt::Vector* D_x,
-                         Number delta_x, const Ipopt::Vector* D_s, Number delta_s,
-                         const Ipopt::Matrix* J_c, const Ipopt::Vector* D_c, Number delta_c,
-                         const Ipopt::Matrix* J_d, const Ipopt::Vector* D_d, Number delta_d,
-                         const Ipopt::Vector& rhs_x, const Ipopt::Vector& rhs_s,
-                         const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d,
+  ESymSolverStatus Solve(const Ipopt::SymMatrix* W, Number W_factor, const Ipopt::Vector* D_x, Number delta_x,
+                         const Ipopt::Vector* D_s, Number delta_s, const Ipopt::Matrix* J_c,
+                         const Ipopt::Vector* D_c, Number delta_c, const Ipopt::Matrix* J_d,
+                         const Ipopt::Vector* D_d, Number delta_d, const Ipopt::Vector& rhs_x,
+                         const Ipopt::Vector& rhs_s, const Ipopt::Vector& rhs_c, const Ipopt::Vector& rhs_d,
                          Ipopt::Vector& sol_x, Ipopt::Vector& sol_s, Ipopt::Vector& sol_c,
-                         Ipopt::Vector& sol_d, bool check_NegEVals,
-                         Index numberOfNegEVals) override try {
+                         Ipopt::Vector& sol_d, bool check_NegEVals, Index numberOfNegEVals) override try {
     if (J_c == nullptr || J_d == nullptr) return Ipopt::SYMSOLVER_FATAL_ERROR;
     const int n_x = rhs_x.Dim(), n_c = rhs_c.Dim(), n_d = rhs_d.Dim();
     if (rhs_s.Dim() != n_d) return Ipopt::SYMSOLVER_FATAL_ERROR;
@@ -57,7 +53,8 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
       if (stats_) stats_->structure_ok = map_.structured();
     }
     Key key{TagOf(W), TagOf(J_c), TagOf(J_d), TagOf(D_x), TagOf(D_s), TagOf(D_c), TagOf(D_d),
-            W, J_c, J_d, D_x, D_s, D_c, D_d, W_factor, delta_x, delta_s, delta_c, delta_d};
+            W,        J_c,        J_d,        D_x,        D_s,        D_c,        D_d,
+            W_factor, delta_x,    delta_s,    delta_c,    delta_d};
     if (!have_factor_ || !(key == key_)) {
       have_factor_ = false;
       key_ = key;
@@ -75,8 +72,7 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
       // The Riccati path needs exact equality rows (no delta_c, no D_c) and positive
       // slack curvature; Ipopt's main iterations always give that.
       use_riccati_ = map_.structured() && D_c == nullptr && D_d == nullptr && delta_c == 0.0 &&
-                     delta_d >= 0.0 &&
-                     (v.ds.empty() || *std::min_element(v.ds.begin(), v.ds.end()) > 0.0);
+                     delta_d >= 0.0 && (v.ds.empty() || *std::min_element(v.ds.begin(), v.ds.end()) > 0.0);
       if (use_riccati_) {
         const bool ok = map_.Factor(pattern_, v, delta_d);
         if (stats_) ++stats_->riccati_factorizations;
@@ -123,11 +119,11 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
     sc_.resize(n_c);
     sd_.resize(n_d);
     if (use_riccati_) {
-      map_.Solve(pattern_, values_, rx_.data(), rs_.data(), rc_.data(), rd_.data(), sx_.data(),
-                 ss_.data(), sc_.data(), sd_.data());
+      map_.Solve(pattern_, values_, rx_.data(), rs_.data(), rc_.data(), rd_.data(), sx_.data(), ss_.data(),
+                 sc_.data(), sd_.data());
     } else {
-      ldlt_.Solve(pattern_, rx_.data(), rs_.data(), rc_.data(), rd_.data(), sx_.data(),
-                  ss_.data(), sc_.data(), sd_.data());
+      ldlt_.Solve(pattern_, rx_.data(), rs_.data(), rc_.data(), rd_.data(), sx_.data(), ss_.data(),
+                  sc_.data(), sd_.data());
     }
     for (const std::vector<double>* s : {&sx_, &ss_, &sc_, &sd_})
       for (double x : *s)
@@ -167,8 +163,8 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
 
   // Reads the triplet structure (Ipopt's triplets are 1-based) once per structure and lets
   // the stage map derive the stage blocks from it.
-  void Analyse(const Ipopt::SymMatrix* W, const Ipopt::Matrix& J_c, const Ipopt::Matrix& J_d,
-               int n_x, int n_c, int n_d) {
+  void Analyse(const Ipopt::SymMatrix* W, const Ipopt::Matrix& J_c, const Ipopt::Matrix& J_d, int n_x,
+               int n_c, int n_d) {
     AugSystemPattern& p = pattern_;
     p.n_x = n_x;
     p.n_c = n_c;
@@ -240,9 +236,7 @@ struct StageKktPlugin::Impl {};
 
 bool StageKktPlugin::Available() { return false; }
 
-std::unique_ptr<StageKktPlugin> StageKktPlugin::Create(StageLayout, KktSolverStats*) {
-  return nullptr;
-}
+std::unique_ptr<StageKktPlugin> StageKktPlugin::Create(StageLayout, KktSolverStats*) { return nullptr; }
 
 Ipopt::ApplicationReturnStatus StageKktPlugin::Optimize(Ipopt::IpoptApplication&,
                                                         const Ipopt::SmartPtr<Ipopt::NLP>&) {

@@ -15,10 +15,9 @@
 // with any other version Create() returns nullptr (the caller keeps Ipopt's MUMPS path).
 #pragma once
 
-#include <memory>
-
 #include <coin/IpReturnCodes.hpp>
 #include <coin/IpSmartPtr.hpp>
+#include <memory>
 
 #include "teleop/stage_kkt_map.h"
 

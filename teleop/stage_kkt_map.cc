@@ -10,12 +10,18 @@ namespace teleopsim::teleop {
 
 double* StageKktMap::Ptr(const Dest& d) {
   switch (d.which) {
-    case kH: return sys_.H[d.blk].data();
-    case kHN: return sys_.HN.data();
-    case kC0: return sys_.C0.data();
-    case kG: return sys_.G[d.blk].data();
-    case kF: return sys_.F[d.blk].data();
-    default: return sys_.L[d.blk].data();
+    case kH:
+      return sys_.H[d.blk].data();
+    case kHN:
+      return sys_.HN.data();
+    case kC0:
+      return sys_.C0.data();
+    case kG:
+      return sys_.G[d.blk].data();
+    case kF:
+      return sys_.F[d.blk].data();
+    default:
+      return sys_.L[d.blk].data();
   }
 }
 
@@ -105,8 +111,10 @@ bool StageKktMap::Factor(const AugSystemPattern& p, const AugSystemValues& v, do
   }
   for (int j = 0; j < p.n_x; ++j) {
     const int z = layout_.z_index[j], k = Stage(z), l = Local(z);
-    if (k < N) sys_.H[k](l, l) += v.dx[j];
-    else sys_.HN(l, l) += v.dx[j];
+    if (k < N)
+      sys_.H[k](l, l) += v.dx[j];
+    else
+      sys_.HN(l, l) += v.dx[j];
   }
   for (std::size_t e = 0; e < c_dst_.size(); ++e) Ptr(c_dst_[e])[c_dst_[e].off] += v.c[e];
   drow_.assign(static_cast<std::size_t>(p.n_d) * kZ, 0.0);
@@ -127,8 +135,8 @@ bool StageKktMap::Factor(const AugSystemPattern& p, const AugSystemValues& v, do
 }
 
 void StageKktMap::Solve(const AugSystemPattern& p, const AugSystemValues& v, const double* rx,
-                        const double* rs, const double* rc, const double* rd, double* sx,
-                        double* ss, double* sc, double* sd) {
+                        const double* rs, const double* rc, const double* rd, double* sx, double* ss,
+                        double* sc, double* sd) {
   const int N = layout_.N;
   r_.assign(Riccati::NumZ(N), 0.0);
   b_.assign(Riccati::NumY(N), 0.0);
@@ -157,8 +165,8 @@ void StageKktMap::Solve(const AugSystemPattern& p, const AugSystemValues& v, con
 // AugSystemLdlt
 // ------------------------------------------------------------------------------------------
 
-bool AugSystemLdlt::Factor(const AugSystemPattern& p, const AugSystemValues& v,
-                           const std::vector<double>& dc, const std::vector<double>& dd) {
+bool AugSystemLdlt::Factor(const AugSystemPattern& p, const AugSystemValues& v, const std::vector<double>& dc,
+                           const std::vector<double>& dd) {
   const int n_x = p.n_x, n_c = p.n_c, n_d = p.n_d;
   const int ox = 0, os = n_x, oc = n_x + n_d, od = n_x + n_d + n_c;
   const int dim = od + n_d;
@@ -195,9 +203,8 @@ bool AugSystemLdlt::Factor(const AugSystemPattern& p, const AugSystemValues& v,
   return true;
 }
 
-void AugSystemLdlt::Solve(const AugSystemPattern& p, const double* rx, const double* rs,
-                          const double* rc, const double* rd, double* sx, double* ss, double* sc,
-                          double* sd) const {
+void AugSystemLdlt::Solve(const AugSystemPattern& p, const double* rx, const double* rs, const double* rc,
+                          const double* rd, double* sx, double* ss, double* sc, double* sd) const {
   const int n_x = p.n_x, n_c = p.n_c, n_d = p.n_d;
   const int os = n_x, oc = n_x + n_d, od = n_x + n_d + n_c;
   Eigen::VectorXd rhs(od + n_d);

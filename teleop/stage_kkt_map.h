@@ -25,7 +25,6 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -45,9 +44,9 @@ struct StageLayout {
 struct KktSolverStats {
   std::int64_t riccati_factorizations = 0;
   std::int64_t riccati_not_positive_definite = 0;  // reported to Ipopt as wrong inertia
-  std::int64_t general_factorizations = 0;  // regularised / restoration systems (sparse LDL')
-  std::int64_t solves = 0;                  // right-hand sides
-  bool structure_ok = false;                // Ipopt's matrices matched StageLayout
+  std::int64_t general_factorizations = 0;         // regularised / restoration systems (sparse LDL')
+  std::int64_t solves = 0;                         // right-hand sides
+  bool structure_ok = false;                       // Ipopt's matrices matched StageLayout
 };
 
 // The sparsity of the augmented system: 0-based (row, column) triplets of W (one triangle;
@@ -59,9 +58,9 @@ struct AugSystemPattern {
 
 // The values of one augmented system, in the pattern's triplet order.
 struct AugSystemValues {
-  double w_factor = 1.0;                // W enters as w_factor * W
-  std::vector<double> w, c, d;          // W, J_c, J_d entries
-  std::vector<double> dx, ds;           // diagonals D_x + delta_x, D_s + delta_s
+  double w_factor = 1.0;        // W enters as w_factor * W
+  std::vector<double> w, c, d;  // W, J_c, J_d entries
+  std::vector<double> dx, ds;   // diagonals D_x + delta_x, D_s + delta_s
 };
 
 class StageKktMap {
@@ -75,14 +74,14 @@ class StageKktMap {
   bool structured() const { return structured_; }
 
   // Eliminates the inequality rows (equations above), assembles the stage system and
-  // factorises it (the pattern given to Analyse). False if a Riccati block is not positive definite (wrong inertia) or a
-  // dynamics block is singular. Needs structured() and every ds > 0.
+  // factorises it (the pattern given to Analyse). False if a Riccati block is not positive definite (wrong
+  // inertia) or a dynamics block is singular. Needs structured() and every ds > 0.
   bool Factor(const AugSystemPattern& pattern, const AugSystemValues& values, double delta_d);
 
   // With the last successful Factor (same pattern and values): r_* in, solution out (Ipopt's order).
   void Solve(const AugSystemPattern& pattern, const AugSystemValues& values, const double* rx,
-             const double* rs, const double* rc, const double* rd, double* sx, double* ss,
-             double* sc, double* sd);
+             const double* rs, const double* rc, const double* rd, double* sx, double* ss, double* sc,
+             double* sd);
 
  private:
   // Entry e of a triplet list goes to matrix `which` of block `blk` at column-major offset
@@ -102,7 +101,7 @@ class StageKktMap {
   Riccati::System sys_;
   Riccati riccati_;
   std::vector<Dest> w_dst_, c_dst_;
-  std::vector<int> c_y_, d_stage_;   // y position of each equality row; stage of each d row
+  std::vector<int> c_y_, d_stage_;    // y position of each equality row; stage of each d row
   std::vector<double> drow_, gamma_;  // dense J_d rows over their stage; gamma per row
   std::vector<double> r_, b_, z_, y_;
 };

@@ -10,13 +10,15 @@
 namespace teleopsim::teleop {
 void StanleyParams::Check() const {
   TELEOPSIM_CHECK(k > 0 && std::isfinite(k), "StanleyParams.k must be > 0");
-  TELEOPSIM_CHECK(steer_max_rad > 0 && steer_max_rad < std::numbers::pi / 2, "StanleyParams.steer_max_rad in (0, pi/2)");
+  TELEOPSIM_CHECK(steer_max_rad > 0 && steer_max_rad < std::numbers::pi / 2,
+                  "StanleyParams.steer_max_rad in (0, pi/2)");
   TELEOPSIM_CHECK(lf_m >= 0, "StanleyParams.lf_m must be >= 0");
   TELEOPSIM_CHECK(speed_floor_mps > 0, "StanleyParams.speed_floor_mps must be > 0");
   TELEOPSIM_CHECK(search_window_m > 0, "StanleyParams.search_window_m must be > 0");
 }
 
-StanleyOperator::StanleyOperator(const ReferencePath* path, StanleyParams params) : path_(path), params_(params) {
+StanleyOperator::StanleyOperator(const ReferencePath* path, StanleyParams params)
+    : path_(path), params_(params) {
   TELEOPSIM_CHECK(path_ != nullptr && path_->Samples().size() >= 2, "StanleyOperator needs a reference path");
   params_.Check();
 }

@@ -27,9 +27,9 @@
 namespace teleopsim::teleop {
 
 struct StanleyParams {
-  double k = 0.7;                                      // gain of atan(k e / V) [1/s] (paper: 0.7)
-  double steer_max_rad = DegToRad(25.0);  // delta_max = 25 deg (paper eq. constraints)
-  double lf_m = vehicle::paper_table1::kLfM;           // CG -> front axle [m] (paper Table I)
+  double k = 0.7;                             // gain of atan(k e / V) [1/s] (paper: 0.7)
+  double steer_max_rad = DegToRad(25.0);      // delta_max = 25 deg (paper eq. constraints)
+  double lf_m = vehicle::paper_table1::kLfM;  // CG -> front axle [m] (paper Table I)
   // At 1 m/s an error of 1 m already asks for atan(0.7) = 35 deg, beyond delta_max, so the
   // floor changes nothing above it; below, it keeps the command finite and continuous.
   double speed_floor_mps = 1.0;

@@ -16,8 +16,8 @@ std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   return SteerCommand{now, stanley_.Steer(*latest_), v_ref_mps_};
 }
 
-SmithStation::SmithStation(const ReferencePath* reference, const StanleyParams& stanley, SmithPredictor predictor,
-                           double v_ref_mps)
+SmithStation::SmithStation(const ReferencePath* reference, const StanleyParams& stanley,
+                           SmithPredictor predictor, double v_ref_mps)
     : stanley_(reference, stanley), smith_(std::move(predictor)), v_ref_mps_(v_ref_mps) {}
 
 void SmithStation::OnFrame(SimTime, const StateFrame& frame) {

@@ -19,12 +19,12 @@
 #include <optional>
 #include <vector>
 
+#include "common/sim_time.h"
 #include "teleop/messages.h"
 #include "teleop/path.h"
 #include "teleop/pose_selector.h"
 #include "teleop/smith.h"
 #include "teleop/stanley.h"
-#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

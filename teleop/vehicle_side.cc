@@ -30,11 +30,14 @@ SrptVehicleSide::SrptVehicleSide(std::unique_ptr<SrptController> controller, dou
 
 void SrptVehicleSide::OnMessage(SimTime now, const UplinkMessage& message) {
   const auto* p = std::get_if<PoseCommand>(&message);
-  TELEOPSIM_CHECK(p != nullptr, "SrptVehicleSide received a steer command: the mode factory paired the wrong blocks");
+  TELEOPSIM_CHECK(p != nullptr,
+                  "SrptVehicleSide received a steer command: the mode factory paired the wrong blocks");
   controller_->OnPose(now, *p);
 }
 
-void SrptVehicleSide::Update(SimTime now, const vehicle::CarState& local) { command_ = controller_->Update(now, local); }
+void SrptVehicleSide::Update(SimTime now, const vehicle::CarState& local) {
+  command_ = controller_->Update(now, local);
+}
 
 std::optional<NmpcReport> SrptVehicleSide::Nmpc() const {
   return NmpcReport{controller_->Stats(), controller_->KktSolverName()};

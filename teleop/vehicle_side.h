@@ -17,10 +17,10 @@
 #include <optional>
 #include <string>
 
+#include "common/sim_time.h"
 #include "teleop/messages.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/car.h"
-#include "common/sim_time.h"
 
 namespace teleopsim::teleop {
 

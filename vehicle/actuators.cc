@@ -23,9 +23,7 @@ double SteerActuator::StepAngle(double dt, double target_rad) {
 }
 
 double SteerActuator::StepRate(double dt, double rate_cmd_radps) {
-  const double rate = std::isfinite(rate_cmd_radps)
-                          ? std::clamp(rate_cmd_radps, -rate_max_, rate_max_)
-                          : 0.0;
+  const double rate = std::isfinite(rate_cmd_radps) ? std::clamp(rate_cmd_radps, -rate_max_, rate_max_) : 0.0;
   return Apply(dt, rate);
 }
 
@@ -46,8 +44,7 @@ double MaxDriveTorque(const VehicleParams& p, double speed_mps) {
   return std::min(p.max_drive_torque_nm, power_torque);
 }
 
-WheelTorques DistributeTorques(const VehicleParams& p, double drive_nm, double brake_nm,
-                               double speed_mps) {
+WheelTorques DistributeTorques(const VehicleParams& p, double drive_nm, double brake_nm, double speed_mps) {
   WheelTorques t;
   const double drive = std::clamp(drive_nm, 0.0, MaxDriveTorque(p, speed_mps));
   const double brake = std::clamp(brake_nm, 0.0, p.max_brake_torque_nm);

@@ -51,7 +51,6 @@ double MaxDriveTorque(const VehicleParams& p, double speed_mps);
 
 // drive_nm >= 0 at the front axle (split 1/2 : 1/2), brake_nm >= 0 in total (split by
 // brake_bias_front). Both are clamped to the vehicle's limits (max torque, power at speed).
-WheelTorques DistributeTorques(const VehicleParams& p, double drive_nm, double brake_nm,
-                               double speed_mps);
+WheelTorques DistributeTorques(const VehicleParams& p, double drive_nm, double brake_nm, double speed_mps);
 
 }  // namespace teleopsim::vehicle

@@ -8,9 +8,8 @@
 //
 // Works nested (AutoDiffScalar of AutoDiffScalar) for the NMPC's second-order Hessian mode:
 // the scalar type of the derivative vector is itself an AutoDiffScalar then.
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace Eigen {

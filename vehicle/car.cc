@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/errors.h"
 #include "vehicle/actuators.h"
 #include "vehicle/cruise.h"
-#include "common/errors.h"
 
 namespace teleopsim::vehicle {
 
@@ -30,8 +30,7 @@ void ApplySlipControl(const Plant14& plant, const P14Vector& x, double delta, do
   if (t->drive[kFL] > 0.0 || t->drive[kFR] > 0.0) {
     const double slip = std::max(plant.WheelSlip(x, kFL, delta, kSlipFloorMps),
                                  plant.WheelSlip(x, kFR, delta, kSlipFloorMps));
-    const double f =
-        std::clamp(1.0 - (slip - p.tcs_slip_threshold) / p.tcs_slip_band, 0.0, 1.0);
+    const double f = std::clamp(1.0 - (slip - p.tcs_slip_threshold) / p.tcs_slip_band, 0.0, 1.0);
     t->drive[kFL] *= f;
     t->drive[kFR] *= f;
   }
@@ -53,8 +52,7 @@ void ApplySlipControl(const Plant14& plant, const P14Vector& x, double delta, do
 
 struct Car::Impl {
   Impl(const VehicleParams& p, double x, double y, double yaw, double speed)
-      : plant(p), state(plant.Equilibrium(x, y, yaw, speed)), steer(p),
-        cruise(p, plant.EffectiveMass()) {
+      : plant(p), state(plant.Equilibrium(x, y, yaw, speed)), steer(p), cruise(p, plant.EffectiveMass()) {
     PlantInput u;
     plant.Derivative(state, u, 0.0, &scratch, &out);
   }
@@ -93,9 +91,8 @@ bool Car::Step(double dt, const CarCommand& cmd, const Environment& env) {
   u.wind_y = wind.y();
 
   u.steer = m.steer.angle();
-  u.steer_rate = cmd.steer_mode == CarCommand::SteerMode::kAngle
-                     ? m.steer.StepAngle(dt, cmd.steer_angle_rad)
-                     : m.steer.StepRate(dt, cmd.steer_rate_radps);
+  u.steer_rate = cmd.steer_mode == CarCommand::SteerMode::kAngle ? m.steer.StepAngle(dt, cmd.steer_angle_rad)
+                                                                 : m.steer.StepRate(dt, cmd.steer_rate_radps);
 
   const double v = x[kVx];
   LongitudinalOutput lon;
@@ -110,8 +107,7 @@ bool Car::Step(double dt, const CarCommand& cmd, const Environment& env) {
   }
   // The engine turns with the driven wheels (open differential: their mean), so its power
   // limit applies at that speed, not at the body's.
-  const double wheel_speed =
-      0.5 * p.tyre_rolling_radius_m * (x[kOmega0] + x[kOmega0 + 1]);  // FL, FR
+  const double wheel_speed = 0.5 * p.tyre_rolling_radius_m * (x[kOmega0] + x[kOmega0 + 1]);  // FL, FR
   WheelTorques t = DistributeTorques(p, lon.drive_nm, lon.brake_nm, std::max(v, wheel_speed));
   ApplySlipControl(m.plant, x, u.steer, dt, &m.abs_factor, &t);
   u.drive_torque = t.drive;

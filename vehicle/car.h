@@ -32,19 +32,19 @@ struct CarCommand {
   // kTorque bypasses the cruise controller and applies these torques (clamped to limits).
   enum class LongitudinalMode { kCruise, kTorque };
   LongitudinalMode longitudinal_mode = LongitudinalMode::kCruise;
-  double drive_torque_nm = 0.0;   // kTorque: front-axle drive torque (>= 0)
-  double brake_torque_nm = 0.0;   // kTorque: total brake torque (>= 0), split by brake bias
+  double drive_torque_nm = 0.0;  // kTorque: front-axle drive torque (>= 0)
+  double brake_torque_nm = 0.0;  // kTorque: total brake torque (>= 0), split by brake bias
 };
 
 struct CarState {
-  double x = 0, y = 0, yaw = 0;   // CG position [m] and yaw [rad], world frame (x east, CCW)
-  double vx = 0, vy = 0;          // CG velocity in the body frame [m/s]
-  double yaw_rate = 0;            // [rad/s]
-  double ax = 0, ay = 0;          // CG acceleration in the body frame [m/s^2] (incl. centripetal)
-  double steer = 0;               // road-wheel steer angle [rad]
-  double steer_rate = 0;          // [rad/s]
-  double speed() const;           // |v| [m/s]
-  double beta() const;            // side-slip angle atan2(vy, vx) [rad], 0 at standstill
+  double x = 0, y = 0, yaw = 0;  // CG position [m] and yaw [rad], world frame (x east, CCW)
+  double vx = 0, vy = 0;         // CG velocity in the body frame [m/s]
+  double yaw_rate = 0;           // [rad/s]
+  double ax = 0, ay = 0;         // CG acceleration in the body frame [m/s^2] (incl. centripetal)
+  double steer = 0;              // road-wheel steer angle [rad]
+  double steer_rate = 0;         // [rad/s]
+  double speed() const;          // |v| [m/s]
+  double beta() const;           // side-slip angle atan2(vy, vx) [rad], 0 at standstill
 };
 
 class Car {

@@ -8,9 +8,9 @@
 
 namespace teleopsim::vehicle {
 namespace {
-constexpr double kStandstillMps = 0.1;   // below this the car counts as stopped
-constexpr double kRefZeroMps = 0.05;     // a reference below this asks for standstill
-constexpr double kRollingBlendMps = 0.5; // tanh blend of the rolling-resistance feed-forward
+constexpr double kStandstillMps = 0.1;    // below this the car counts as stopped
+constexpr double kRefZeroMps = 0.05;      // a reference below this asks for standstill
+constexpr double kRollingBlendMps = 0.5;  // tanh blend of the rolling-resistance feed-forward
 }  // namespace
 
 CruiseController::CruiseController(const VehicleParams& p, double effective_mass_kg)
@@ -23,8 +23,8 @@ double CruiseController::ResistanceForce(double v) const {
 
 LongitudinalOutput CruiseController::Hold() const {
   LongitudinalOutput out;
-  out.brake_nm = std::min(p_.max_brake_torque_nm,
-                          m_eff_ * p_.safe_stop_decel_mps2 * p_.tyre_rolling_radius_m);
+  out.brake_nm =
+      std::min(p_.max_brake_torque_nm, m_eff_ * p_.safe_stop_decel_mps2 * p_.tyre_rolling_radius_m);
   return out;
 }
 

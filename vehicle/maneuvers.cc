@@ -6,23 +6,22 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
-#include <nlohmann/json.hpp>
-
-#include "vehicle/actuators.h"
-#include "vehicle/car.h"
 #include "common/errors.h"
 #include "common/units.h"
+#include "vehicle/actuators.h"
+#include "vehicle/car.h"
 #include "vehicle/single_track.h"
 
 namespace teleopsim::vehicle {
 namespace {
 
-constexpr double kDt = 1e-3;          // plant step [s]
-constexpr int kSampleEvery = 10;      // series at 100 Hz
+constexpr double kDt = 1e-3;      // plant step [s]
+constexpr int kSampleEvery = 10;  // series at 100 Hz
 constexpr double kG = 9.81;
-constexpr double kStoppedMps = 1e-3;  // coast-down stop threshold
+constexpr double kStoppedMps = 1e-3;              // coast-down stop threshold
 constexpr const char* kCmdLine = "command line";  // InputError "file" for CLI options
 
 // A vehicle the manoeuvres can drive: the 14-dof Car, or the single-track model behind the
@@ -38,9 +37,7 @@ class ManeuverVehicle {
 class Car14 final : public ManeuverVehicle {
  public:
   Car14(const VehicleParams& p, double v) : car_(p, 0, 0, 0, v) {}
-  bool Step(const CarCommand& cmd, const Environment& env) override {
-    return car_.Step(kDt, cmd, env);
-  }
+  bool Step(const CarCommand& cmd, const Environment& env) override { return car_.Step(kDt, cmd, env); }
   CarState State() const override { return car_.State(); }
   double AeroSideForce() const override { return car_.outputs().aero_fy; }
   const Car& car() const { return car_; }
@@ -80,8 +77,7 @@ class SingleTrack final : public ManeuverVehicle {
     } else if (cmd.longitudinal_mode == CarCommand::LongitudinalMode::kTorque) {
       const double f = (cmd.drive_torque_nm - cmd.brake_torque_nm) / p_.tyre_rolling_radius_m;
       a = v > 0.0 || f > 0.0
-              ? (f - p_.rolling_resistance * p_.mass_kg * kG - p_.aero_drag_n_per_mps2 * v * v) /
-                    p_.mass_kg
+              ? (f - p_.rolling_resistance * p_.mass_kg * kG - p_.aero_drag_n_per_mps2 * v * v) / p_.mass_kg
               : 0.0;
     } else {
       a = std::clamp(cmd.accel_ff_mps2 + p_.cruise_kp_per_s * (cmd.speed_ref_mps - v),
@@ -157,8 +153,7 @@ std::unique_ptr<ManeuverVehicle> MakeVehicle(const ManeuverOptions& o, double v)
 // Runs the vehicle for n steps with the command produced by cmd_at(step, state), recording
 // the series. Returns false (and marks the result non-finite) on a non-finite state.
 template <class CmdFn, class Env>
-bool Drive(ManeuverVehicle& veh, const Env& env, int n, double t0, CmdFn cmd_at,
-           ManeuverResult* res) {
+bool Drive(ManeuverVehicle& veh, const Env& env, int n, double t0, CmdFn cmd_at, ManeuverResult* res) {
   for (int k = 0; k < n; ++k) {
     const CarCommand cmd = cmd_at(k, veh.State());
     if (!veh.Step(cmd, env)) {
@@ -167,8 +162,8 @@ bool Drive(ManeuverVehicle& veh, const Env& env, int n, double t0, CmdFn cmd_at,
     }
     if ((k + 1) % kSampleEvery == 0) {
       const CarState s = veh.State();
-      res->series.push_back({t0 + (k + 1) * kDt, s.x, s.y, s.yaw, s.vx, s.vy, s.yaw_rate, s.ax,
-                             s.ay, s.steer, s.speed()});
+      res->series.push_back(
+          {t0 + (k + 1) * kDt, s.x, s.y, s.yaw, s.vx, s.vy, s.yaw_rate, s.ax, s.ay, s.steer, s.speed()});
     }
   }
   return true;
@@ -188,9 +183,7 @@ double MeanOver(const std::vector<ManeuverSample>& s, double t_from, double t_to
 }
 
 // Linear bicycle steer for a_y at speed v (neutral estimate L a_y / V^2).
-double NeutralSteer(const VehicleParams& p, double v, double ay) {
-  return (p.lf_m + p.lr_m) * ay / (v * v);
-}
+double NeutralSteer(const VehicleParams& p, double v, double ay) { return (p.lf_m + p.lr_m) * ay / (v * v); }
 
 void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
   auto veh = MakeVehicle(o, v);
@@ -203,16 +196,17 @@ void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
   std::vector<double> r_k, d_k;
   r_k.reserve(n);
   d_k.reserve(n);
-  Drive(*veh, env, n, 0.0,
-        [&](int k, const CarState& s) {
-          r_k.push_back(s.yaw_rate);  // state at t = k dt
-          d_k.push_back(s.steer);
-          CarCommand c;
-          c.speed_ref_mps = v;
-          c.steer_angle_rad = k * kDt >= kT0 ? delta : 0.0;
-          return c;
-        },
-        res);
+  Drive(
+      *veh, env, n, 0.0,
+      [&](int k, const CarState& s) {
+        r_k.push_back(s.yaw_rate);  // state at t = k dt
+        d_k.push_back(s.steer);
+        CarCommand c;
+        c.speed_ref_mps = v;
+        c.steer_angle_rad = k * kDt >= kT0 ? delta : 0.0;
+        return c;
+      },
+      res);
   const double t_end = kT0 + kHold;
   const double r_ss = MeanOver(res->series, t_end - 1.0, t_end, &ManeuverSample::yaw_rate_radps);
   const double d_ss = MeanOver(res->series, t_end - 1.0, t_end, &ManeuverSample::steer_rad);
@@ -230,8 +224,7 @@ void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
   res->metrics["steer_deg"] = d_ss / kRadPerDeg;
   res->metrics["yaw_rate_ss_radps"] = r_ss;
   res->metrics["yaw_rate_gain_per_s"] = r_ss / d_ss;
-  res->metrics["lateral_accel_ss_mps2"] =
-      MeanOver(res->series, t_end - 1.0, t_end, &ManeuverSample::ay_mps2);
+  res->metrics["lateral_accel_ss_mps2"] = MeanOver(res->series, t_end - 1.0, t_end, &ManeuverSample::ay_mps2);
   res->metrics["response_time_s"] = t90 - t50;
   res->metrics["peak_response_time_s"] = t_peak - t50;
   res->metrics["yaw_rate_overshoot"] = r_peak / r_ss - 1.0;
@@ -239,8 +232,8 @@ void StepSteer(const ManeuverOptions& o, double v, ManeuverResult* res) {
 
 void SteadyCircle(const ManeuverOptions& o, double v_max, ManeuverResult* res) {
   const double kRadius = o.circle_radius_m;  // ISO 4138: >= 30 m; 40 m default
-  constexpr double kLevel = 12.0;      // s per speed level
-  constexpr double kLinearAy = 4.0;    // fit range [m/s^2]
+  constexpr double kLevel = 12.0;            // s per speed level
+  constexpr double kLinearAy = 4.0;          // fit range [m/s^2]
   const VehicleParams& p = o.params;
   const double L = p.lf_m + p.lr_m;
   const UniformEnvironment env(o.mu);
@@ -265,16 +258,17 @@ void SteadyCircle(const ManeuverOptions& o, double v_max, ManeuverResult* res) {
   for (const double ay_level : levels) {
     const double v = std::sqrt(ay_level * kRadius);
     const int n = static_cast<int>(kLevel / kDt);
-    if (!Drive(*veh, env, n, t0,
-               [&](int, const CarState& s) {
-                 const double vs = std::max(s.speed(), 1.0);
-                 integral += kDt * ki * (1.0 / kRadius - s.yaw_rate / vs);
-                 CarCommand c;
-                 c.speed_ref_mps = v;
-                 c.steer_angle_rad = L / kRadius + integral;
-                 return c;
-               },
-               res)) {
+    if (!Drive(
+            *veh, env, n, t0,
+            [&](int, const CarState& s) {
+              const double vs = std::max(s.speed(), 1.0);
+              integral += kDt * ki * (1.0 / kRadius - s.yaw_rate / vs);
+              CarCommand c;
+              c.speed_ref_mps = v;
+              c.steer_angle_rad = L / kRadius + integral;
+              return c;
+            },
+            res)) {
       return;
     }
     t0 += kLevel;
@@ -321,14 +315,15 @@ void SineDwell(const ManeuverOptions& o, double v, ManeuverResult* res) {
   auto veh = MakeVehicle(o, v);
   const UniformEnvironment env(o.mu);
   const double t_total = kT0 + t_end_steer + 3.0;
-  Drive(*veh, env, static_cast<int>(t_total / kDt), 0.0,
-        [&](int k, const CarState&) {
-          CarCommand c;
-          c.speed_ref_mps = v;
-          c.steer_angle_rad = steer_at(k * kDt - kT0);
-          return c;
-        },
-        res);
+  Drive(
+      *veh, env, static_cast<int>(t_total / kDt), 0.0,
+      [&](int k, const CarState&) {
+        CarCommand c;
+        c.speed_ref_mps = v;
+        c.steer_angle_rad = steer_at(k * kDt - kT0);
+        return c;
+      },
+      res);
   double r_peak = 0.0, ay_peak = 0.0, r_1 = NAN, r_175 = NAN, y_107 = NAN;
   const double t_cos = kT0 + t_end_steer;  // completion of steer
   for (const ManeuverSample& s : res->series) {
@@ -356,7 +351,9 @@ void CoastDown(const ManeuverOptions& o, double v0, ManeuverResult* res) {
   double t_stop = NAN, x_stop = NAN;
   const int n = static_cast<int>(kMaxS / kDt);
   for (int k = 0; k < n; ++k) {
-    if (!Drive(*veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res)) return;
+    if (!Drive(
+            *veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res))
+      return;
     if (veh->State().vx < kStoppedMps) {
       t_stop = (k + 1) * kDt;
       x_stop = veh->State().x;
@@ -373,8 +370,7 @@ void CoastDown(const ManeuverOptions& o, double v0, ManeuverResult* res) {
   res->metrics["stop_time_s"] = t_stop;
   res->metrics["stop_distance_m"] = x_stop;
   if (cA > 0.0 && F > 0.0) {
-    res->metrics["closed_form_stop_time_s"] =
-        m_eff / std::sqrt(F * cA) * std::atan(v0 * std::sqrt(cA / F));
+    res->metrics["closed_form_stop_time_s"] = m_eff / std::sqrt(F * cA) * std::atan(v0 * std::sqrt(cA / F));
     res->metrics["closed_form_stop_distance_m"] = m_eff / (2 * cA) * std::log(1 + cA * v0 * v0 / F);
   }
   res->metrics["effective_mass_kg"] = m_eff;
@@ -387,7 +383,9 @@ void Standstill(const ManeuverOptions& o, ManeuverResult* res) {
   c.longitudinal_mode = CarCommand::LongitudinalMode::kTorque;  // no brake: the tyres hold it
   double max_drift = 0.0, max_speed = 0.0;
   for (int k = 0; k < 10000; ++k) {
-    if (!Drive(*veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res)) return;
+    if (!Drive(
+            *veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res))
+      return;
     const CarState s = veh->State();
     max_drift = std::max(max_drift, std::hypot(s.x, s.y));
     max_speed = std::max(max_speed, s.speed());
@@ -411,7 +409,9 @@ void Crosswind(const ManeuverOptions& o, double v, ManeuverResult* res) {
   c.speed_ref_mps = v;
   c.steer_angle_rad = 0.0;
   for (int k = 0; k < n; ++k) {
-    if (!Drive(veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res)) return;
+    if (!Drive(
+            veh, env, 1, k * kDt, [&](int, const CarState&) { return c; }, res))
+      return;
     const CarState s = veh.State();
     if (std::isnan(t_enter) && s.x >= kX0 - kEdge) t_enter = (k + 1) * kDt;
     if (!std::isnan(t_enter) && (k + 1) * kDt <= t_enter + 5.0) {
@@ -432,9 +432,9 @@ void Crosswind(const ManeuverOptions& o, double v, ManeuverResult* res) {
 
 ManeuverType ParseManeuverType(const std::string& name) {
   static const std::map<std::string, ManeuverType> kNames = {
-      {"step-steer", ManeuverType::kStepSteer},   {"steady-circle", ManeuverType::kSteadyCircle},
-      {"sine-dwell", ManeuverType::kSineDwell},   {"coast-down", ManeuverType::kCoastDown},
-      {"standstill", ManeuverType::kStandstill},  {"crosswind", ManeuverType::kCrosswind}};
+      {"step-steer", ManeuverType::kStepSteer},  {"steady-circle", ManeuverType::kSteadyCircle},
+      {"sine-dwell", ManeuverType::kSineDwell},  {"coast-down", ManeuverType::kCoastDown},
+      {"standstill", ManeuverType::kStandstill}, {"crosswind", ManeuverType::kCrosswind}};
   const auto it = kNames.find(name);
   if (it == kNames.end()) {
     throw InputError(kCmdLine, "--type",
@@ -453,12 +453,18 @@ ManeuverModel ParseManeuverModel(const std::string& name) {
 
 std::string ManeuverTypeName(ManeuverType t) {
   switch (t) {
-    case ManeuverType::kStepSteer: return "step-steer";
-    case ManeuverType::kSteadyCircle: return "steady-circle";
-    case ManeuverType::kSineDwell: return "sine-dwell";
-    case ManeuverType::kCoastDown: return "coast-down";
-    case ManeuverType::kStandstill: return "standstill";
-    case ManeuverType::kCrosswind: return "crosswind";
+    case ManeuverType::kStepSteer:
+      return "step-steer";
+    case ManeuverType::kSteadyCircle:
+      return "steady-circle";
+    case ManeuverType::kSineDwell:
+      return "sine-dwell";
+    case ManeuverType::kCoastDown:
+      return "coast-down";
+    case ManeuverType::kStandstill:
+      return "standstill";
+    case ManeuverType::kCrosswind:
+      return "crosswind";
   }
   return "?";
 }
@@ -475,10 +481,16 @@ ManeuverResult RunManeuver(const ManeuverOptions& o) {
     switch (o.type) {
       case ManeuverType::kStepSteer:
       case ManeuverType::kSineDwell:
-      case ManeuverType::kSteadyCircle: speed_kmh = 80.0; break;  // ISO 7401 / FMVSS 126
+      case ManeuverType::kSteadyCircle:
+        speed_kmh = 80.0;
+        break;  // ISO 7401 / FMVSS 126
       case ManeuverType::kCoastDown:
-      case ManeuverType::kCrosswind: speed_kmh = 20.0; break;  // the paper's cruise speed
-      case ManeuverType::kStandstill: speed_kmh = 0.0; break;
+      case ManeuverType::kCrosswind:
+        speed_kmh = 20.0;
+        break;  // the paper's cruise speed
+      case ManeuverType::kStandstill:
+        speed_kmh = 0.0;
+        break;
     }
   }
   if (!std::isfinite(speed_kmh) || speed_kmh > 250.0) {
@@ -500,18 +512,29 @@ ManeuverResult RunManeuver(const ManeuverOptions& o) {
   res.mu = o.mu;
   const double v = KmhToMps(speed_kmh);
   switch (o.type) {
-    case ManeuverType::kStepSteer: StepSteer(o, v, &res); break;
-    case ManeuverType::kSteadyCircle: SteadyCircle(o, v, &res); break;
-    case ManeuverType::kSineDwell: SineDwell(o, v, &res); break;
-    case ManeuverType::kCoastDown: CoastDown(o, v, &res); break;
-    case ManeuverType::kStandstill: Standstill(o, &res); break;
-    case ManeuverType::kCrosswind: Crosswind(o, v, &res); break;
+    case ManeuverType::kStepSteer:
+      StepSteer(o, v, &res);
+      break;
+    case ManeuverType::kSteadyCircle:
+      SteadyCircle(o, v, &res);
+      break;
+    case ManeuverType::kSineDwell:
+      SineDwell(o, v, &res);
+      break;
+    case ManeuverType::kCoastDown:
+      CoastDown(o, v, &res);
+      break;
+    case ManeuverType::kStandstill:
+      Standstill(o, &res);
+      break;
+    case ManeuverType::kCrosswind:
+      Crosswind(o, v, &res);
+      break;
   }
   return res;
 }
 
-void WriteManeuverResult(const ManeuverResult& r, const std::string& vehicle_name,
-                         const std::string& dir) {
+void WriteManeuverResult(const ManeuverResult& r, const std::string& vehicle_name, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, "--out", "cannot create directory: " + ec.message());
@@ -522,9 +545,9 @@ void WriteManeuverResult(const ManeuverResult& r, const std::string& vehicle_nam
     csv << "t_s,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,ax_mps2,ay_mps2,steer_rad,speed_mps\n";
     csv.precision(9);
     for (const ManeuverSample& s : r.series) {
-      csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << ',' << s.vx_mps << ','
-          << s.vy_mps << ',' << s.yaw_rate_radps << ',' << s.ax_mps2 << ',' << s.ay_mps2 << ','
-          << s.steer_rad << ',' << s.speed_mps << '\n';
+      csv << s.t_s << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << ',' << s.vx_mps << ',' << s.vy_mps
+          << ',' << s.yaw_rate_radps << ',' << s.ax_mps2 << ',' << s.ay_mps2 << ',' << s.steer_rad << ','
+          << s.speed_mps << '\n';
     }
   }
   nlohmann::json j;

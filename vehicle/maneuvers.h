@@ -46,24 +46,23 @@ std::string ManeuverModelName(ManeuverModel m);
 struct ManeuverOptions {
   ManeuverType type = ManeuverType::kStepSteer;
   ManeuverModel model = ManeuverModel::k14Dof;
-  double speed_kmh = -1.0;   // < 0: the manoeuvre's default (80 km/h step/sine, 20 coast/wind)
-  double mu = 1.0;           // uniform road friction
-  double steer_deg = -1.0;   // < 0: the manoeuvre's default road-wheel amplitude
+  double speed_kmh = -1.0;        // < 0: the manoeuvre's default (80 km/h step/sine, 20 coast/wind)
+  double mu = 1.0;                // uniform road friction
+  double steer_deg = -1.0;        // < 0: the manoeuvre's default road-wheel amplitude
   double circle_radius_m = 40.0;  // steady-circle radius
-  VehicleParams params;      // the car (defaults = vehicle/params/small_fwd_car.yaml)
+  VehicleParams params;           // the car (defaults = vehicle/params/small_fwd_car.yaml)
 };
 
 // One row of the time series (sampled every 10 ms).
 struct ManeuverSample {
-  double t_s, x_m, y_m, yaw_rad, vx_mps, vy_mps, yaw_rate_radps, ax_mps2, ay_mps2, steer_rad,
-      speed_mps;
+  double t_s, x_m, y_m, yaw_rad, vx_mps, vy_mps, yaw_rate_radps, ax_mps2, ay_mps2, steer_rad, speed_mps;
 };
 
 struct ManeuverResult {
   std::string type, model;
   double speed_kmh = 0.0, mu = 1.0;
-  bool finite = true;                       // no NaN/Inf seen in the state
-  std::map<std::string, double> metrics;    // key names are a contract (DESIGN.md)
+  bool finite = true;                                 // no NaN/Inf seen in the state
+  std::map<std::string, double> metrics;              // key names are a contract (DESIGN.md)
   std::map<std::string, std::vector<double>> tables;  // per-level values (steady-circle)
   std::vector<ManeuverSample> series;
 };

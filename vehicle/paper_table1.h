@@ -9,15 +9,15 @@
 // tests/vehicle/params_test.cc checks that every line of it that says "Table I" agrees.
 namespace teleopsim::vehicle::paper_table1 {
 
-inline constexpr double kMassKg = 1180.0;                     // m
-inline constexpr double kYawInertiaKgm2 = 2066.0;             // I_Z (printed "kg s^2")
-inline constexpr double kLfM = 1.515;                         // l_F, CG -> front axle
-inline constexpr double kLrM = 1.504;                         // l_R, CG -> rear axle
+inline constexpr double kMassKg = 1180.0;                           // m
+inline constexpr double kYawInertiaKgm2 = 2066.0;                   // I_Z (printed "kg s^2")
+inline constexpr double kLfM = 1.515;                               // l_F, CG -> front axle
+inline constexpr double kLrM = 1.504;                               // l_R, CG -> rear axle
 inline constexpr double kCorneringStiffnessFrontNPerRad = 46000.0;  // C_alpha,F (46 kN/rad)
 inline constexpr double kCorneringStiffnessRearNPerRad = 46000.0;   // C_alpha,R (46 kN/rad)
-inline constexpr double kRelaxationLengthM = 0.3;             // lambda
-inline constexpr double kBrakeBiasFront = 0.6;                // gamma, front share of braking
-inline constexpr double kAeroDragNPerMps2 = 0.4;              // C_Aero in F = C_Aero V^2
-inline constexpr double kRollingResistance = 0.025;           // f_V
+inline constexpr double kRelaxationLengthM = 0.3;                   // lambda
+inline constexpr double kBrakeBiasFront = 0.6;                      // gamma, front share of braking
+inline constexpr double kAeroDragNPerMps2 = 0.4;                    // C_Aero in F = C_Aero V^2
+inline constexpr double kRollingResistance = 0.025;                 // f_V
 
 }  // namespace teleopsim::vehicle::paper_table1

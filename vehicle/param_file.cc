@@ -17,8 +17,8 @@ YAML::Node LoadMapping(const std::string& path, const std::string& what) {
   } catch (const YAML::BadFile&) {
     throw InputError(path, "", "cannot open " + what);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, "line " + std::to_string(e.mark.line + 1) + ":" +
-                               std::to_string(e.mark.column + 1),
+    throw InputError(path,
+                     "line " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
                      "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(path, "", "must be a YAML mapping of parameter: value");
@@ -55,8 +55,9 @@ void CheckRange(double v, double lo, bool allow_equal_lo, double hi, const std::
   if (!std::isfinite(v)) throw InputError(file, key, "must be a finite number");
   const bool lo_ok = allow_equal_lo ? v >= lo : v > lo;
   if (!lo_ok) {
-    throw InputError(file, key, "must be " + std::string(allow_equal_lo ? ">= " : "> ") + Num(lo) +
-                                    " (got " + Num(v) + ")");
+    throw InputError(
+        file, key,
+        "must be " + std::string(allow_equal_lo ? ">= " : "> ") + Num(lo) + " (got " + Num(v) + ")");
   }
   if (v > hi) throw InputError(file, key, "must be <= " + Num(hi) + " (got " + Num(v) + ")");
 }

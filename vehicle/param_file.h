@@ -2,12 +2,12 @@
 // Flat parameter files (one number per key, keys spelled like the fields of a struct): the
 // reading and checking that LoadVehicleParams (vehicle/params.cc) and LoadSingleTrackParams
 // (vehicle/single_track.cc) share. Every failure is a teleopsim::InputError(file, key, ...).
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "common/errors.h"
 

@@ -2,12 +2,12 @@
 // and checked. Keys are flat and spelled like the VehicleParams fields.
 #include "vehicle/params.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "common/errors.h"
 #include "vehicle/param_file.h"
@@ -48,20 +48,15 @@ const std::vector<ScalarField>& ScalarFields() {
       {"damper_rear_ns_per_m", &VehicleParams::damper_rear_ns_per_m, 0, false, kInf},
       {"arb_front_nm_per_rad", &VehicleParams::arb_front_nm_per_rad, 0, true, kInf},
       {"arb_rear_nm_per_rad", &VehicleParams::arb_rear_nm_per_rad, 0, true, kInf},
-      {"tyre_vertical_stiffness_n_per_m", &VehicleParams::tyre_vertical_stiffness_n_per_m, 0,
-       false, kInf},
-      {"tyre_vertical_damping_ns_per_m", &VehicleParams::tyre_vertical_damping_ns_per_m, 0, true,
-       kInf},
+      {"tyre_vertical_stiffness_n_per_m", &VehicleParams::tyre_vertical_stiffness_n_per_m, 0, false, kInf},
+      {"tyre_vertical_damping_ns_per_m", &VehicleParams::tyre_vertical_damping_ns_per_m, 0, true, kInf},
       {"tyre_unloaded_radius_m", &VehicleParams::tyre_unloaded_radius_m, 0, false, kInf},
       {"tyre_rolling_radius_m", &VehicleParams::tyre_rolling_radius_m, 0, false, kInf},
       {"wheel_inertia_kgm2", &VehicleParams::wheel_inertia_kgm2, 0, false, kInf},
       {"tyre_nominal_load_n", &VehicleParams::tyre_nominal_load_n, 0, false, kInf},
-      {"tyre_cornering_stiffness_pky1", &VehicleParams::tyre_cornering_stiffness_pky1, 0, false,
-       kInf},
-      {"tyre_cornering_stiffness_pky2", &VehicleParams::tyre_cornering_stiffness_pky2, 0, false,
-       kInf},
-      {"tyre_slip_stiffness_per_load", &VehicleParams::tyre_slip_stiffness_per_load, 0, false,
-       kInf},
+      {"tyre_cornering_stiffness_pky1", &VehicleParams::tyre_cornering_stiffness_pky1, 0, false, kInf},
+      {"tyre_cornering_stiffness_pky2", &VehicleParams::tyre_cornering_stiffness_pky2, 0, false, kInf},
+      {"tyre_slip_stiffness_per_load", &VehicleParams::tyre_slip_stiffness_per_load, 0, false, kInf},
       {"tyre_shape_lateral", &VehicleParams::tyre_shape_lateral, 0, false, 2.0},
       {"tyre_shape_longitudinal", &VehicleParams::tyre_shape_longitudinal, 0, false, 2.0},
       // E <= 1 keeps the Magic Formula monotone up to its peak (Pacejka 2012, sec. 4.3.2).
@@ -70,13 +65,12 @@ const std::vector<ScalarField>& ScalarFields() {
       {"tyre_combined_bx_alpha", &VehicleParams::tyre_combined_bx_alpha, 0, true, kInf},
       {"tyre_combined_by_kappa", &VehicleParams::tyre_combined_by_kappa, 0, true, kInf},
       {"tyre_relaxation_lateral_m", &VehicleParams::tyre_relaxation_lateral_m, 0, false, kInf},
-      {"tyre_relaxation_longitudinal_m", &VehicleParams::tyre_relaxation_longitudinal_m, 0, false,
-       kInf},
+      {"tyre_relaxation_longitudinal_m", &VehicleParams::tyre_relaxation_longitudinal_m, 0, false, kInf},
       {"tyre_low_speed_mps", &VehicleParams::tyre_low_speed_mps, 0, false, kInf},
-      {"tyre_low_speed_damping_long_ns_per_m",
-       &VehicleParams::tyre_low_speed_damping_long_ns_per_m, 0, true, kInf},
-      {"tyre_low_speed_damping_lat_ns_per_m", &VehicleParams::tyre_low_speed_damping_lat_ns_per_m,
-       0, true, kInf},
+      {"tyre_low_speed_damping_long_ns_per_m", &VehicleParams::tyre_low_speed_damping_long_ns_per_m, 0, true,
+       kInf},
+      {"tyre_low_speed_damping_lat_ns_per_m", &VehicleParams::tyre_low_speed_damping_lat_ns_per_m, 0, true,
+       kInf},
       {"air_density_kgpm3", &VehicleParams::air_density_kgpm3, 0, false, kInf},
       {"side_area_m2", &VehicleParams::side_area_m2, 0, true, kInf},
       {"cp_ahead_of_cg_m", &VehicleParams::cp_ahead_of_cg_m, -kInf, false, kInf},
@@ -103,8 +97,7 @@ const std::vector<ScalarField>& ScalarFields() {
 constexpr const char* kTableDeg = "side_force_table_deg";
 constexpr const char* kTableCoeff = "side_force_table_coeff";
 
-std::vector<double> ReadList(const YAML::Node& node, const std::string& file,
-                             const std::string& key) {
+std::vector<double> ReadList(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsSequence()) throw InputError(file, key, "must be a list of numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < node.size(); ++i) {

@@ -34,10 +34,10 @@ struct VehicleParams {
 
   // ---- 14-dof plant (added by the plant implementation; see small_fwd_car.yaml) ----
   // Body.
-  double cg_height_m = 0.54;                 // whole-car CG above ground at rest
+  double cg_height_m = 0.54;  // whole-car CG above ground at rest
   double track_front_m = 1.46, track_rear_m = 1.44;
-  double roll_inertia_kgm2 = 420.0;          // sprung mass about its CG, x axis
-  double pitch_inertia_kgm2 = 1850.0;        // sprung mass about its CG, y axis
+  double roll_inertia_kgm2 = 420.0;    // sprung mass about its CG, x axis
+  double pitch_inertia_kgm2 = 1850.0;  // sprung mass about its CG, y axis
   // Unsprung masses, one corner each [kg].
   double unsprung_mass_front_kg = 38.0, unsprung_mass_rear_kg = 33.0;
   // Suspension at the wheel (wheel rates) [N/m], dampers [N s/m], anti-roll bars [N m/rad].
@@ -48,20 +48,20 @@ struct VehicleParams {
   double tyre_vertical_stiffness_n_per_m = 220000.0;
   double tyre_vertical_damping_ns_per_m = 150.0;
   double tyre_unloaded_radius_m = 0.300;
-  double tyre_rolling_radius_m = 0.295;      // effective rolling radius R_e
-  double wheel_inertia_kgm2 = 1.0;           // spin inertia per wheel (incl. driveline share)
+  double tyre_rolling_radius_m = 0.295;  // effective rolling radius R_e
+  double wheel_inertia_kgm2 = 1.0;       // spin inertia per wheel (incl. driveline share)
   // Magic Formula (Pacejka), road friction mu from the Environment scales the peak D = mu Fz.
-  double tyre_nominal_load_n = 4000.0;       // Fz0
-  double tyre_cornering_stiffness_pky1 = 17.0;  // C_alpha_max = pky1 * Fz0 [N/rad]
-  double tyre_cornering_stiffness_pky2 = 1.8;   // load at the max, in units of Fz0
-  double tyre_slip_stiffness_per_load = 20.0;   // C_kappa = value * Fz [N per unit slip]
-  double tyre_shape_lateral = 1.3, tyre_shape_longitudinal = 1.65;       // C_y, C_x
+  double tyre_nominal_load_n = 4000.0;                              // Fz0
+  double tyre_cornering_stiffness_pky1 = 17.0;                      // C_alpha_max = pky1 * Fz0 [N/rad]
+  double tyre_cornering_stiffness_pky2 = 1.8;                       // load at the max, in units of Fz0
+  double tyre_slip_stiffness_per_load = 20.0;                       // C_kappa = value * Fz [N per unit slip]
+  double tyre_shape_lateral = 1.3, tyre_shape_longitudinal = 1.65;  // C_y, C_x
   double tyre_curvature_lateral = -0.6, tyre_curvature_longitudinal = -0.5;  // E_y, E_x
   double tyre_combined_bx_alpha = 10.0;  // cosine weighting G_xa = 1/sqrt(1+(B tan a)^2)
   double tyre_combined_by_kappa = 8.0;   // G_yk = 1/sqrt(1+(B kappa)^2)
   double tyre_relaxation_lateral_m = paper_table1::kRelaxationLengthM;  // sigma_alpha (paper lambda)
-  double tyre_relaxation_longitudinal_m = 0.15; // sigma_kappa
-  double tyre_low_speed_mps = 2.0;              // damping fades out from 0 to this speed
+  double tyre_relaxation_longitudinal_m = 0.15;                         // sigma_kappa
+  double tyre_low_speed_mps = 2.0;  // damping fades out from 0 to this speed
   double tyre_low_speed_damping_long_ns_per_m = 3000.0;
   double tyre_low_speed_damping_lat_ns_per_m = 6000.0;
   // Aerodynamics: drag C_Aero V_rel^2 along the relative air velocity; side force
@@ -70,12 +70,11 @@ struct VehicleParams {
   double side_area_m2 = 4.5;
   double cp_ahead_of_cg_m = 0.35;
   std::vector<double> side_force_table_deg = {0, 10, 20, 30, 45, 60, 90, 120, 150, 180};
-  std::vector<double> side_force_table_coeff = {0, 0.25, 0.45, 0.60, 0.75, 0.85, 0.90,
-                                                0.80, 0.45, 0};
+  std::vector<double> side_force_table_coeff = {0, 0.25, 0.45, 0.60, 0.75, 0.85, 0.90, 0.80, 0.45, 0};
   // Powertrain and brakes (front-wheel drive, open differential).
-  double max_drive_torque_nm = 1800.0;   // at the front axle, sum of both wheels
+  double max_drive_torque_nm = 1800.0;  // at the front axle, sum of both wheels
   double max_drive_power_w = 55000.0;
-  double max_brake_torque_nm = 4500.0;   // sum of four wheels
+  double max_brake_torque_nm = 4500.0;                      // sum of four wheels
   double brake_bias_front = paper_table1::kBrakeBiasFront;  // paper gamma
   // PI cruise control (paper Section III): a = a_ff + kp e + integral, anti-windup by
   // back-calculation (tracking) with time constant cruise_tracking_time_s.

@@ -32,8 +32,7 @@ Plant14::Plant14(const VehicleParams& p) : p_(p), tyre_(p) {
               p.unsprung_mass_rear_kg};
   k_ = {p.spring_rate_front_n_per_m, p.spring_rate_front_n_per_m, p.spring_rate_rear_n_per_m,
         p.spring_rate_rear_n_per_m};
-  c_ = {p.damper_front_ns_per_m, p.damper_front_ns_per_m, p.damper_rear_ns_per_m,
-        p.damper_rear_ns_per_m};
+  c_ = {p.damper_front_ns_per_m, p.damper_front_ns_per_m, p.damper_rear_ns_per_m, p.damper_rear_ns_per_m};
   // Anti-roll bar: roll stiffness K = k_arb t^2 (force k_arb (d_L - d_R) at each wheel).
   k_arb_ = {p.arb_front_nm_per_rad / (tf * tf), p.arb_rear_nm_per_rad / (tr * tr)};
 
@@ -85,8 +84,8 @@ double Plant14::WheelSlip(const P14Vector& x, int i, double delta, double v_floo
 double Plant14::TyreLoad(const P14Vector& x, int i) const {
   const double defl = p_.tyre_unloaded_radius_m - x[kZu0 + i];
   if (defl <= 0.0) return 0.0;
-  return std::max(0.0, p_.tyre_vertical_stiffness_n_per_m * defl -
-                           p_.tyre_vertical_damping_ns_per_m * x[kVzu0 + i]);
+  return std::max(
+      0.0, p_.tyre_vertical_stiffness_n_per_m * defl - p_.tyre_vertical_damping_ns_per_m * x[kVzu0 + i]);
 }
 
 double Plant14::SideForceCoeff(double angle_deg) const {
@@ -154,19 +153,17 @@ void Plant14::Derivative(const P14Vector& x, const PlantInput& u, double tau, P1
       // rest, leaving the tyre deflection an undamped spring; this damping replaces them and
       // fades out smoothly (raised cosine) by tyre_low_speed_mps. Scaled with the load so a
       // wheel in the air has none.
-      const double w =
-          0.5 * (1.0 + std::cos(std::numbers::pi * speed / p_.tyre_low_speed_mps)) *
-          fz / p_.tyre_nominal_load_n;
+      const double w = 0.5 * (1.0 + std::cos(std::numbers::pi * speed / p_.tyre_low_speed_mps)) * fz /
+                       p_.tyre_nominal_load_n;
       f.fx -= w * p_.tyre_low_speed_damping_long_ns_per_m * vsx;
       f.fy -= w * p_.tyre_low_speed_damping_lat_ns_per_m * vyw;
     }
     MagicFormulaTyre::LimitToCircle(std::max(mu, MagicFormulaTyre::kMinMu) * fz, &f.fx, &f.fy);
 
     xd[kOmega0 + i] = (u.drive_torque[i] - re * f.fx) * inv_j;
-    xd[kKappa0 + i] = BoundedRate(
-        kappa, (-vsx - speed * kappa) / p_.tyre_relaxation_longitudinal_m, kKappaMax);
-    xd[kSlipLat0 + i] =
-        BoundedRate(slat, (-vyw - speed * slat) / p_.tyre_relaxation_lateral_m, kSlipLatMax);
+    xd[kKappa0 + i] =
+        BoundedRate(kappa, (-vsx - speed * kappa) / p_.tyre_relaxation_longitudinal_m, kKappaMax);
+    xd[kSlipLat0 + i] = BoundedRate(slat, (-vyw - speed * slat) / p_.tyre_relaxation_lateral_m, kSlipLatMax);
 
     const double fxh = front ? cd * f.fx - sd * f.fy : f.fx;
     const double fyh = front ? sd * f.fx + cd * f.fy : f.fy;
@@ -196,8 +193,7 @@ void Plant14::Derivative(const P14Vector& x, const PlantInput& u, double tau, P1
   double fay = -p_.aero_drag_n_per_mps2 * va * vay;
   if (va2 > 1e-12) {
     const double angle_deg = RadToDeg(std::atan2(std::abs(vay), vax));
-    const double side = 0.5 * p_.air_density_kgpm3 * p_.side_area_m2 *
-                        SideForceCoeff(angle_deg) * va2;
+    const double side = 0.5 * p_.air_density_kgpm3 * p_.side_area_m2 * SideForceCoeff(angle_deg) * va2;
     const double side_y = vay > 0.0 ? -side : side;  // pushes the car with the wind
     fay += side_y;
     mz += p_.cp_ahead_of_cg_m * side_y;
@@ -239,8 +235,7 @@ void Plant14::Step(double dt, const PlantInput& u, P14Vector* xp) const {
   // T dt / J of spin per step and stop the wheel rather than reverse it.
   const double re = p_.tyre_rolling_radius_m;
   for (int i = 0; i < kNumWheels; ++i) {
-    const double t_fric =
-        std::max(0.0, u.brake_torque[i]) + p_.rolling_resistance * TyreLoad(x, i) * re;
+    const double t_fric = std::max(0.0, u.brake_torque[i]) + p_.rolling_resistance * TyreLoad(x, i) * re;
     const double dw = t_fric * dt / p_.wheel_inertia_kgm2;
     double& w = x[kOmega0 + i];
     w = std::abs(w) <= dw ? 0.0 : w - std::copysign(dw, w);

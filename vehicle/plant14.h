@@ -49,24 +49,31 @@ inline constexpr int kNumWheels = 4;
 enum Wheel { kFL = 0, kFR, kRL, kRR };
 
 enum P14State {
-  kPx = 0, kPy, kPsi,          // world position of the CG [m], yaw [rad]
-  kVx, kVy, kR,                // heading-frame velocity [m/s], yaw rate [rad/s]
-  kZ, kVz,                     // CG height [m], its rate
-  kPhi, kPhiDot,               // roll [rad], rate
-  kTheta, kThetaDot,           // pitch [rad], rate
-  kZu0,                        // 4 wheel-centre heights [m], kZu0 + wheel
-  kVzu0 = kZu0 + kNumWheels,   // 4 wheel vertical velocities [m/s]
-  kOmega0 = kVzu0 + kNumWheels,     // 4 wheel spin rates [rad/s]
-  kKappa0 = kOmega0 + kNumWheels,   // 4 transient longitudinal slips [-]
-  kSlipLat0 = kKappa0 + kNumWheels, // 4 transient lateral slips tan(alpha') [-]
+  kPx = 0,
+  kPy,
+  kPsi,  // world position of the CG [m], yaw [rad]
+  kVx,
+  kVy,
+  kR,  // heading-frame velocity [m/s], yaw rate [rad/s]
+  kZ,
+  kVz,  // CG height [m], its rate
+  kPhi,
+  kPhiDot,  // roll [rad], rate
+  kTheta,
+  kThetaDot,                         // pitch [rad], rate
+  kZu0,                              // 4 wheel-centre heights [m], kZu0 + wheel
+  kVzu0 = kZu0 + kNumWheels,         // 4 wheel vertical velocities [m/s]
+  kOmega0 = kVzu0 + kNumWheels,      // 4 wheel spin rates [rad/s]
+  kKappa0 = kOmega0 + kNumWheels,    // 4 transient longitudinal slips [-]
+  kSlipLat0 = kKappa0 + kNumWheels,  // 4 transient lateral slips tan(alpha') [-]
   kP14Size = kSlipLat0 + kNumWheels
 };
 
 using P14Vector = std::array<double, kP14Size>;
 
 struct PlantInput {
-  double steer = 0.0;        // front road-wheel angle at the start of the step [rad]
-  double steer_rate = 0.0;   // held over the step [rad/s]
+  double steer = 0.0;                             // front road-wheel angle at the start of the step [rad]
+  double steer_rate = 0.0;                        // held over the step [rad/s]
   std::array<double, kNumWheels> drive_torque{};  // [N m], positive forward
   std::array<double, kNumWheels> brake_torque{};  // [N m], magnitude >= 0
   std::array<double, kNumWheels> mu{1.0, 1.0, 1.0, 1.0};
@@ -75,9 +82,9 @@ struct PlantInput {
 
 // Forces and accelerations at one state (diagnostics, CarState.ax/ay).
 struct PlantOutputs {
-  double ax = 0, ay = 0;  // heading-frame CG acceleration incl. centripetal [m/s^2]
+  double ax = 0, ay = 0;                            // heading-frame CG acceleration incl. centripetal [m/s^2]
   std::array<double, kNumWheels> fz{}, fx{}, fy{};  // tyre forces, wheel frame [N]
-  double aero_fx = 0, aero_fy = 0;  // heading frame [N]
+  double aero_fx = 0, aero_fy = 0;                  // heading frame [N]
 };
 
 class Plant14 {
@@ -122,10 +129,10 @@ class Plant14 {
 
   VehicleParams p_;
   MagicFormulaTyre tyre_;
-  double ms_;        // sprung mass
-  double xs_;        // sprung CG offset ahead of the reference (whole-car CG) [m]
+  double ms_;  // sprung mass
+  double xs_;  // sprung CG offset ahead of the reference (whole-car CG) [m]
   std::array<double, kNumWheels> cx_{}, cy_{}, mu_mass_{}, k_{}, c_{}, fs0_{}, e0_{};
-  std::array<double, 2> k_arb_{};  // anti-roll bar rate at the wheel [N/m], front, rear
+  std::array<double, 2> k_arb_{};         // anti-roll bar rate at the wheel [N/m], front, rear
   std::array<double, kNumWheels> zu0_{};  // static wheel-centre heights
 };
 

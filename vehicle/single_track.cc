@@ -70,7 +70,8 @@ SingleTrackParams LoadSingleTrackParams(const std::string& path) {
   }
   param_file::CheckFields(p, RequiredFields(), path);
   param_file::CheckFields(p, OptionalFields(), path);
-  if (p.zeta_min >= 1.0) throw InputError(path, "zeta_min", "must be < 1 (got " + param_file::Num(p.zeta_min) + ")");
+  if (p.zeta_min >= 1.0)
+    throw InputError(path, "zeta_min", "must be < 1 (got " + param_file::Num(p.zeta_min) + ")");
   p.Validate();
   return p;
 }

@@ -50,21 +50,21 @@ inline constexpr int kSt7Size = 7;  // the first seven entries of St9 (kBeta .. 
 // Defaults: paper Table I (vehicle/paper_table1.h). A file can give another set
 // (LoadSingleTrackParams, vehicle/params/paper_table1_single_track.yaml).
 struct SingleTrackParams {
-  double m = paper_table1::kMassKg;                             // [kg]
-  double Iz = paper_table1::kYawInertiaKgm2;                    // [kg m^2]
-  double lf = paper_table1::kLfM, lr = paper_table1::kLrM;      // CG -> axle [m]
+  double m = paper_table1::kMassKg;                                  // [kg]
+  double Iz = paper_table1::kYawInertiaKgm2;                         // [kg m^2]
+  double lf = paper_table1::kLfM, lr = paper_table1::kLrM;           // CG -> axle [m]
   double C_alpha_f = paper_table1::kCorneringStiffnessFrontNPerRad;  // [N/rad]
   double C_alpha_r = paper_table1::kCorneringStiffnessRearNPerRad;   // [N/rad]
-  double relaxation_m = paper_table1::kRelaxationLengthM;      // lambda [m]
-  double brake_bias = paper_table1::kBrakeBiasFront;            // gamma [-]
-  double c_aero = paper_table1::kAeroDragNPerMps2;              // [N/(m/s)^2]
-  double f_roll = paper_table1::kRollingResistance;             // f_V [-]
-  double g = 9.81;                                              // [m/s^2]
+  double relaxation_m = paper_table1::kRelaxationLengthM;            // lambda [m]
+  double brake_bias = paper_table1::kBrakeBiasFront;                 // gamma [-]
+  double c_aero = paper_table1::kAeroDragNPerMps2;                   // [N/(m/s)^2]
+  double f_roll = paper_table1::kRollingResistance;                  // f_V [-]
+  double g = 9.81;                                                   // [m/s^2]
   // Numerical guards (see the header comment).
-  double v_floor_mps = 0.01;       // paper: max(0.01, V) in denominators
+  double v_floor_mps = 0.01;         // paper: max(0.01, V) in denominators
   double v_floor_smooth_mps = 1e-3;  // width e of the smooth max
-  double accel_blend_mps2 = 0.5;   // width of the eq. (Fxf) branch blend below a = 0
-  double zeta_min = 0.01;          // floor of the friction reduction factor
+  double accel_blend_mps2 = 0.5;     // width of the eq. (Fxf) branch blend below a = 0
+  double zeta_min = 0.01;            // floor of the friction reduction factor
 
   // Paper Table I: the member defaults (a named constructor so call sites say which
   // parameter set they mean).
@@ -116,11 +116,10 @@ T Atan(const T& z) {
 
 // Eq. (Fxf) (with the blend described above), (zeta) and (slips).
 template <class T>
-SingleTrackTyreTerms<T> SingleTrackTyres(const SingleTrackParams& p, double mu_cons,
-                                         const T& beta, const T& yaw_rate, const T& delta,
-                                         const T& V, const T& a) {
-  using std::tan;
+SingleTrackTyreTerms<T> SingleTrackTyres(const SingleTrackParams& p, double mu_cons, const T& beta,
+                                         const T& yaw_rate, const T& delta, const T& V, const T& a) {
   using std::sqrt;
+  using std::tan;
   namespace d = single_track_detail;
   const double mF = p.mF(), mR = p.mR();
   SingleTrackTyreTerms<T> t;
@@ -183,8 +182,7 @@ void SingleTrack9DerivativeGivenTyres(const SingleTrackParams& p, const T* x, co
 
 // Paper eq. (statesDot): xdot = f(x, u), x indexed by St9, u by StInput.
 template <class T>
-void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T* x, const T* u,
-                            T* xdot) {
+void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T* x, const T* u, T* xdot) {
   const SingleTrackTyreTerms<T> t =
       SingleTrackTyres<T>(p, mu_cons, x[kBeta], x[kYawRate], x[kDelta], x[kSpeed], u[kAccel]);
   SingleTrack9DerivativeGivenTyres<T>(p, x, u, t, xdot);
@@ -193,8 +191,7 @@ void SingleTrack9Derivative(const SingleTrackParams& p, double mu_cons, const T*
 // The Smith predictor's P' (paper Section II-B): the first seven rows of eq. (statesDot) with
 // a = 0 and delta, V given (held over the step by the caller).
 template <class T>
-void SingleTrack7Derivative(const SingleTrackParams& p, double mu_cons, const T* x, T delta, T V,
-                            T* xdot) {
+void SingleTrack7Derivative(const SingleTrackParams& p, double mu_cons, const T* x, T delta, T V, T* xdot) {
   T x9[kSt9Size];
   for (int i = 0; i < kSt7Size; ++i) x9[i] = x[i];
   x9[kDelta] = delta;
@@ -226,19 +223,18 @@ void Rk4(const F& f, const T* x, double h, T* x_next) {
 
 // One RK4 step of the 9-state model with u held over [t, t + h].
 template <class T>
-void SingleTrack9Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, const T* u,
-                         double h, T* x_next) {
+void SingleTrack9Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, const T* u, double h,
+                         T* x_next) {
   single_track_detail::Rk4<kSt9Size>(
       [&](const T* xs, T* f) { SingleTrack9Derivative<T>(p, mu_cons, xs, u, f); }, x, h, x_next);
 }
 
 // One RK4 step of the 7-state P' with delta and V held over the step.
 template <class T>
-void SingleTrack7Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, T delta, T V,
-                         double h, T* x_next) {
+void SingleTrack7Rk4Step(const SingleTrackParams& p, double mu_cons, const T* x, T delta, T V, double h,
+                         T* x_next) {
   single_track_detail::Rk4<kSt7Size>(
-      [&](const T* xs, T* f) { SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, f); }, x, h,
-      x_next);
+      [&](const T* xs, T* f) { SingleTrack7Derivative<T>(p, mu_cons, xs, delta, V, f); }, x, h, x_next);
 }
 
 }  // namespace teleopsim::vehicle

@@ -4,23 +4,22 @@
 // failures as JSON on stdout (docs/nmpc.md), over wall time and over thread CPU time (the
 // latter is what an idle core would take: robust to other load). Thin: the solver lives in
 // teleop/nmpc.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
+#include "common/errors.h"
 #include "src/cli/commands.h"
 #include "teleop/nmpc.h"
 #include "teleop/nmpc_io.h"
 #include "teleop/srpt_controller.h"
-#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -82,9 +81,13 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
       const teleop::NmpcProblem& p = problems[i];
       const teleop::NmpcResult r = nmpc.Solve(p);
       if (per_solve.is_open())
-        per_solve << nlohmann::json{{"repeat", rep}, {"problem", i}, {"status", teleop::ToString(r.status)},
-                                    {"iterations", r.iterations}, {"cpu_ms", r.cpu_ms},
-                                    {"speed_mps", p.x0[vehicle::kSpeed]}}.dump()
+        per_solve << nlohmann::json{{"repeat", rep},
+                                    {"problem", i},
+                                    {"status", teleop::ToString(r.status)},
+                                    {"iterations", r.iterations},
+                                    {"cpu_ms", r.cpu_ms},
+                                    {"speed_mps", p.x0[vehicle::kSpeed]}}
+                         .dump()
                   << '\n';
       ++st.solves;
       st.total_iterations += r.iterations;
@@ -144,7 +147,8 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "JSON benchmarks: whole closed-loop runs per mode (run) and replayed NMPC solves (nmpc)");
+  CLI::App* bench = app.add_subcommand(
+      "bench", "JSON benchmarks: whole closed-loop runs per mode (run) and replayed NMPC solves (nmpc)");
   bench->require_subcommand(1);
   AddBenchRunSubcommand(bench);  // cmd_bench_run.cc: `bench run`
 
@@ -163,8 +167,7 @@ void AddBenchCommand(CLI::App& app) {
   nmpc->add_option("--kkt", o->kkt,
                    "KKT solver inside Ipopt: riccati (default; stage-wise, needs Ipopt 3.11.9) "
                    "or mumps (Ipopt's own sparse path)");
-  nmpc->add_option("--deadline-ms", o->deadline_ms,
-                   "wall-clock stop per solve [ms], 0 = none (default)");
+  nmpc->add_option("--deadline-ms", o->deadline_ms, "wall-clock stop per solve [ms], 0 = none (default)");
   nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");
   nmpc->add_option("--ipopt-option", o->ipopt_options,
                    "extra Ipopt option as \"name value\" (repeatable), applied after the NMPC's own; "

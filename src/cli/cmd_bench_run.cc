@@ -16,24 +16,23 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
+#include "common/errors.h"
 #include "src/cli/commands.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
-#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -45,7 +44,7 @@ struct BenchRunOptions {
   std::string modes = "all";
   long long seed = -1;
   double speed_kmh = -1;
-  std::string out;       // where the images go; empty: a temporary directory
+  std::string out;  // where the images go; empty: a temporary directory
   bool no_render = false;
 };
 
@@ -65,7 +64,9 @@ std::vector<sim::Mode> ParseModeList(const std::string& list) {
       continue;
     }
     const auto m = sim::ParseMode(item);
-    if (!m) throw InputError(kCmdLine, "--mode", "unknown mode '" + item + "' (nodelay, delayed, smith, srpt, all)");
+    if (!m)
+      throw InputError(kCmdLine, "--mode",
+                       "unknown mode '" + item + "' (nodelay, delayed, smith, srpt, all)");
     modes.push_back(*m);
   }
   if (modes.empty()) throw InputError(kCmdLine, "--mode", "no mode given");
@@ -119,15 +120,25 @@ void RunBenchRun(const BenchRunOptions& o) {
     j["real_time_factor_cpu"] = sim::Round(rtf_cpu, 1);
     j["target_real_time_factor"] = target;
     j["meets_target"] = rtf >= target;
-    j["time_s"] = {{"plant", R3(t.plant_s)}, {"sumo", R3(t.sumo_s)}, {"control", R3(t.control_s)},
-                   {"nmpc", R3(t.nmpc_s)}, {"other", R3(t.other_s)}};
-    j["time_fraction"] = {{"plant", frac(t.plant_s)}, {"sumo", frac(t.sumo_s)}, {"control", frac(t.control_s)},
-                          {"nmpc", frac(t.nmpc_s)}, {"other", frac(t.other_s)}};
+    j["time_s"] = {{"plant", R3(t.plant_s)},
+                   {"sumo", R3(t.sumo_s)},
+                   {"control", R3(t.control_s)},
+                   {"nmpc", R3(t.nmpc_s)},
+                   {"other", R3(t.other_s)}};
+    j["time_fraction"] = {{"plant", frac(t.plant_s)},
+                          {"sumo", frac(t.sumo_s)},
+                          {"control", frac(t.control_s)},
+                          {"nmpc", frac(t.nmpc_s)},
+                          {"other", frac(t.other_s)}};
     if (r.nmpc) {
       const auto& n = *r.nmpc;
-      j["nmpc"] = {{"solves", n.solves}, {"mean_ms", R3(n.MeanMs())}, {"p50_ms", R3(n.PercentileMs(50))},
-                   {"p99_ms", R3(n.PercentileMs(99))}, {"max_ms", R3(n.MaxMs())},
-                   {"mean_iterations", sim::Round(n.MeanIterations(), 2)}, {"failures", n.failures}};
+      j["nmpc"] = {{"solves", n.solves},
+                   {"mean_ms", R3(n.MeanMs())},
+                   {"p50_ms", R3(n.PercentileMs(50))},
+                   {"p99_ms", R3(n.PercentileMs(99))},
+                   {"max_ms", R3(n.MaxMs())},
+                   {"mean_iterations", sim::Round(n.MeanIterations(), 2)},
+                   {"failures", n.failures}};
     }
     all_met = all_met && rtf >= target;
     out["modes"][sim::ModeName(m)] = j;
@@ -135,13 +146,15 @@ void RunBenchRun(const BenchRunOptions& o) {
   if (!o.no_render) {
     namespace fs = std::filesystem;
     const bool temp = o.out.empty();
-    fs::path dir = temp ? fs::temp_directory_path() / ("teleopsim-bench-run-" + std::to_string(getpid())) : fs::path(o.out);
+    fs::path dir = temp ? fs::temp_directory_path() / ("teleopsim-bench-run-" + std::to_string(getpid()))
+                        : fs::path(o.out);
     fs::create_directories(dir);
     const double render_s = sim::RenderResults(world, runs, dir.string());
     std::size_t images = 0;
     for (const auto& e : fs::directory_iterator(dir)) images += e.path().extension() == ".png";
     if (temp) fs::remove_all(dir);
-    out["render"] = {{"images", images}, {"render_s", R3(render_s)}, {"target_s", 2.0}, {"meets_target", render_s < 2.0}};
+    out["render"] = {
+        {"images", images}, {"render_s", R3(render_s)}, {"target_s", 2.0}, {"meets_target", render_s < 2.0}};
     all_met = all_met && render_s < 2.0;
   }
   out["all_targets_met"] = all_met;

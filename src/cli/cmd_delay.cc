@@ -1,20 +1,19 @@
 // `teleopsim delay`: statistics of a delay model (sample next to analytic) and the GEV fit of
 // a recorded trace. Thin: the models, statistics and fit live in teleop/ (docs/delay.md).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
+#include "common/errors.h"
 #include "src/cli/commands.h"
 #include "teleop/delay.h"
 #include "teleop/gev.h"
-#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -63,7 +62,8 @@ void RunStatistics(const DelayOptions& o) {
   if (o.model == "constant") {
     spec.kind = teleop::DelaySpec::Kind::kConstant;
     spec.constant_ms = o.constant_ms;
-    if (!std::isfinite(o.constant_ms) || o.constant_ms < 0) throw InputError(kCmdLine, "--ms", "must be >= 0");
+    if (!std::isfinite(o.constant_ms) || o.constant_ms < 0)
+      throw InputError(kCmdLine, "--ms", "must be >= 0");
   } else {
     spec.kind = teleop::DelaySpec::Kind::kGev;
     spec.xi = o.xi;
@@ -71,7 +71,8 @@ void RunStatistics(const DelayOptions& o) {
     spec.sigma_ms = o.sigma_ms;
     if (!std::isfinite(o.xi)) throw InputError(kCmdLine, "--xi", "must be finite");
     if (!std::isfinite(o.mu_ms)) throw InputError(kCmdLine, "--mu-ms", "must be finite");
-    if (!std::isfinite(o.sigma_ms) || o.sigma_ms <= 0) throw InputError(kCmdLine, "--sigma-ms", "must be > 0");
+    if (!std::isfinite(o.sigma_ms) || o.sigma_ms <= 0)
+      throw InputError(kCmdLine, "--sigma-ms", "must be > 0");
   }
   if (o.samples <= 0) throw InputError(kCmdLine, "--samples", "must be > 0");
   if (o.samples > kMaxSamples) throw InputError(kCmdLine, "--samples", "must be <= 1e8");
@@ -114,7 +115,8 @@ void RunFit(const DelayOptions& o) {
   std::vector<double> ms;
   for (const auto& p : trace) ms.push_back(p.delay_ms);
   if (ms.size() < 10)
-    throw InputError(o.fit_file, "delay_ms", "need at least 10 delays to fit a GEV, found " + std::to_string(ms.size()));
+    throw InputError(o.fit_file, "delay_ms",
+                     "need at least 10 delays to fit a GEV, found " + std::to_string(ms.size()));
   if (*std::max_element(ms.begin(), ms.end()) == *std::min_element(ms.begin(), ms.end()))
     throw InputError(o.fit_file, "delay_ms", "all delays are equal: use a constant delay model");
   const teleop::GevFit fit = teleop::FitGev(ms);
@@ -134,7 +136,8 @@ void RunFit(const DelayOptions& o) {
     j["mu_ms"] = fit.params.mu;
     j["sigma_ms"] = fit.params.sigma;
     j["se"] = {{"xi", Number(fit.se_xi)}, {"mu_ms", Number(fit.se_mu)}, {"sigma_ms", Number(fit.se_sigma)}};
-    j["pwm_start"] = {{"xi", fit.pwm_start.xi}, {"mu_ms", fit.pwm_start.mu}, {"sigma_ms", fit.pwm_start.sigma}};
+    j["pwm_start"] = {
+        {"xi", fit.pwm_start.xi}, {"mu_ms", fit.pwm_start.mu}, {"sigma_ms", fit.pwm_start.sigma}};
     j["neg_log_likelihood"] = fit.neg_log_likelihood;
     j["ks_statistic"] = fit.ks_statistic;
     j["ks_sqrt_n"] = fit.ks_sqrt_n;
@@ -159,7 +162,8 @@ void RunFit(const DelayOptions& o) {
 void AddDelayCommand(CLI::App& app) {
   auto opts = std::make_shared<DelayOptions>();
   CLI::App* sub = app.add_subcommand(
-      "delay", "Delay model statistics (sample vs analytic) or a GEV fit of a recorded trace (docs/delay.md)");
+      "delay",
+      "Delay model statistics (sample vs analytic) or a GEV fit of a recorded trace (docs/delay.md)");
   sub->add_option("--model", opts->model, "gev or constant")->check(CLI::IsMember({"gev", "constant"}));
   sub->add_option("--xi", opts->xi, "GEV shape [-] (paper downlink: 0.29)");
   sub->add_option("--mu-ms", opts->mu_ms, "GEV location [ms] (paper: 200)");

@@ -1,13 +1,12 @@
 // `teleopsim maneuver`: open-loop validation manoeuvres of the plant. Thin: the manoeuvres,
 // metrics and writers live in vehicle/maneuvers.h (docs/vehicle.md).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
-#include "src/cli/commands.h"
 #include "common/errors.h"
+#include "src/cli/commands.h"
 #include "vehicle/maneuvers.h"
 #include "vehicle/params.h"
 
@@ -30,8 +29,8 @@ void RunManeuverCommand(const ManeuverCliOptions& c) {
   if (!c.params_file.empty()) o.params = vehicle::LoadVehicleParams(c.params_file);
   const vehicle::ManeuverResult r = vehicle::RunManeuver(o);
   vehicle::WriteManeuverResult(r, o.params.name, c.out);
-  std::printf("%s (%s, %.1f km/h, mu %.2f): %s\n", r.type.c_str(), r.model.c_str(), r.speed_kmh,
-              r.mu, r.finite ? "finite" : "NON-FINITE STATE");
+  std::printf("%s (%s, %.1f km/h, mu %.2f): %s\n", r.type.c_str(), r.model.c_str(), r.speed_kmh, r.mu,
+              r.finite ? "finite" : "NON-FINITE STATE");
   for (const auto& [key, value] : r.metrics) std::printf("  %-36s %.6g\n", key.c_str(), value);
   std::printf("wrote %s/maneuver.csv and %s/maneuver.json\n", c.out.c_str(), c.out.c_str());
 }

@@ -5,13 +5,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/errors.h"
 #include "common/units.h"
 #include "src/cli/commands.h"
 #include "src/sim/modes.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
-#include "common/errors.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -42,7 +42,8 @@ std::vector<sim::Mode> ParseModes(const std::string& list) {
       continue;
     }
     auto m = sim::ParseMode(item);
-    if (!m) throw InputError("", "--mode", "unknown mode '" + item + "' (nodelay, delayed, smith, srpt, all)");
+    if (!m)
+      throw InputError("", "--mode", "unknown mode '" + item + "' (nodelay, delayed, smith, srpt, all)");
     modes.push_back(*m);
   }
   if (modes.empty()) throw InputError("", "--mode", "no mode given");
@@ -52,7 +53,8 @@ std::vector<sim::Mode> ParseModes(const std::string& list) {
 // A scenario choice overridden from the command line: empty keeps the scenario's; anything
 // else must be one of the names in `table` (common/choices.h).
 template <class E, std::size_t N>
-void OverrideEnum(const std::string& value, const std::array<Choice<E>, N>& table, const char* option, E* setting) {
+void OverrideEnum(const std::string& value, const std::array<Choice<E>, N>& table, const char* option,
+                  E* setting) {
   if (value.empty()) return;
   const auto parsed = ParseChoice(table, value);
   if (!parsed) throw InputError("", option, "'" + value + "' is not one of: " + ChoiceList(table));
@@ -72,7 +74,9 @@ void Run(const RunArgs& a) {
   }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
-  if (!a.quiet) std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n", sc.name.c_str());
+  if (!a.quiet)
+    std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n",
+                 sc.name.c_str());
   const sim::World world = sim::BuildWorld(sc);
   if (a.print_diagram) {
     for (sim::Mode m : modes) {
@@ -89,11 +93,13 @@ void Run(const RunArgs& a) {
     opt.quiet = a.quiet;
     opt.gui = a.gui;
     if (m == sim::Mode::kSrpt) opt.nmpc_record_path = a.record_nmpc;
-    if (!a.quiet) opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
+    if (!a.quiet)
+      opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
     runs.push_back(sim::RunMode(world, m, opt));
     const auto& r = runs.back();
     if (!a.quiet)
-      std::fprintf(stderr, "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
+      std::fprintf(stderr,
+                   "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
                    sim::ModeName(m), sim::OutcomeName(r.outcome), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
                    r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
   }
@@ -105,7 +111,8 @@ void Run(const RunArgs& a) {
     if (present) continue;
     if (auto earlier = sim::LoadRunResult(world, a.out, m)) runs.push_back(std::move(*earlier));
   }
-  std::sort(runs.begin(), runs.end(), [](const sim::RunResult& x, const sim::RunResult& y) { return x.mode < y.mode; });
+  std::sort(runs.begin(), runs.end(),
+            [](const sim::RunResult& x, const sim::RunResult& y) { return x.mode < y.mode; });
   sim::WriteResults(world, runs, a.out);
   if (!a.no_images) {
     const double t = sim::RenderResults(world, runs, a.out);
@@ -119,10 +126,13 @@ void Run(const RunArgs& a) {
 void AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand(
-      "run", "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
-             "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, OUT/<mode>/{trajectory.csv,metrics.json},\n"
-             "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/rms_by_section.png.");
-  run->add_option("--scenario,-s", args->scenario, "scenario YAML file (see scenarios/README.md)")->required();
+      "run",
+      "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
+      "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, "
+      "OUT/<mode>/{trajectory.csv,metrics.json},\n"
+      "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/rms_by_section.png.");
+  run->add_option("--scenario,-s", args->scenario, "scenario YAML file (see scenarios/README.md)")
+      ->required();
   run->add_option("--mode,-m", args->modes,
                   "comma-separated modes: nodelay, delayed, smith, srpt, or all (default: all)");
   run->add_option("--out,-o", args->out, "output directory (default: out)");

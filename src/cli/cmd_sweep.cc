@@ -16,8 +16,8 @@
 #include <map>
 #include <sstream>
 
-#include "src/cli/commands.h"
 #include "common/errors.h"
+#include "src/cli/commands.h"
 #include "src/sim/sweep.h"
 
 extern char** environ;
@@ -99,7 +99,10 @@ void Sweep(const SweepArgs& a) {
   const auto seeds = ParseSeeds(a.seeds);
   const auto grid = ParseVary(a.vary);
   if (a.jobs < 1 || a.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
-  { std::ifstream probe(a.scenario); if (!probe) throw InputError(a.scenario, "--scenario", "cannot open file"); }
+  {
+    std::ifstream probe(a.scenario);
+    if (!probe) throw InputError(a.scenario, "--scenario", "cannot open file");
+  }
   const fs::path out(a.out);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::vector<Job> todo;
@@ -116,15 +119,17 @@ void Sweep(const SweepArgs& a) {
       j.tmp = dir.string() + ".tmp";
       fs::remove_all(j.tmp);
       fs::create_directories(j.tmp.parent_path());
-      j.argv = {self, "run", "--scenario", a.scenario, "--mode", a.modes, "--seed", std::to_string(seed),
-                "--out", j.tmp.string(), "--quiet", "--no-images"};
+      j.argv = {self,     "run",          "--scenario", a.scenario,
+                "--mode", a.modes,        "--seed",     std::to_string(seed),
+                "--out",  j.tmp.string(), "--quiet",    "--no-images"};
       if (!label.empty()) j.argv.insert(j.argv.end(), {"--speed-kmh", std::to_string(value)});
       j.label = (label.empty() ? "" : label + " ") + "seed " + std::to_string(seed);
       todo.push_back(std::move(j));
     }
   }
   if (!a.quiet)
-    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(), skipped, a.jobs);
+    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(),
+                 skipped, a.jobs);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   int failed = 0;
@@ -156,8 +161,10 @@ void Sweep(const SweepArgs& a) {
   const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
   sim::WriteSweepResults(agg, a.scenario, out);
   if (!a.quiet)
-    std::cout << agg.markdown << "\nresults in " << out.string() << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
-  if (failed) throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
+    std::cout << agg.markdown << "\nresults in " << out.string()
+              << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
+  if (failed)
+    throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
 }
 
 }  // namespace
@@ -165,9 +172,10 @@ void Sweep(const SweepArgs& a) {
 void AddSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* sw = app.add_subcommand(
-      "sweep", "Run a scenario over many seeds (and an optional parameter grid), each run a separate process.\n"
-               "Writes OUT/[vary/]seed_N/ per run and OUT/sweep.json, OUT/sweep.md, OUT/rms_by_section.png.\n"
-               "Interrupting keeps the finished runs; running the same command again skips them.");
+      "sweep",
+      "Run a scenario over many seeds (and an optional parameter grid), each run a separate process.\n"
+      "Writes OUT/[vary/]seed_N/ per run and OUT/sweep.json, OUT/sweep.md, OUT/rms_by_section.png.\n"
+      "Interrupting keeps the finished runs; running the same command again skips them.");
   sw->add_option("--scenario,-s", args->scenario, "scenario YAML file")->required();
   sw->add_option("--seeds", args->seeds, "seeds: a range 1-20 and/or a list 1,4,7 (default: 1-10)");
   sw->add_option("--mode,-m", args->modes, "comma-separated modes or all (default: all)");

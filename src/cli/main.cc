@@ -1,18 +1,18 @@
 // teleopsim: the command-line entry point. Subcommands register in commands.h.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
-#include "src/cli/commands.h"
 #include "common/errors.h"
+#include "src/cli/commands.h"
 #include "teleopsim/build_info.h"  // generated at configure time (cmake/build_info.h.in)
 
 int main(int argc, char** argv) {
-  CLI::App app{"teleopsim: remote driving under 4G network delay, embedded in SUMO traffic.\n"
-               "Compares nodelay, delayed, smith (Smith predictor) and srpt (successive\n"
-               "reference-pose tracking with an on-vehicle NMPC) on SUMO scenarios."};
+  CLI::App app{
+      "teleopsim: remote driving under 4G network delay, embedded in SUMO traffic.\n"
+      "Compares nodelay, delayed, smith (Smith predictor) and srpt (successive\n"
+      "reference-pose tracking with an on-vehicle NMPC) on SUMO scenarios."};
   app.require_subcommand(1);
   // The version and the build configuration, including the NMPC's KKT path.
   app.set_version_flag("--version", "teleopsim " TELEOPSIM_VERSION "\n" TELEOPSIM_BUILD_LINE

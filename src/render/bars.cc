@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "src/render/canvas.h"
@@ -76,8 +75,8 @@ cv::Mat DrawRmsBars(const std::vector<std::string>& modes, const std::vector<Bar
       }
       const int v_top = static_cast<int>(std::lround(f.V(v)));
       const cv::Scalar color = ModeColor(modes[i]);
-      cv::rectangle(img, cv::Point(x0, std::min(v_top, v_zero)), cv::Point(x1 - 1, std::max(v_top, v_zero)), color,
-                    cv::FILLED, cv::LINE_8);
+      cv::rectangle(img, cv::Point(x0, std::min(v_top, v_zero)), cv::Point(x1 - 1, std::max(v_top, v_zero)),
+                    color, cv::FILLED, cv::LINE_8);
       int label_bottom = std::min(v_top, v_zero) - 6;
       if (std::isfinite(e) && e != 0) {
         const int ve0 = static_cast<int>(std::lround(f.V(v - std::abs(e))));
@@ -105,11 +104,14 @@ cv::Mat DrawRmsBars(const std::vector<std::string>& modes, const std::vector<Bar
     } else {
       std::size_t cut = name.find(' ');
       for (std::size_t p = name.find(' '); p != std::string::npos; p = name.find(' ', p + 1)) {
-        if (std::abs(static_cast<double>(p) - name.size() / 2.0) < std::abs(static_cast<double>(cut) - name.size() / 2.0)) cut = p;
+        if (std::abs(static_cast<double>(p) - name.size() / 2.0) <
+            std::abs(static_cast<double>(cut) - name.size() / 2.0))
+          cut = p;
       }
-      DrawText(img, name.substr(0, cut), {gc, label_y}, text::kLabel, HAlign::kCenter, VAlign::kTop, nullptr, 0);
-      DrawText(img, name.substr(cut + 1), {gc, label_y + 28}, text::kLabel, HAlign::kCenter, VAlign::kTop, nullptr,
+      DrawText(img, name.substr(0, cut), {gc, label_y}, text::kLabel, HAlign::kCenter, VAlign::kTop, nullptr,
                0);
+      DrawText(img, name.substr(cut + 1), {gc, label_y + 28}, text::kLabel, HAlign::kCenter, VAlign::kTop,
+               nullptr, 0);
     }
   }
   if (groups.empty()) {

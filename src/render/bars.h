@@ -3,17 +3,16 @@
 // mode, blue bars for SRPT). One group per section, one bar per mode in the colour of
 // style.h, the value printed above each bar, optional error bars (sweeps: e.g. the 95 %
 // confidence half-width). The y axis starts at 0 and covers the largest value + error.
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace teleopsim::render {
 
 struct BarGroup {
-  std::string section;          // group label under the axis, e.g. "C"
-  std::vector<double> values;   // one per mode, in the order of `modes`; NaN = no bar ("n/a")
-  std::vector<double> errors;   // empty, or one per mode: error bar half-height (NaN = none)
+  std::string section;         // group label under the axis, e.g. "C"
+  std::vector<double> values;  // one per mode, in the order of `modes`; NaN = no bar ("n/a")
+  std::vector<double> errors;  // empty, or one per mode: error bar half-height (NaN = none)
 };
 
 struct BarsOptions {

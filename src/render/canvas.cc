@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -135,8 +134,8 @@ cv::Rect DrawText(cv::Mat& img, const std::string& s, const cv::Point& anchor, c
   if (box_fill != nullptr) {
     cv::rectangle(img, box, *box_fill, cv::FILLED);
   }
-  cv::putText(img, s, {x, top + sz.height}, cv::FONT_HERSHEY_SIMPLEX, style.scale, style.color, style.thickness,
-              cv::LINE_AA);
+  cv::putText(img, s, {x, top + sz.height}, cv::FONT_HERSHEY_SIMPLEX, style.scale, style.color,
+              style.thickness, cv::LINE_AA);
   return box;
 }
 

@@ -3,11 +3,10 @@
 // sub-pixel polylines (solid and dashed), filled polygons, aligned and rotated text, alpha
 // layers, and the PNG writer. Coordinates are image pixels as doubles (pixel centres at
 // integers); they are passed to OpenCV in fixed point with kShift fractional bits.
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "src/render/style.h"
 

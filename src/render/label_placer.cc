@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 #include "src/render/style.h"
@@ -29,7 +28,8 @@ cv::Rect LabelPlacer::Place(const cv::Size& size, const std::vector<Vector2d>& c
   double best_score = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < centres.size(); ++i) {
     const cv::Rect r(static_cast<int>(std::lround(centres[i].x() - 0.5 * size.width)),
-                     static_cast<int>(std::lround(centres[i].y() - 0.5 * size.height)), size.width, size.height);
+                     static_cast<int>(std::lround(centres[i].y() - 0.5 * size.height)), size.width,
+                     size.height);
     if ((r & map_) != r) continue;
     double score = Ink(r) + 2.0 * static_cast<double>(i);  // mild preference for early candidates
     for (const auto& q : placed_) score += 4.0 * (r & q).area();
@@ -50,7 +50,8 @@ cv::Rect LabelPlacer::Place(const cv::Size& size, const std::vector<Vector2d>& c
 
 double LabelPlacer::Ink(const cv::Rect& r) const {
   const cv::Rect rs(static_cast<int>(r.x * kScale), static_cast<int>(r.y * kScale),
-                    static_cast<int>(std::ceil(r.width * kScale)), static_cast<int>(std::ceil(r.height * kScale)));
+                    static_cast<int>(std::ceil(r.width * kScale)),
+                    static_cast<int>(std::ceil(r.height * kScale)));
   const cv::Rect c = rs & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
   if (c.area() == 0) return 0;
   const int n = integral_.at<int>(c.y, c.x) + integral_.at<int>(c.br().y, c.br().x) -
@@ -68,7 +69,8 @@ std::vector<Vector2d> AroundPolygon(const std::vector<Vector2d>& px, double push
     Vector2d d = px[i] - c;
     if (d.norm() < 1e-9) continue;
     d.normalize();
-    out.push_back(px[i] + d.cwiseProduct(Vector2d(push_px + 0.5 * label.width, push_px + 0.5 * label.height)));
+    out.push_back(px[i] +
+                  d.cwiseProduct(Vector2d(push_px + 0.5 * label.width, push_px + 0.5 * label.height)));
   }
   out.push_back(c);
   return out;

@@ -18,10 +18,9 @@
 // and takes the lowest (the first on a tie): an overlap costs 4 per pixel, more than any ink
 // (at most 1 per pixel), so a label only overlaps another when every candidate does. When no
 // candidate box fits inside the map, the first is clamped into it.
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace teleopsim::render {
 

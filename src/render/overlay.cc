@@ -1,14 +1,13 @@
 #include "src/render/overlay.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
-
 #include <opencv2/imgproc.hpp>
 
 #include "common/units.h"
@@ -81,8 +80,8 @@ Bounds PolylineBounds(const Polyline& pts) {
 }
 
 bool Overlaps(const Bounds& a, const Bounds& b) {
-  return a.Valid() && b.Valid() && a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
-         b.min.y() <= a.max.y();
+  return a.Valid() && b.Valid() && a.min.x() <= b.max.x() && b.min.x() <= a.max.x() &&
+         a.min.y() <= b.max.y() && b.min.y() <= a.max.y();
 }
 
 void PadView(Bounds& b, const OverlayOptions& o, double min_m) {
@@ -129,12 +128,12 @@ double ScaleBarLength(double target_m) {
   return mag;
 }
 
-
 // Text in a white box with a thin frame, inside `box` (as returned by LabelPlacer).
 void BoxedText(cv::Mat& img, const std::string& s, const cv::Rect& box, const TextStyle& st, bool frame) {
   cv::rectangle(img, box, palette::kWhite, cv::FILLED);
   if (frame) cv::rectangle(img, box, palette::kTextMuted, 1, cv::LINE_8);
-  DrawText(img, s, {box.x + box.width / 2, box.y + box.height / 2}, st, HAlign::kCenter, VAlign::kMiddle, nullptr, 0);
+  DrawText(img, s, {box.x + box.width / 2, box.y + box.height / 2}, st, HAlign::kCenter, VAlign::kMiddle,
+           nullptr, 0);
 }
 
 cv::Size PaddedTextSize(const std::string& s, const TextStyle& st, int pad) {
@@ -212,7 +211,8 @@ class OverlayPainter {
       if (lane->index == hi) {
         DrawPolyline(img_, left_px, palette::kMarking, t);
       } else {
-        DrawDashedPolyline(img_, left_px, palette::kMarking, t, kDashM * w2p_.px_per_m, kGapM * w2p_.px_per_m);
+        DrawDashedPolyline(img_, left_px, palette::kMarking, t, kDashM * w2p_.px_per_m,
+                           kGapM * w2p_.px_per_m);
       }
     }
   }
@@ -222,7 +222,8 @@ class OverlayPainter {
     std::vector<Polyline> polys;
     for (const auto& f : scene_.friction) polys.push_back(ToPixels(w2p_, f.polygon));
     FillPolygonsBlended(img_, polys, {palette::kFrictionFill}, 0.6);
-    for (const auto& f : scene_.friction) DrawPolygonOutline(img_, ToPixels(w2p_, f.polygon), palette::kFrictionEdge, 2);
+    for (const auto& f : scene_.friction)
+      DrawPolygonOutline(img_, ToPixels(w2p_, f.polygon), palette::kFrictionEdge, 2);
   }
 
   void FrictionLabels() {
@@ -251,8 +252,14 @@ class OverlayPainter {
         wind_spacing_.push_back(0);
         continue;
       }
-      DrawDashedPolyline(img_, [&] { Polyline c = px; c.push_back(px.front()); return c; }(), palette::kWind, 1,
-                         10, 6);
+      DrawDashedPolyline(
+          img_,
+          [&] {
+            Polyline c = px;
+            c.push_back(px.front());
+            return c;
+          }(),
+          palette::kWind, 1, 10, 6);
       std::vector<cv::Point> poly;
       for (const auto& p : px) poly.emplace_back(int(std::lround(p.x())), int(std::lround(p.y())));
       const cv::Rect box = cv::boundingRect(poly) & map_;
@@ -294,8 +301,8 @@ class OverlayPainter {
       }
       if (free.empty()) free.push_back(wind_anchors_[k].front());
       for (const auto& a : free) {
-        cv::arrowedLine(img_, ToFixed(a - 0.5 * len * dir_px), ToFixed(a + 0.5 * len * dir_px), palette::kWind, 2,
-                        cv::LINE_AA, kShift, 0.3);
+        cv::arrowedLine(img_, ToFixed(a - 0.5 * len * dir_px), ToFixed(a + 0.5 * len * dir_px),
+                        palette::kWind, 2, cv::LINE_AA, kShift, 0.3);
       }
       wind_anchors_[k] = free;  // labels go next to the arrows actually drawn
     }
@@ -334,7 +341,8 @@ class OverlayPainter {
     // One blend per footprint: their boxes are tiny, and far-apart vehicles would otherwise
     // make one box as large as the map.
     for (const auto& f : scene_.traffic) {
-      FillPolygonsBlended(img_, {ToPixels(w2p_, Corners(f))}, {f.ego ? ModeColor(f.mode) : palette::kTraffic}, 0.45);
+      FillPolygonsBlended(img_, {ToPixels(w2p_, Corners(f))}, {f.ego ? ModeColor(f.mode) : palette::kTraffic},
+                          0.45);
     }
     for (const auto& f : scene_.traffic) {
       const cv::Scalar c = f.ego ? ModeColor(f.mode) : palette::kTraffic * 0.75;
@@ -344,7 +352,8 @@ class OverlayPainter {
 
   void Paths() {
     const int t = w2p_.px_per_m >= 8 ? 3 : 2;
-    for (const auto& m : scene_.modes) DrawPolyline(img_, ToPixels(w2p_, TracePoints(m)), ModeColor(m.mode), t);
+    for (const auto& m : scene_.modes)
+      DrawPolyline(img_, ToPixels(w2p_, TracePoints(m)), ModeColor(m.mode), t);
   }
 
   void Reference() {
@@ -365,8 +374,8 @@ class OverlayPainter {
       cv::circle(img_, c, kR << kShift, palette::kText, 2, cv::LINE_AA, kShift);
       const Vector2d d(5, 5);
       cv::line(img_, ToFixed(p - d), ToFixed(p + d), palette::kText, 2, cv::LINE_AA, kShift);
-      cv::line(img_, ToFixed(p + Vector2d(5, -5)), ToFixed(p - Vector2d(5, -5)), palette::kText, 2, cv::LINE_AA,
-               kShift);
+      cv::line(img_, ToFixed(p + Vector2d(5, -5)), ToFixed(p - Vector2d(5, -5)), palette::kText, 2,
+               cv::LINE_AA, kShift);
     }
   }
 
@@ -377,9 +386,9 @@ class OverlayPainter {
       if (e.label.empty() || !InMap(p)) continue;
       const cv::Size size = PaddedTextSize(e.label, text::kSmall, 4);
       const double dx = kR + 8 + 0.5 * size.width, dy = kR + 6 + 0.5 * size.height;
-      const cv::Rect r = placer_.Place(size, {p + Vector2d(dx, 0), p - Vector2d(dx, 0), p - Vector2d(0, dy),
-                                              p + Vector2d(0, dy), p + Vector2d(dx, -dy), p + Vector2d(-dx, -dy),
-                                              p + Vector2d(dx, dy), p + Vector2d(-dx, dy)});
+      const cv::Rect r = placer_.Place(
+          size, {p + Vector2d(dx, 0), p - Vector2d(dx, 0), p - Vector2d(0, dy), p + Vector2d(0, dy),
+                 p + Vector2d(dx, -dy), p + Vector2d(-dx, -dy), p + Vector2d(dx, dy), p + Vector2d(-dx, dy)});
       BoxedText(img_, e.label, r, text::kSmall, true);
     }
   }
@@ -392,8 +401,8 @@ class OverlayPainter {
     const Vector2d n_px(-std::sin(ps.heading), -std::cos(ps.heading));  // left normal, v down
     // About a lane either side of the reference (which runs along a lane centre).
     const double half = std::max(12.0, 2.5 * w2p_.px_per_m);
-    cv::line(img_, ToFixed(p - half * n_px), ToFixed(p + half * n_px), palette::kText, strong ? 3 : 2, cv::LINE_AA,
-             kShift);
+    cv::line(img_, ToFixed(p - half * n_px), ToFixed(p + half * n_px), palette::kText, strong ? 3 : 2,
+             cv::LINE_AA, kShift);
     ticks_.push_back({p, n_px, half, label, strong});
   }
 
@@ -434,14 +443,17 @@ class OverlayPainter {
         end_extra += " / " + sec.id + " start";
         continue;
       }
-      if (focus != nullptr && std::abs(sec.end_m - focus->start_m) < kSameSpotM) start_extra = sec.id + " end / ";
+      if (focus != nullptr && std::abs(sec.end_m - focus->start_m) < kSameSpotM)
+        start_extra = sec.id + " end / ";
       if (focus != nullptr && std::abs(sec.start_m - focus->start_m) < kSameSpotM) continue;
       const std::string label = focus == nullptr ? sec.id + "  " + sec.name : sec.id;
       SectionTick(sec.start_m, label, false);
     }
     if (focus != nullptr) {
-      SectionTick(focus->start_m, start_extra + focus->id + " start " + FormatNumber(focus->start_m, 0) + " m", true);
-      SectionTick(focus->end_m, focus->id + " end" + end_extra + " " + FormatNumber(focus->end_m, 0) + " m", true);
+      SectionTick(focus->start_m,
+                  start_extra + focus->id + " start " + FormatNumber(focus->start_m, 0) + " m", true);
+      SectionTick(focus->end_m, focus->id + " end" + end_extra + " " + FormatNumber(focus->end_m, 0) + " m",
+                  true);
     }
   }
 
@@ -484,7 +496,8 @@ class OverlayPainter {
                     [&](const FrictionPatch& f) { return InView(f.polygon); })) {
       items.push_back({"low-friction patch", palette::kFrictionFill, Item::kBox});
     }
-    if (std::any_of(scene_.wind.begin(), scene_.wind.end(), [&](const WindZone& w) { return InView(w.polygon); })) {
+    if (std::any_of(scene_.wind.begin(), scene_.wind.end(),
+                    [&](const WindZone& w) { return InView(w.polygon); })) {
       items.push_back({"wind", palette::kWind, Item::kArrow});
     }
     if (std::any_of(scene_.events.begin(), scene_.events.end(),
@@ -495,7 +508,8 @@ class OverlayPainter {
     constexpr int kRowPx = 30, kSwatchPx = 40, kPadPx = 12;
     int text_w = 0;
     for (const auto& it : items) text_w = std::max(text_w, TextSize(it.label, text::kNormal).width);
-    const cv::Size size(kPadPx * 3 + kSwatchPx + text_w, kPadPx * 2 + kRowPx * static_cast<int>(items.size()));
+    const cv::Size size(kPadPx * 3 + kSwatchPx + text_w,
+                        kPadPx * 2 + kRowPx * static_cast<int>(items.size()));
     // The map corner with the least drawn on it (fewest pixels differing from the ground).
     constexpr int kInsetPx = 16;
     const std::array<cv::Point, 4> corners = {
@@ -539,8 +553,8 @@ class OverlayPainter {
           cv::circle(img_, {x + kSwatchPx / 2, y}, 9, palette::kText, 2, cv::LINE_AA);
           break;
       }
-      DrawText(img_, it.label, {x + kSwatchPx + kPadPx, y}, text::kNormal, HAlign::kLeft, VAlign::kMiddle, nullptr,
-               0);
+      DrawText(img_, it.label, {x + kSwatchPx + kPadPx, y}, text::kNormal, HAlign::kLeft, VAlign::kMiddle,
+               nullptr, 0);
       y += kRowPx;
     }
     return best;
@@ -613,8 +627,8 @@ Bounds SectionView(const Scene& scene, const SectionMark& sec, const OverlayOpti
   return b;
 }
 
-cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& title, const SectionMark* focus,
-                    const OverlayOptions& o, OverlayResult* result) {
+cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& title,
+                    const SectionMark* focus, const OverlayOptions& o, OverlayResult* result) {
   const cv::Size size = OverlaySize(view, o);
   cv::Mat img(size, CV_8UC3, palette::kBackground);
   const cv::Rect map(0, o.title_band_px, size.width, std::max(size.height - o.title_band_px, 1));
@@ -644,13 +658,14 @@ cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& t
   // Title band.
   cv::rectangle(img, cv::Rect(0, 0, size.width, o.title_band_px), palette::kWhite, cv::FILLED);
   cv::line(img, {0, o.title_band_px - 1}, {size.width - 1, o.title_band_px - 1}, palette::kGrid, 1);
-  const cv::Rect title_box =
-      DrawText(img, title, {20, o.title_band_px / 2}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
+  const cv::Rect title_box = DrawText(img, title, {20, o.title_band_px / 2}, text::kTitle, HAlign::kLeft,
+                                      VAlign::kMiddle, nullptr, 0);
   TextStyle muted = text::kSmall;
   muted.color = palette::kTextMuted;
   const std::string note = "north up, equal scale, 1 px = " + FormatNumber(1.0 / w2p.px_per_m, 2) + " m";
   if (title_box.br().x + 40 + TextSize(note, muted).width < size.width - 20) {
-    DrawText(img, note, {size.width - 20, o.title_band_px / 2}, muted, HAlign::kRight, VAlign::kMiddle, nullptr, 0);
+    DrawText(img, note, {size.width - 20, o.title_band_px / 2}, muted, HAlign::kRight, VAlign::kMiddle,
+             nullptr, 0);
   }
 
   if (result != nullptr) *result = {w2p, size, legend};

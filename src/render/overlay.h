@@ -11,9 +11,8 @@
 // RenderOverlaySection, the reference between start - section_margin_m and end +
 // section_margin_m plus the driven samples whose s_m falls in that range. Both are padded
 // by max(margin_min_m, margin_fraction x larger extent), then fitted at equal scale.
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "src/render/scene.h"
 #include "src/render/world_to_pixel.h"
@@ -22,11 +21,11 @@ namespace teleopsim::render {
 
 struct OverlayOptions {
   int width_px = 1600;
-  int height_px = 0;              // 0: from the view's aspect ratio (OverlaySize)
-  int title_band_px = 64;         // white band at the top with the title
-  double margin_fraction = 0.06;  // padding, fraction of the view's larger extent
-  double margin_min_m = 8.0;      // padding at least this [m]
-  double section_margin_m = 15.0; // arc length shown before and after a section [m]
+  int height_px = 0;               // 0: from the view's aspect ratio (OverlaySize)
+  int title_band_px = 64;          // white band at the top with the title
+  double margin_fraction = 0.06;   // padding, fraction of the view's larger extent
+  double margin_min_m = 8.0;       // padding at least this [m]
+  double section_margin_m = 15.0;  // arc length shown before and after a section [m]
   int reference_thickness_px = 2;
   double reference_dash_on_px = 14, reference_dash_off_px = 8;
   // Lane markings (white, 0.15 m wide, dashes 3 m / gaps 6 m as on urban German roads) are
@@ -46,13 +45,13 @@ cv::Size OverlaySize(const Bounds& padded_view, const OverlayOptions& options);
 
 OverlayResult RenderOverlayAll(const Scene& scene, const std::string& png_path,
                                const OverlayOptions& options = {});
-OverlayResult RenderOverlaySection(const Scene& scene, const SectionMark& section, const std::string& png_path,
-                                   const OverlayOptions& options = {});
+OverlayResult RenderOverlaySection(const Scene& scene, const SectionMark& section,
+                                   const std::string& png_path, const OverlayOptions& options = {});
 
 // The image itself (what the two functions above write). focus: the section to mark start
 // and end of, or nullptr.
-cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& title, const SectionMark* focus,
-                    const OverlayOptions& options, OverlayResult* result = nullptr);
+cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& title,
+                    const SectionMark* focus, const OverlayOptions& options, OverlayResult* result = nullptr);
 
 // The views the two Render functions use (padded), for callers and tests.
 Bounds OverallView(const Scene& scene, const OverlayOptions& options = {});

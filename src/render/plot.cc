@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "src/render/canvas.h"
@@ -84,7 +83,8 @@ void DrawAxes(cv::Mat& img, const PlotFrame& f, const Ticks& x, const Ticks& y, 
 void DrawLegendRow(cv::Mat& img, const std::vector<LegendEntry>& entries, int right, int y) {
   constexpr int kSwatchPx = 34, kGapPx = 10, kSpacingPx = 28;
   int width = 0;
-  for (const auto& e : entries) width += kSwatchPx + kGapPx + TextSize(e.label, text::kNormal).width + kSpacingPx;
+  for (const auto& e : entries)
+    width += kSwatchPx + kGapPx + TextSize(e.label, text::kNormal).width + kSpacingPx;
   int x = right - width + kSpacingPx;
   for (const auto& e : entries) {
     if (e.box) {
@@ -93,7 +93,8 @@ void DrawLegendRow(cv::Mat& img, const std::vector<LegendEntry>& entries, int ri
       cv::line(img, {x, y}, {x + kSwatchPx, y}, e.color, 4, cv::LINE_AA);
     }
     x += kSwatchPx + kGapPx;
-    const cv::Rect r = DrawText(img, e.label, {x, y}, text::kNormal, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
+    const cv::Rect r =
+        DrawText(img, e.label, {x, y}, text::kNormal, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
     x += r.width + kSpacingPx;
   }
 }

@@ -2,10 +2,9 @@
 // Axes for the 2-D plots (signals against distance, RMS bars): "nice" tick values
 // (1, 2, 5 x 10^k), a data -> pixel map for one rectangular panel, and the grid, ticks,
 // tick labels and axis labels drawn around it.
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "src/render/style.h"
 
@@ -14,7 +13,7 @@ namespace teleopsim::render {
 struct Ticks {
   double lo = 0, hi = 1;  // the axis range, widened to whole steps
   double step = 0.2;
-  int decimals = 1;       // enough to print every tick distinctly
+  int decimals = 1;  // enough to print every tick distinctly
   std::vector<double> values;
 };
 

@@ -7,10 +7,9 @@
 // in radians (docs/architecture.md, "Frames and units"). Every series in a ModeTrace is
 // sampled at the same instants; series of unequal length are drawn up to the shortest one
 // they are paired with, and an empty series is simply not drawn.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "teleop/path.h"
 
@@ -53,9 +52,9 @@ struct Footprint {
   double x = 0, y = 0;  // geometric centre of the rectangle (not SUMO's front bumper) [m]
   double yaw = 0;       // [rad], counter-clockwise from east
   double length_m = 4.5, width_m = 1.8;
-  double t_s = 0;       // simulated time of the snapshot [s]
+  double t_s = 0;  // simulated time of the snapshot [s]
   bool ego = false;
-  std::string mode;     // for ego footprints: drawn in that mode's colour
+  std::string mode;  // for ego footprints: drawn in that mode's colour
 };
 
 // Something that happened at a place: collision, left road, stop, fallback...
@@ -80,7 +79,7 @@ struct Scene {
   std::vector<Footprint> traffic;  // background vehicles and ego snapshots
   std::vector<ModeTrace> modes;    // drawn in this order: the last one ends up on top
   std::vector<Event> events;
-  std::string title;               // e.g. "paper_track, seed 1"
+  std::string title;  // e.g. "paper_track, seed 1"
   // Steer-rate limit of the actuator; when > 0 RenderSignals draws it as dashed lines
   // (paper Section IV: |d delta/dt| <= 10 deg/s).
   double steer_rate_limit_radps = 0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-
 #include <opencv2/imgproc.hpp>
 
 #include "common/units.h"
@@ -21,8 +20,8 @@ struct PanelSpec {
   const char* heading;  // above the panel
   const char* y_label;  // vertical, left
   const std::vector<double> ModeTrace::*series;
-  double scale;         // SI -> displayed unit
-  bool signed_quantity; // draw the zero line
+  double scale;          // SI -> displayed unit
+  bool signed_quantity;  // draw the zero line
 };
 
 const PanelSpec kPanels[] = {
@@ -38,8 +37,8 @@ constexpr int kNumPanels = sizeof(kPanels) / sizeof(kPanels[0]);
 // sample order), so that a 10,000-sample trace becomes at most 2 points per column with its
 // extremes intact (the segment between columns joins their extremes, which is what a
 // 2 px line shows anyway).
-std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const std::vector<double>& y, double scale,
-                                          const PlotFrame& f) {
+std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const std::vector<double>& y,
+                                          double scale, const PlotFrame& f) {
   std::vector<Eigen::Vector2d> out;
   const std::size_t n = std::min(x.size(), y.size());
   out.reserve(std::min<std::size_t>(n, 2 * static_cast<std::size_t>(f.rect.width) + 8));
@@ -182,13 +181,13 @@ cv::Mat DrawSignals(const Scene& scene, const SignalsOptions& o) {
     DrawAxes(img, f, x_ticks, y_ticks, p == kNumPanels - 1);
     TextStyle heading = text::kNormal;
     heading.thickness = 2;
-    const cv::Rect hb =
-        DrawText(img, spec.heading, {f.rect.x, f.rect.y - 6}, heading, HAlign::kLeft, VAlign::kBottom, nullptr, 0);
+    const cv::Rect hb = DrawText(img, spec.heading, {f.rect.x, f.rect.y - 6}, heading, HAlign::kLeft,
+                                 VAlign::kBottom, nullptr, 0);
     if (spec.series == &ModeTrace::steer_rate_radps && limit_deg > 0) {
       TextStyle muted = text::kSmall;
       muted.color = palette::kTextMuted;
-      DrawText(img, "(dashed: actuator limit +-" + FormatNumber(limit_deg, 0) + " deg/s)", {hb.br().x + 12, hb.br().y},
-               muted, HAlign::kLeft, VAlign::kBottom, nullptr, 0);
+      DrawText(img, "(dashed: actuator limit +-" + FormatNumber(limit_deg, 0) + " deg/s)",
+               {hb.br().x + 12, hb.br().y}, muted, HAlign::kLeft, VAlign::kBottom, nullptr, 0);
     }
     DrawTextVertical(img, spec.y_label, {30, f.rect.y + f.rect.height / 2}, text::kNormal);
     top += o.panel_height_px + kPanelGapPx;
@@ -198,7 +197,7 @@ cv::Mat DrawSignals(const Scene& scene, const SignalsOptions& o) {
 
   // Title and legend.
   const std::string title = scene.title.empty() ? std::string("Signals against distance")
-                                                 : scene.title + " - signals against distance";
+                                                : scene.title + " - signals against distance";
   DrawText(img, title, {20, kTitleBandPx / 2 + 4}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
   std::vector<LegendEntry> legend;
   for (const auto& m : scene.modes) legend.push_back({ModeLabel(m.mode), ModeColor(m.mode)});

@@ -11,9 +11,8 @@
 // recorded s range when there is no reference). Each panel's y range covers every mode's
 // finite samples (no clipping of an unstable mode), widened to whole tick steps. Dense
 // traces are reduced to the min and max per pixel column, so peaks survive.
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "src/render/scene.h"
 

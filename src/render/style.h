@@ -11,9 +11,8 @@
 // | reference| green, dashed in overlays | (20, 150, 40) |
 // Any other mode name gets a colour from a fixed fallback palette chosen by a hash of the
 // name, so it too is the same in every image.
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace teleopsim::render {
 
@@ -30,9 +29,9 @@ inline const cv::Scalar kMarking{255, 255, 255};
 inline const cv::Scalar kTraffic{150, 90, 120};        // muted violet
 inline const cv::Scalar kFrictionFill{250, 215, 160};  // light blue ("ice")
 inline const cv::Scalar kFrictionEdge{190, 120, 40};
-inline const cv::Scalar kWindFill{200, 220, 170};      // light teal
-inline const cv::Scalar kWind{130, 110, 0};            // dark teal arrows
-inline const cv::Scalar kEvent{0, 215, 255};           // yellow marker
+inline const cv::Scalar kWindFill{200, 220, 170};  // light teal
+inline const cv::Scalar kWind{130, 110, 0};        // dark teal arrows
+inline const cv::Scalar kEvent{0, 215, 255};       // yellow marker
 inline const cv::Scalar kText{30, 30, 30};
 inline const cv::Scalar kTextMuted{100, 100, 100};
 inline const cv::Scalar kWhite{255, 255, 255};

@@ -6,9 +6,8 @@
 // distortion of the geometry), y flipped so north is up:
 //   u = (x - x_left_m) * px_per_m,   v = (y_top_m - y) * px_per_m
 // where (x_left_m, y_top_m) is the world point at pixel (0, 0).
-#include <limits>
-
 #include <Eigen/Core>
+#include <limits>
 #include <opencv2/core.hpp>
 
 namespace teleopsim::render {

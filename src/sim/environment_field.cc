@@ -23,7 +23,8 @@ double SignedDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vec
     const Eigen::Vector2d ab = b - a;
     const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
     dmin = std::min(dmin, (a + t * ab - p).norm());
-    if (((a.y() > p.y()) != (b.y() > p.y())) && (p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()))
+    if (((a.y() > p.y()) != (b.y() > p.y())) &&
+        (p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()))
       inside = !inside;
   }
   return inside ? dmin : -dmin;
@@ -54,7 +55,8 @@ Extent MakeExtent(const Zone& z, const teleop::ReferencePath& line) {
       const Eigen::Vector2d c(q.x, q.y);
       e.box.extend(c + (z.half_width_m + margin) * n);
       e.box.extend(c - (z.half_width_m + margin) * n);
-      if (s >= z.start_m && s <= z.end_m) left.push_back(c + z.half_width_m * n), right.push_back(c - z.half_width_m * n);
+      if (s >= z.start_m && s <= z.end_m)
+        left.push_back(c + z.half_width_m * n), right.push_back(c - z.half_width_m * n);
     }
     e.outline = left;
     e.outline.insert(e.outline.end(), right.rbegin(), right.rend());

@@ -8,10 +8,9 @@
 // A band patch has w = ramp(s) * ramp(lateral) around the lane centre line, a polygon
 // w = ramp(signed distance to its boundary); each ramp is linear over blend_m centred on
 // the edge, so friction is continuous ("blended at patch edges", issue 2).
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "src/sim/scenario.h"
 #include "teleop/path.h"

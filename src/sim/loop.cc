@@ -40,13 +40,20 @@ int SectionAt(const std::vector<SectionRange>& sections, double s) {
 
 const char* OutcomeName(Outcome o) {
   switch (o) {
-    case Outcome::kFinished: return "finished";
-    case Outcome::kLeftRoad: return "left_road";
-    case Outcome::kCollision: return "collision";
-    case Outcome::kTimeout: return "timeout";
-    case Outcome::kStopped: return "stopped";
-    case Outcome::kNonFiniteState: return "non_finite_state";
-    case Outcome::kEndOfRoute: return "end_of_route";
+    case Outcome::kFinished:
+      return "finished";
+    case Outcome::kLeftRoad:
+      return "left_road";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kTimeout:
+      return "timeout";
+    case Outcome::kStopped:
+      return "stopped";
+    case Outcome::kNonFiniteState:
+      return "non_finite_state";
+    case Outcome::kEndOfRoute:
+      return "end_of_route";
   }
   return "?";
 }
@@ -59,13 +66,20 @@ std::optional<Outcome> ParseOutcome(const std::string& s) {
 
 const char* PhaseName(Phase p) {
   switch (p) {
-    case Phase::kTraffic: return "traffic";
-    case Phase::kFrame: return "frame";
-    case Phase::kStation: return "station";
-    case Phase::kVehicle: return "vehicle";
-    case Phase::kVehicleUpdate: return "vehicle_update";
-    case Phase::kPlant: return "plant";
-    case Phase::kRecord: return "record";
+    case Phase::kTraffic:
+      return "traffic";
+    case Phase::kFrame:
+      return "frame";
+    case Phase::kStation:
+      return "station";
+    case Phase::kVehicle:
+      return "vehicle";
+    case Phase::kVehicleUpdate:
+      return "vehicle_update";
+    case Phase::kPlant:
+      return "plant";
+    case Phase::kRecord:
+      return "record";
   }
   return "?";
 }
@@ -122,8 +136,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   Schedule snapshots = Schedule::FromPeriod(table.snapshot_period);
   Schedule frames = Schedule::FromRate(table.frame_rate_hz);
   Schedule commands = Schedule::FromRate(table.command_rate_hz);
-  Schedule updates = table.vehicle_update_period > 0 ? Schedule::FromPeriod(table.vehicle_update_period)
-                                                     : Schedule::Never();
+  Schedule updates =
+      table.vehicle_update_period > 0 ? Schedule::FromPeriod(table.vehicle_update_period) : Schedule::Never();
   // Recorded after the plant step, at the new time: the first sample is at one period.
   Schedule records = Schedule::FromPeriod(table.record_period, table.record_period);
 
@@ -134,7 +148,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   bool in_collision = false;
   auto last_progress = Clock::now();
 
-  const auto event = [&](const char* kind, const std::string& detail, const vehicle::CarState& s, double s_ref) {
+  const auto event = [&](const char* kind, const std::string& detail, const vehicle::CarState& s,
+                         double s_ref) {
     rec.events.push_back(Event{ToSeconds(t), s_ref, s.x, s.y, kind, detail});
   };
 
@@ -152,8 +167,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
         // traffic simulation ends the run as end_of_route. Either way the ego is out of it.
         outcome = st == sumo::EgoStatus::kEgoOffNetwork ? Outcome::kLeftRoad : Outcome::kEndOfRoute;
         const std::string& why = b.traffic->LastError();
-        event(OutcomeName(*outcome), std::string(sumo::EgoStatusName(st)) + (why.empty() ? "" : ": " + why), s,
-              s_recorded);
+        event(OutcomeName(*outcome), std::string(sumo::EgoStatusName(st)) + (why.empty() ? "" : ": " + why),
+              s, s_recorded);
         break;
       }
       // Collision: ego footprint (rectangle about its geometric centre) against traffic.
@@ -166,7 +181,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
         for (const auto& v : b.traffic->Vehicles()) {
           if (v.id != who) continue;
           char buf[96];
-          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y, RadToDeg(v.pose.yaw));
+          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y,
+                        RadToDeg(v.pose.yaw));
           who += buf;
         }
         event("collision", who, s, s_recorded);
@@ -214,7 +230,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
     // 5. Plant.
     if (obs) obs->OnPhase(Phase::kPlant, t);
     const auto c3 = Clock::now();
-    const bool finite = b.plant->Step(ToSeconds(table.plant_tick), b.vehicle_side->Actuation(), *b.environment);
+    const bool finite =
+        b.plant->Step(ToSeconds(table.plant_tick), b.vehicle_side->Actuation(), *b.environment);
     rec.time.plant_s += Seconds(Clock::now() - c3);
     t += table.plant_tick;
     if (!finite) {

@@ -77,7 +77,10 @@ struct Event {
 
 struct TrafficSnapshot {
   double t_s = 0;
-  struct Vehicle { std::string id; double x, y, yaw, length, width; };
+  struct Vehicle {
+    std::string id;
+    double x, y, yaw, length, width;
+  };
   std::vector<Vehicle> vehicles;
 };
 

@@ -21,7 +21,8 @@ RangeMetrics ComputeRangeMetrics(const std::vector<TrajectorySample>& samples, d
     m.covered_m += hi - lo;
   }
   for (const auto& q : samples)
-    if (q.s_m >= from_m && q.s_m <= to_m) m.max_abs_lateral_m = std::max(m.max_abs_lateral_m, std::abs(q.lateral_m));
+    if (q.s_m >= from_m && q.s_m <= to_m)
+      m.max_abs_lateral_m = std::max(m.max_abs_lateral_m, std::abs(q.lateral_m));
   m.rms_lateral_m = m.covered_m > 0 ? std::sqrt(integral / m.covered_m) : 0.0;
   m.complete = m.covered_m >= 0.99 * (to_m - from_m);
   return m;

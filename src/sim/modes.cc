@@ -25,7 +25,8 @@ std::unique_ptr<FifoChannel<Packet>> FourGDirection(const teleop::DelaySpec& spe
                                                     const char* direction) {
   auto ch = std::make_unique<FifoChannel<Packet>>(teleop::MakeDelayModel(spec, seed));
   for (const auto& o : outages)
-    if (o.direction == "both" || o.direction == direction) ch->AddOutage(FromSeconds(o.from_s), FromSeconds(o.to_s));
+    if (o.direction == "both" || o.direction == direction)
+      ch->AddOutage(FromSeconds(o.from_s), FromSeconds(o.to_s));
   return ch;
 }
 
@@ -39,8 +40,8 @@ std::unique_ptr<FifoChannel<Packet>> ZeroDelayDirection() {
 
 // tau1 as the station knows it: the uplink's nominal constant (paper Section II-A).
 SimTime NominalUplinkDelay(const LinkConfig& link) {
-  const double ms = link.uplink.kind == teleop::DelaySpec::Kind::kConstant ? link.uplink.constant_ms
-                                                                           : link.uplink.mu_ms;
+  const double ms =
+      link.uplink.kind == teleop::DelaySpec::Kind::kConstant ? link.uplink.constant_ms : link.uplink.mu_ms;
   return FromSeconds(ms * 1e-3);
 }
 
@@ -79,7 +80,9 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
 std::string DescribeDelay(const teleop::DelaySpec& d) {
   char buf[200];
   switch (d.kind) {
-    case teleop::DelaySpec::Kind::kConstant: std::snprintf(buf, sizeof buf, "constant %.6g ms", d.constant_ms); break;
+    case teleop::DelaySpec::Kind::kConstant:
+      std::snprintf(buf, sizeof buf, "constant %.6g ms", d.constant_ms);
+      break;
     case teleop::DelaySpec::Kind::kGev:
       std::snprintf(buf, sizeof buf, "GEV(xi %.6g, mu %.6g ms, sigma %.6g ms)", d.xi, d.mu_ms, d.sigma_ms);
       break;
@@ -110,8 +113,10 @@ std::string DescribeModeDiagram(const World& world, Mode mode, double v_ref_mps,
   std::snprintf(buf, sizeof buf, "%s at %.6g km/h\n", ModeName(mode), MpsToKmh(v_ref_mps));
   o << buf;
   const bool ideal = mode == Mode::kNoDelay;
-  const std::string down = ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.downlink) + DescribeOutages(sc.link, "downlink");
-  const std::string up = ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.uplink) + DescribeOutages(sc.link, "uplink");
+  const std::string down =
+      ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.downlink) + DescribeOutages(sc.link, "downlink");
+  const std::string up =
+      ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.uplink) + DescribeOutages(sc.link, "uplink");
   const auto row = [&](const char* block, const char* type, const std::string& ports) {
     std::snprintf(buf, sizeof buf, "  %-9s %-20s %s\n", block, type, ports.c_str());
     o << buf;
@@ -149,8 +154,10 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
     d.downlink = ZeroDelayDirection<StateFrame>();
     d.uplink = ZeroDelayDirection<UplinkMessage>();
   } else {
-    d.downlink = FourGDirection<StateFrame>(sc.link.downlink, StreamSeed(sc.seed, 1), sc.link.outages, "downlink");
-    d.uplink = FourGDirection<UplinkMessage>(sc.link.uplink, StreamSeed(sc.seed, 2), sc.link.outages, "uplink");
+    d.downlink =
+        FourGDirection<StateFrame>(sc.link.downlink, StreamSeed(sc.seed, 1), sc.link.outages, "downlink");
+    d.uplink =
+        FourGDirection<UplinkMessage>(sc.link.uplink, StreamSeed(sc.seed, 2), sc.link.outages, "uplink");
   }
 
   const SimTime tau1 = NominalUplinkDelay(sc.link);
@@ -165,8 +172,8 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       cfg.tau1 = tau1;
       cfg.initial_speed_mps = v_ref_mps;  // P' starts in the same steady state as the car
       d.station = std::make_unique<teleop::SmithStation>(
-          &world.reference, StanleyFor(world), teleop::SmithPredictor(world.controller_model, world.vehicle, cfg),
-          v_ref_mps);
+          &world.reference, StanleyFor(world),
+          teleop::SmithPredictor(world.controller_model, world.vehicle, cfg), v_ref_mps);
       d.vehicle_side = std::make_unique<teleop::SteerVehicleSide>(v_ref_mps);
       break;
     }
@@ -177,8 +184,10 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       teleop::MuConsTable mu;
       for (std::size_t i = 0; i < world.sections.size(); ++i)
         mu.ranges.push_back({world.sections[i].start_m, world.sections[i].end_m, sc.sections[i].mu_cons});
-      d.station = std::make_unique<teleop::PoseSelectorStation>(&world.reference, psc, std::move(mu), v_ref_mps);
-      d.vehicle_side = std::make_unique<teleop::SrptVehicleSide>(MakeSrptController(world, options), v_ref_mps);
+      d.station =
+          std::make_unique<teleop::PoseSelectorStation>(&world.reference, psc, std::move(mu), v_ref_mps);
+      d.vehicle_side =
+          std::make_unique<teleop::SrptVehicleSide>(MakeSrptController(world, options), v_ref_mps);
       break;
     }
   }

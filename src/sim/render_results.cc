@@ -32,7 +32,8 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
   for (const auto& z : world.environment->WindOutlines()) scene.wind.push_back({z.polygon, z.wind});
   // Background traffic from the first run that recorded it (runs read back from an earlier
   // invocation carry none); the demand is the same in every mode. A few instants.
-  const auto with_traffic = std::find_if(runs.begin(), runs.end(), [](const RunResult& r) { return !r.traffic.empty(); });
+  const auto with_traffic =
+      std::find_if(runs.begin(), runs.end(), [](const RunResult& r) { return !r.traffic.empty(); });
   if (with_traffic != runs.end()) {
     for (const auto& snap : with_traffic->traffic)
       for (const auto& v : snap.vehicles)
@@ -49,7 +50,8 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
     }
     scene.modes.push_back(std::move(m));
     for (const auto& e : r.events)
-      if (e.kind != "finished") scene.events.push_back({e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind});
+      if (e.kind != "finished")
+        scene.events.push_back({e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind});
   }
   scene.title = world.scenario.name + ", seed " + std::to_string(world.scenario.seed);
   scene.steer_rate_limit_radps = DegToRad(world.vehicle.steer_rate_max_deg_s);
@@ -63,7 +65,8 @@ double RenderResults(const World& world, const std::vector<RunResult>& runs, con
   const render::Scene scene = MakeScene(world, runs);
   const fs::path d(dir);
   render::RenderOverlayAll(scene, (d / "overlay_all.png").string());
-  for (const auto& s : scene.sections) render::RenderOverlaySection(scene, s, (d / render::OverlayFileName(s)).string());
+  for (const auto& s : scene.sections)
+    render::RenderOverlaySection(scene, s, (d / render::OverlayFileName(s)).string());
   render::RenderSignals(scene, (d / "signals.png").string());
   std::vector<std::string> modes;
   for (const auto& r : runs) modes.push_back(ModeName(r.mode));
@@ -72,7 +75,8 @@ double RenderResults(const World& world, const std::vector<RunResult>& runs, con
     render::BarGroup g;
     g.section = world.sections[i].id;
     for (const auto& r : runs)
-      g.values.push_back(r.sections[i].metrics.covered_m > 0 ? r.sections[i].metrics.rms_lateral_m : std::nan(""));
+      g.values.push_back(r.sections[i].metrics.covered_m > 0 ? r.sections[i].metrics.rms_lateral_m
+                                                             : std::nan(""));
     groups.push_back(std::move(g));
   }
   render::RenderRmsBars(modes, groups, (d / "rms_by_section.png").string(),

@@ -66,8 +66,12 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   j["sections"] = secs;
   ordered_json ev = ordered_json::array();
   for (const auto& e : r.events) {
-    ev.push_back({{"t_s", Round(e.t_s, 3)}, {"kind", e.kind}, {"s_m", Round(e.s_m, 2)}, {"x_m", Round(e.x_m, 2)},
-                  {"y_m", Round(e.y_m, 2)}, {"detail", e.detail}});
+    ev.push_back({{"t_s", Round(e.t_s, 3)},
+                  {"kind", e.kind},
+                  {"s_m", Round(e.s_m, 2)},
+                  {"x_m", Round(e.x_m, 2)},
+                  {"y_m", Round(e.y_m, 2)},
+                  {"detail", e.detail}});
   }
   j["events"] = ev;
   j["link"] = {{"frames_sent", r.frames_sent},
@@ -111,7 +115,8 @@ ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs)
 std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& runs) {
   std::ostringstream md;
   md << "# " << world.scenario.name << " (seed " << world.scenario.seed << ")\n\n";
-  md << "RMS lateral deviation of the CG from the reference [m], paper eq. 34 (integrated over distance).\n\n";
+  md << "RMS lateral deviation of the CG from the reference [m], paper eq. 34 (integrated over "
+        "distance).\n\n";
   md << "| mode | speed km/h | outcome |";
   for (const auto& s : world.sections) md << " " << s.id << " |";
   md << " overall | collisions |\n|---|---|---|";
@@ -152,10 +157,11 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
   for (const auto& r : runs) {
     if (!r.nmpc) continue;
     const auto& n = *r.nmpc;
-    std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50), n.PercentileMs(99),
-                  n.MaxMs());
-    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << ChoiceName(kCostScalingNames, r.nmpc_cost_scaling) << "): " << n.solves << " solves, mean/p50/p99/max " << buf
-       << " ms, failures " << n.failures << ", fallbacks " << n.fallbacks << "\n";
+    std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50),
+                  n.PercentileMs(99), n.MaxMs());
+    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << ChoiceName(kCostScalingNames, r.nmpc_cost_scaling)
+       << "): " << n.solves << " solves, mean/p50/p99/max " << buf << " ms, failures " << n.failures
+       << ", fallbacks " << n.fallbacks << "\n";
   }
   return md.str();
 }
@@ -176,8 +182,8 @@ void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::strin
   os << "t_s,s_m,x_m,y_m,yaw_rad,speed_mps,lateral_m,steer_rad,steer_rate_radps,ay_mps2,section\n";
   char buf[256];
   for (const auto& q : r.trajectory) {
-    std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%.3f,%.5f,%.4f,%.4f,%.5f,%.5f,%.4f,", q.t_s, q.s_m, q.x_m, q.y_m,
-                  q.yaw_rad, q.speed_mps, q.lateral_m, q.steer_rad, q.steer_rate_radps, q.ay_mps2);
+    std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%.3f,%.5f,%.4f,%.4f,%.5f,%.5f,%.4f,", q.t_s, q.s_m, q.x_m,
+                  q.y_m, q.yaw_rad, q.speed_mps, q.lateral_m, q.steer_rad, q.steer_rate_radps, q.ay_mps2);
     os << buf << SectionId(world, q.section) << "\n";
   }
   WriteText(path, os.str());
@@ -212,9 +218,9 @@ std::optional<RunResult> ParseModeMetrics(const ordered_json& j, Mode mode) {
     r.overall.max_abs_lateral_m = j.at("overall_max_abs_lateral_m").get<double>();
     r.overall.covered_m = j.at("distance_m").get<double>();
     for (const auto& e : j.at("events"))
-      r.events.push_back(Event{e.at("t_s").get<double>(), e.at("s_m").get<double>(), e.at("x_m").get<double>(),
-                               e.at("y_m").get<double>(), e.at("kind").get<std::string>(),
-                               e.at("detail").get<std::string>()});
+      r.events.push_back(Event{e.at("t_s").get<double>(), e.at("s_m").get<double>(),
+                               e.at("x_m").get<double>(), e.at("y_m").get<double>(),
+                               e.at("kind").get<std::string>(), e.at("detail").get<std::string>()});
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
@@ -256,9 +262,9 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
   while (std::getline(tj, line)) {
     TrajectorySample q;
     char sec[32] = "";
-    const int n = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%31s", &q.t_s, &q.s_m, &q.x_m,
-                              &q.y_m, &q.yaw_rad, &q.speed_mps, &q.lateral_m, &q.steer_rad, &q.steer_rate_radps,
-                              &q.ay_mps2, sec);
+    const int n = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%31s", &q.t_s, &q.s_m,
+                              &q.x_m, &q.y_m, &q.yaw_rad, &q.speed_mps, &q.lateral_m, &q.steer_rad,
+                              &q.steer_rate_radps, &q.ay_mps2, sec);
     if (n < 10) return std::nullopt;
     q.section = world.SectionAt(q.s_m);
     r.trajectory.push_back(q);

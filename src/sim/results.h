@@ -6,11 +6,10 @@
 //   overlay_<section>.png, signals.png, rms_by_section.png).
 // JSON numbers are rounded to fixed decimals so that the same scenario and seed give
 // byte-identical files (wall-time fields excepted).
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "src/sim/simulation.h"
 

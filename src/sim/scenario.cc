@@ -11,7 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 // Smooth 0 -> 1 ramp over [0, 1] with zero slope at both ends: continuous heading.
 double CosRamp(double u) {
   if (u <= 0) return 0.0;
@@ -95,7 +94,8 @@ std::vector<Eigen::Vector2d> ParsePolygon(const YamlReader& r, const std::string
 template <class Zone>
 void ParseExtent(const YamlReader& r, Zone& z) {
   if (r.Has("polygon")) {
-    if (r.Has("start_m") || r.Has("end_m")) r.Fail("polygon", "give either polygon or start_m/end_m, not both");
+    if (r.Has("start_m") || r.Has("end_m"))
+      r.Fail("polygon", "give either polygon or start_m/end_m, not both");
     z.polygon = ParsePolygon(r, "polygon");
   } else {
     z.start_m = r.InRange("start_m", 0.0, 1e6);
@@ -110,9 +110,12 @@ void ParseExtent(const YamlReader& r, Zone& z) {
 
 double Maneuver::Length() const {
   switch (type) {
-    case Type::kDoubleLaneChange: return 2 * ramp_m + hold_m;
-    case Type::kSlalom: return cycles * wavelength_m;
-    case Type::kNone: return 0.0;
+    case Type::kDoubleLaneChange:
+      return 2 * ramp_m + hold_m;
+    case Type::kSlalom:
+      return cycles * wavelength_m;
+    case Type::kNone:
+      return 0.0;
   }
   return 0.0;
 }
@@ -127,7 +130,8 @@ double Maneuver::Offset(double u) const {
       // zero slope at both ends (continuous heading), stays inside the two ego lanes.
       if (u <= 0 || u >= Length()) return 0.0;
       return amplitude_m * (1.0 - std::cos(2 * M_PI * u / wavelength_m));
-    case Type::kNone: return 0.0;
+    case Type::kNone:
+      return 0.0;
   }
   return 0.0;
 }
@@ -154,8 +158,8 @@ std::string SrptHorizonProblem(double horizon_s) {
 
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::FromFile(path);
-  root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections", "road",
-                  "friction", "wind", "network", "operator", "srpt", "end"});
+  root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections",
+                  "road", "friction", "wind", "network", "operator", "srpt", "end"});
   Scenario sc;
   sc.file = path;
   sc.name = root.String("name");
@@ -169,7 +173,8 @@ Scenario LoadScenario(const std::string& path) {
     for (std::size_t i = 0; i < files.size(); ++i) {
       const std::string p = Resolve(path, files[i]);
       std::error_code ec;
-      if (!fs::is_regular_file(p, ec)) throw InputError(path, sumo.Field("demand") + "[" + std::to_string(i) + "]", "file not found: " + p);
+      if (!fs::is_regular_file(p, ec))
+        throw InputError(path, sumo.Field("demand") + "[" + std::to_string(i) + "]", "file not found: " + p);
       sc.demand_files.push_back(p);
     }
   }
@@ -217,12 +222,16 @@ Scenario LoadScenario(const std::string& path) {
       Section sec;
       sec.id = s.String("id");
       sec.name = s.String("name", sec.id);
-      sec.kind = s.Enum("kind", {"straight", "cornering", "double_lane_change", "low_adhesion", "crosswind", "slalom", "urban"},
-                        "cornering");
+      sec.kind = s.Enum(
+          "kind",
+          {"straight", "cornering", "double_lane_change", "low_adhesion", "crosswind", "slalom", "urban"},
+          "cornering");
       sec.start_m = s.InRange("start_m", 0.0, 1e6);
       sec.end_m = s.Number("end_m");
       if (!(sec.end_m > sec.start_m)) s.Fail("end_m", "must be greater than start_m");
-      if (sec.start_m < prev_end) s.Fail("start_m", "sections must be in order and must not overlap (previous ends at " + std::to_string(prev_end) + ")");
+      if (sec.start_m < prev_end)
+        s.Fail("start_m", "sections must be in order and must not overlap (previous ends at " +
+                              std::to_string(prev_end) + ")");
       prev_end = sec.end_m;
       sec.mu_cons = s.InRange("mu_cons", 0.0, 1.5, teleop::kDefaultMuCons, true);
       if (s.Has("maneuver")) {
@@ -293,7 +302,8 @@ Scenario LoadScenario(const std::string& path) {
     const YamlReader sr = root.Child("srpt");
     sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling", "kkt_solver"});
     sc.srpt_horizon_s = sr.Number("horizon_s", 1.0);
-    if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty()) sr.Fail("horizon_s", why);
+    if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty())
+      sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
     sc.srpt_cost_scaling = sr.Choose("cost_scaling", kCostScalingNames, CostScaling::kSum);
     sc.srpt_kkt_solver = sr.Choose("kkt_solver", kKktSolverNames, KktSolver::kRiccati);

@@ -4,13 +4,12 @@
 // documented in scenarios/README.md; errors name the file and the field, e.g.
 // "scenarios/x.yaml: sections[2].end_m: must be greater than start_m (120 <= 150)".
 // Paths inside a scenario are relative to the scenario file.
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/choices.h"
 #include "teleop/delay.h"
@@ -22,7 +21,7 @@ namespace teleopsim::sim {
 struct Maneuver {
   enum class Type { kNone, kDoubleLaneChange, kSlalom };
   Type type = Type::kNone;
-  double begin_m = 0.0;      // start of the profile, from the section start [m]
+  double begin_m = 0.0;  // start of the profile, from the section start [m]
   // double lane change: ramp over ramp_m to offset_m, hold hold_m, ramp back over ramp_m.
   double offset_m = 3.5, ramp_m = 15.0, hold_m = 15.0;
   // slalom: amplitude_m * (1 - cos(2 pi u / wavelength_m)) for `cycles` periods: swings
@@ -34,8 +33,9 @@ struct Maneuver {
 };
 
 struct Section {
-  std::string id, name, kind;  // kind: cornering, double_lane_change, low_adhesion, crosswind, slalom, straight, urban
-  double start_m = 0, end_m = 0;  // along the lane centre line of the ego route [m]
+  std::string id, name,
+      kind;  // kind: cornering, double_lane_change, low_adhesion, crosswind, slalom, straight, urban
+  double start_m = 0, end_m = 0;            // along the lane centre line of the ego route [m]
   double mu_cons = teleop::kDefaultMuCons;  // conservative friction the operator assigns (SRPT)
   Maneuver maneuver;
 };
@@ -63,12 +63,15 @@ struct LinkConfig {
   teleop::DelaySpec uplink, downlink;
   double frame_rate_hz = 30.0;    // downlink state frames
   double command_rate_hz = 30.0;  // uplink commands / poses
-  struct Outage { std::string direction; double from_s = 0, to_s = 0; };  // "uplink", "downlink", "both"
+  struct Outage {
+    std::string direction;
+    double from_s = 0, to_s = 0;
+  };  // "uplink", "downlink", "both"
   std::vector<Outage> outages;
 };
 
 struct Scenario {
-  std::string file;        // the YAML it came from
+  std::string file;  // the YAML it came from
   std::string name;
   std::uint64_t seed = 1;
   // SUMO
@@ -84,8 +87,8 @@ struct Scenario {
   std::string controller_model_file;
   std::vector<std::string> route_edges;
   int route_lane = 0;
-  double start_m = 5.0;              // initial position along the reference
-  std::optional<double> end_m;       // finish line along the reference (default: length - 15 m)
+  double start_m = 5.0;         // initial position along the reference
+  std::optional<double> end_m;  // finish line along the reference (default: length - 15 m)
   double reference_spacing_m = 0.25;
   double reference_smoothing_m = 4.0;
   // Speeds
@@ -108,9 +111,9 @@ struct Scenario {
   // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
   KktSolver srpt_kkt_solver = KktSolver::kRiccati;
   // End conditions
-  double left_road_m = 4.0;       // |lateral deviation| beyond which the ego has left the road
+  double left_road_m = 4.0;  // |lateral deviation| beyond which the ego has left the road
   bool stop_on_collision = true;
-  double max_time_s = 0.0;        // 0: 3 x (route length / speed) + 30 s
+  double max_time_s = 0.0;  // 0: 3 x (route length / speed) + 30 s
 
   double SpeedKmh(const std::string& mode) const;
 };

@@ -66,13 +66,13 @@ class Schedule {
 // Every rate of the loop, in one place. The loop builds one Schedule per row and fires the
 // rows in the phase order of src/sim/loop.h; nothing else in the loop keeps time.
 struct ScheduleTable {
-  SimTime plant_tick = kPlantTick;       // 1 kHz plant integration (RK4)
-  SimTime traffic_period = 20'000;       // SUMO step (scenario sumo.step_s)
-  double frame_rate_hz = 30.0;           // downlink frames (camera), paper: 30 fps
-  double command_rate_hz = 30.0;         // station commands on the uplink, paper: 30 Hz
-  SimTime vehicle_update_period = 0;     // vehicle side's periodic update (SRPT NMPC 20 ms), 0 = none
-  SimTime record_period = 10'000;        // trajectory samples and end conditions, 100 Hz
-  SimTime snapshot_period = 5'000'000;   // traffic footprints kept for the overlays
+  SimTime plant_tick = kPlantTick;      // 1 kHz plant integration (RK4)
+  SimTime traffic_period = 20'000;      // SUMO step (scenario sumo.step_s)
+  double frame_rate_hz = 30.0;          // downlink frames (camera), paper: 30 fps
+  double command_rate_hz = 30.0;        // station commands on the uplink, paper: 30 Hz
+  SimTime vehicle_update_period = 0;    // vehicle side's periodic update (SRPT NMPC 20 ms), 0 = none
+  SimTime record_period = 10'000;       // trajectory samples and end conditions, 100 Hz
+  SimTime snapshot_period = 5'000'000;  // traffic footprints kept for the overlays
 
   // Programmer check (aborts): every period a whole number of plant ticks.
   void Check() const;

@@ -88,7 +88,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   limits.end_s = world.end_s;
   limits.left_road_m = sc.left_road_m;
   limits.stop_on_collision = sc.stop_on_collision;
-  limits.max_time = FromSeconds(sc.max_time_s > 0 ? sc.max_time_s : 3.0 * (world.end_s - world.start_s) / v_ref + 30.0);
+  limits.max_time =
+      FromSeconds(sc.max_time_s > 0 ? sc.max_time_s : 3.0 * (world.end_s - world.start_s) / v_ref + 30.0);
 
   LoopOptions lo;
   lo.progress = options.progress;
@@ -108,7 +109,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   res.frames_received = diagram.downlink->Delivered();
   res.commands_sent = diagram.uplink->Sent() - diagram.uplink->Dropped();
   res.commands_received = diagram.uplink->Delivered();
-  for (const auto& r : world.sections) res.sections.push_back({r, ComputeRangeMetrics(res.trajectory, r.start_m, r.end_m)});
+  for (const auto& r : world.sections)
+    res.sections.push_back({r, ComputeRangeMetrics(res.trajectory, r.start_m, r.end_m)});
   res.overall = ComputeRangeMetrics(res.trajectory, world.start_s, world.end_s);
   if (const auto nmpc = diagram.vehicle_side->Nmpc()) {
     res.nmpc = nmpc->stats;
@@ -116,7 +118,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     res.nmpc_kkt_solver = nmpc->kkt_solver;
   }
   res.wall_s = Seconds(Clock::now() - wall_start);
-  res.time.other_s = std::max(0.0, res.wall_s - res.time.plant_s - res.time.sumo_s - res.time.control_s - res.time.nmpc_s);
+  res.time.other_s =
+      std::max(0.0, res.wall_s - res.time.plant_s - res.time.sumo_s - res.time.control_s - res.time.nmpc_s);
   return res;
 }
 

@@ -42,12 +42,12 @@ struct World {
   // The single-track model the station's predictor and the NMPC use: the paper's Table I,
   // or the scenario's ego.controller_model file.
   vehicle::SingleTrackParams controller_model = vehicle::SingleTrackParams::Paper();
-  teleop::ReferencePath centre_line;  // lane centre line of the ego route
-  teleop::ReferencePath reference;    // centre line + section manoeuvres: what is tracked
-  std::vector<SectionRange> sections; // ranges mapped onto the reference
+  teleop::ReferencePath centre_line;   // lane centre line of the ego route
+  teleop::ReferencePath reference;     // centre line + section manoeuvres: what is tracked
+  std::vector<SectionRange> sections;  // ranges mapped onto the reference
   std::unique_ptr<ScenarioEnvironment> environment;
-  std::vector<LaneGeometry> lanes;    // the network, for rendering
-  double start_s = 0, end_s = 0;      // along the reference
+  std::vector<LaneGeometry> lanes;  // the network, for rendering
+  double start_s = 0, end_s = 0;    // along the reference
   // Section index at reference distance s, -1 outside every section.
   int SectionAt(double s) const;
 };
@@ -73,7 +73,7 @@ struct RunResult {
   RangeMetrics overall;
   std::optional<teleop::NmpcStats> nmpc;
   CostScaling nmpc_cost_scaling = CostScaling::kSum;  // srpt: Scenario::srpt_cost_scaling
-  std::string nmpc_kkt_solver;    // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
+  std::string nmpc_kkt_solver;           // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
   std::vector<TrafficSnapshot> traffic;  // a few instants, for the overlays
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;
@@ -82,8 +82,8 @@ struct RunResult {
 struct RunOptions {
   std::optional<double> speed_kmh;  // overrides the scenario's speed for this mode
   bool quiet = false;
-  bool gui = false;                 // show the run live in sumo-gui (libtraci)
-  std::string nmpc_record_path;     // SRPT: write every NMPC problem here (JSON lines)
+  bool gui = false;              // show the run live in sumo-gui (libtraci)
+  std::string nmpc_record_path;  // SRPT: write every NMPC problem here (JSON lines)
   // Progress callback (mode, section name, percent of route, real-time factor).
   std::function<void(const std::string&)> progress;
 };

@@ -31,8 +31,11 @@ const RunResult* FindMode(const std::vector<RunResult>& runs, Mode mode) {
 }
 
 ordered_json StatsJson(const SampleStats& st) {
-  return {{"n", st.n}, {"mean_rms_lateral_m", Round(st.mean, 4)}, {"std_rms_lateral_m", Round(st.stddev, 4)},
-          {"ci95_low_m", Round(st.ci95_low, 4)}, {"ci95_high_m", Round(st.ci95_high, 4)}};
+  return {{"n", st.n},
+          {"mean_rms_lateral_m", Round(st.mean, 4)},
+          {"std_rms_lateral_m", Round(st.stddev, 4)},
+          {"ci95_low_m", Round(st.ci95_low, 4)},
+          {"ci95_high_m", Round(st.ci95_high, 4)}};
 }
 
 // The samples of one grid point, gathered over its seeds.
@@ -40,15 +43,16 @@ struct PointSamples {
   int runs = 0;
   std::vector<std::string> section_ids, mode_order;
   std::map<std::string, std::map<std::string, std::vector<double>>> rms;  // mode -> section -> RMS
-  std::map<std::string, std::vector<double>> overall;                    // mode -> overall RMS
-  std::map<std::string, int> completed;                                  // mode -> runs completed
-  std::map<std::string, int> srpt_beats_smith, compared;                 // section -> count
+  std::map<std::string, std::vector<double>> overall;                     // mode -> overall RMS
+  std::map<std::string, int> completed;                                   // mode -> runs completed
+  std::map<std::string, int> srpt_beats_smith, compared;                  // section -> count
 };
 
 PointSamples Gather(const SweepPoint& point, const std::vector<long long>& seeds, const fs::path& out) {
   PointSamples p;
   for (long long seed : seeds) {
-    const std::optional<std::vector<RunResult>> runs = LoadSummary(SweepRunDir(out, point.label, seed).string());
+    const std::optional<std::vector<RunResult>> runs =
+        LoadSummary(SweepRunDir(out, point.label, seed).string());
     if (!runs) continue;
     ++p.runs;
     for (const RunResult& r : *runs) {
@@ -108,7 +112,8 @@ SweepAggregate AggregateSweep(const std::vector<SweepPoint>& grid, const std::ve
         ordered_json sj = {{"id", id}};
         sj.update(StatsJson(st));
         secs.push_back(sj);
-        std::snprintf(buf, sizeof buf, " %.3f +- %.3f [%.3f, %.3f] |", st.mean, st.stddev, st.ci95_low, st.ci95_high);
+        std::snprintf(buf, sizeof buf, " %.3f +- %.3f [%.3f, %.3f] |", st.mean, st.stddev, st.ci95_low,
+                      st.ci95_high);
         os << (st.n ? buf : " - |");
       }
       const SampleStats ov = ComputeStats(p.overall[mode]);

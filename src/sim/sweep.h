@@ -15,10 +15,9 @@
 //          point (rms_by_section.png).
 // Order:   modes and sections in the order they first appear over the seeds.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "src/render/bars.h"
 
@@ -36,8 +35,8 @@ std::filesystem::path SweepRunDir(const std::filesystem::path& out, const std::s
 struct SweepAggregate {
   nlohmann::ordered_json json;  // {"seeds", "groups": [{"vary"?, "runs", "modes", "srpt_beats_smith"?}]}
   std::string markdown;         // one table per grid point
-  std::vector<std::string> bar_modes;   // the first grid point's modes
-  std::vector<render::BarGroup> bars;   // its sections: mean RMS, error bar = CI half-width (n > 1)
+  std::vector<std::string> bar_modes;  // the first grid point's modes
+  std::vector<render::BarGroup> bars;  // its sections: mean RMS, error bar = CI half-width (n > 1)
 };
 
 SweepAggregate AggregateSweep(const std::vector<SweepPoint>& grid, const std::vector<long long>& seeds,
@@ -45,6 +44,7 @@ SweepAggregate AggregateSweep(const std::vector<SweepPoint>& grid, const std::ve
 
 // Writes OUT/sweep.json (the aggregate's JSON with "scenario" added), OUT/sweep.md and, when
 // there are sections, OUT/rms_by_section.png.
-void WriteSweepResults(const SweepAggregate& aggregate, const std::string& scenario, const std::filesystem::path& out);
+void WriteSweepResults(const SweepAggregate& aggregate, const std::string& scenario,
+                       const std::filesystem::path& out);
 
 }  // namespace teleopsim::sim

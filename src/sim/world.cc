@@ -1,9 +1,9 @@
 // BuildWorld: the parts of a run that every mode shares.
 #include <cmath>
 
+#include "common/errors.h"
 #include "src/sim/simulation.h"
 #include "src/sumo/network.h"
-#include "common/errors.h"
 
 namespace teleopsim::sim {
 namespace {
@@ -16,26 +16,34 @@ World BuildWorld(const Scenario& sc) {
   World w;
   w.scenario = sc;
   w.vehicle = vehicle::LoadVehicleParams(sc.vehicle_file);
-  w.controller_model = sc.controller_model_file.empty() ? vehicle::SingleTrackParams::Paper()
-                                                        : vehicle::LoadSingleTrackParams(sc.controller_model_file);
+  w.controller_model = sc.controller_model_file.empty()
+                           ? vehicle::SingleTrackParams::Paper()
+                           : vehicle::LoadSingleTrackParams(sc.controller_model_file);
 
   // Geometry from SUMO: every lane (rendering) and the route's lane centre line, junction
   // internal lanes included (the route is validated there: edges exist, are connected).
   const sumo::NetworkGeometry net = sumo::LoadNetworkGeometry(sc.net_file);
-  for (const auto& l : net.lanes) w.lanes.push_back({l.id, l.edge_id, l.index, l.shape, l.width_m, l.internal});
+  for (const auto& l : net.lanes)
+    w.lanes.push_back({l.id, l.edge_id, l.index, l.shape, l.width_m, l.internal});
   const sumo::RouteCentreLine route =
       sumo::LoadRouteCentreLine(sc.net_file, sc.route_edges, sc.route_lane, sc.file);
-  w.centre_line = teleop::ReferencePath::FromPolyline(route.points, sc.reference_spacing_m, sc.reference_smoothing_m);
+  w.centre_line =
+      teleop::ReferencePath::FromPolyline(route.points, sc.reference_spacing_m, sc.reference_smoothing_m);
   const double length = w.centre_line.Length();
-  if (length < 20.0) throw InputError(sc.file, "ego.route.edges", "the route's centre line is only " + std::to_string(length) + " m long");
+  if (length < 20.0)
+    throw InputError(sc.file, "ego.route.edges",
+                     "the route's centre line is only " + std::to_string(length) + " m long");
 
   for (std::size_t i = 0; i < sc.sections.size(); ++i)
     if (sc.sections[i].end_m > length)
       throw InputError(sc.file, "sections[" + std::to_string(i) + "].end_m",
                        "beyond the end of the route (" + std::to_string(length) + " m)");
   const double end_base = sc.end_m ? *sc.end_m : length - kDefaultEndMargin;
-  if (end_base > length) throw InputError(sc.file, "ego.end_m", "beyond the end of the route (" + std::to_string(length) + " m)");
-  if (sc.start_m >= end_base) throw InputError(sc.file, "ego.start_m", "must be before the finish (" + std::to_string(end_base) + " m)");
+  if (end_base > length)
+    throw InputError(sc.file, "ego.end_m", "beyond the end of the route (" + std::to_string(length) + " m)");
+  if (sc.start_m >= end_base)
+    throw InputError(sc.file, "ego.start_m",
+                     "must be before the finish (" + std::to_string(end_base) + " m)");
 
   // The tracked reference: the centre line plus every section's manoeuvre offset.
   bool has_offset = false;
@@ -55,7 +63,8 @@ World BuildWorld(const Scenario& sc) {
     const Eigen::Vector2d p(q.x - d * std::sin(q.heading), q.y + d * std::cos(q.heading));
     return w.reference.Project(p, s_base, 30.0).s;
   };
-  for (const auto& s : sc.sections) w.sections.push_back({s.id, s.name, s.kind, to_ref(s.start_m), to_ref(s.end_m)});
+  for (const auto& s : sc.sections)
+    w.sections.push_back({s.id, s.name, s.kind, to_ref(s.start_m), to_ref(s.end_m)});
   w.start_s = to_ref(sc.start_m);
   w.end_s = to_ref(end_base);
   w.environment = std::make_unique<ScenarioEnvironment>(sc, w.centre_line);

@@ -26,8 +26,9 @@ YamlReader YamlReader::FromFile(const std::string& file) {
   try {
     root = YAML::Load(ss.str());
   } catch (const YAML::Exception& e) {
-    throw InputError(file, "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1),
-                     "YAML syntax error: " + e.msg);
+    throw InputError(
+        file, "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1),
+        "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file, "", "expected a YAML mapping at the top level");
   return YamlReader(file, root, "");
@@ -38,7 +39,9 @@ void YamlReader::Fail(const std::string& key, const std::string& message) const 
   throw InputError(file_, key.empty() ? path_ : Field(key), message + LineOf(n));
 }
 
-bool YamlReader::Has(const std::string& key) const { return node_.IsMap() && node_[key] && !node_[key].IsNull(); }
+bool YamlReader::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
 
 YAML::Node YamlReader::Get(const std::string& key) const {
   if (!Has(key)) Fail(key, "missing required field");
@@ -63,7 +66,8 @@ std::vector<YamlReader> YamlReader::List(const std::string& key) const {
 double YamlReader::Number(const std::string& key) const {
   YAML::Node n = Get(key);
   double v = 0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) Fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("non-scalar")) + "'");
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
+    Fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("non-scalar")) + "'");
   if (!std::isfinite(v)) Fail(key, "must be finite");
   return v;
 }
@@ -122,7 +126,8 @@ std::vector<std::string> YamlReader::Strings(const std::string& key) const {
   if (!n.IsSequence()) Fail(key, "expected a list of strings");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) YamlReader(file_, n, Field(key)).Fail("", "item " + std::to_string(i) + " is not a string");
+    if (!n[i].IsScalar())
+      YamlReader(file_, n, Field(key)).Fail("", "item " + std::to_string(i) + " is not a string");
     out.push_back(n[i].Scalar());
   }
   return out;
@@ -167,10 +172,10 @@ void YamlReader::AllowOnly(const std::set<std::string>& known) const {
     // yaml-cpp conversion error (exit code 1, no field); a repeated key would silently
     // shadow the other value (yaml-cpp keeps both, lookups find one).
     if (!kv.first.IsScalar())
-      throw InputError(file_, path_.empty() ? "(top level)" : path_, "keys must be plain names" + LineOf(kv.first));
+      throw InputError(file_, path_.empty() ? "(top level)" : path_,
+                       "keys must be plain names" + LineOf(kv.first));
     const std::string k = kv.first.Scalar();
-    if (!seen.insert(k).second)
-      throw InputError(file_, Field(k), "given more than once" + LineOf(kv.first));
+    if (!seen.insert(k).second) throw InputError(file_, Field(k), "given more than once" + LineOf(kv.first));
     if (!known.count(k)) {
       std::string list;
       for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;

@@ -2,13 +2,13 @@
 // YamlReader: typed, path-aware access to a YAML mapping for the loaders. Every error is an
 // InputError naming the file and the dotted field path ("sections[2].end_m") with the YAML
 // line, and unknown keys are rejected (a typo must not silently fall back to a default).
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "common/choices.h"
 #include "common/errors.h"
@@ -22,7 +22,7 @@ class YamlReader {
   static YamlReader FromFile(const std::string& file);
 
   bool Has(const std::string& key) const;
-  YamlReader Child(const std::string& key) const;       // required mapping
+  YamlReader Child(const std::string& key) const;              // required mapping
   std::vector<YamlReader> List(const std::string& key) const;  // required sequence (of anything)
 
   double Number(const std::string& key) const;
@@ -32,7 +32,8 @@ class YamlReader {
   bool Bool(const std::string& key, bool fallback) const;
   std::string String(const std::string& key) const;
   std::string String(const std::string& key, const std::string& fallback) const;
-  std::string Enum(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) const;
+  std::string Enum(const std::string& key, const std::vector<std::string>& allowed,
+                   const std::string& fallback) const;
   // One of the names in `table` (common/choices.h), parsed into its enum.
   template <class E, std::size_t N>
   E Choose(const std::string& key, const std::array<Choice<E>, N>& table, E fallback) const {

@@ -9,12 +9,12 @@
 //
 // Every method may throw libsumo::TraCIException (recoverable) or, for libtraci, an
 // exception when the connection to the SUMO process is lost.
+#include <libsumo/TraCIDefs.h>
+
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <libsumo/TraCIDefs.h>
 
 namespace teleopsim::sumo {
 
@@ -52,7 +52,8 @@ class Backend : public TrafficLightApi {
   virtual std::vector<std::pair<double, double>> JunctionShape(const std::string& junction) = 0;
   // Traffic lights: TrafficLightApi.
   // Vehicles.
-  virtual void AddVehicleType(const std::string& type, double length_m, double width_m, double max_speed_mps) = 0;
+  virtual void AddVehicleType(const std::string& type, double length_m, double width_m,
+                              double max_speed_mps) = 0;
   virtual void AddRoute(const std::string& route, const std::vector<std::string>& edges) = 0;
   // Adds a remote-controlled vehicle: SUMO's speed checks and lane changes off.
   virtual void AddControlledVehicle(const std::string& id, const std::string& route, const std::string& type,

@@ -6,15 +6,15 @@
 
 #define BACKEND_CLASS LibtraciBackend
 #define BACKEND_NAME "libtraci"
-#define BACKEND_EXTRA                                                      \
-  explicit LibtraciBackend(std::string binary) : binary_(std::move(binary)) {} \
-  void Load(const std::vector<std::string>& args) override {               \
-    std::vector<std::string> cmd = {binary_};                              \
-    cmd.insert(cmd.end(), args.begin(), args.end());                       \
+#define BACKEND_EXTRA                                                           \
+  explicit LibtraciBackend(std::string binary) : binary_(std::move(binary)) {}  \
+  void Load(const std::vector<std::string>& args) override {                    \
+    std::vector<std::string> cmd = {binary_};                                   \
+    cmd.insert(cmd.end(), args.begin(), args.end());                            \
     api::Simulation::start(cmd, -1, 10); /* 10 connection retries, 1 s apart */ \
-  }                                                                        \
-                                                                           \
- private:                                                                  \
+  }                                                                             \
+                                                                                \
+ private:                                                                       \
   std::string binary_;
 #include "src/sumo/backend_impl.inc"
 

@@ -1,23 +1,27 @@
 #include "src/sumo/bridge.h"
 
+#include <libsumo/TraCIDefs.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include <libsumo/TraCIDefs.h>
-
+#include "common/errors.h"
 #include "src/sumo/backend.h"
 #include "src/sumo/session.h"
-#include "common/errors.h"
 
 namespace teleopsim::sumo {
 
 const char* EgoStatusName(EgoStatus s) {
   switch (s) {
-    case EgoStatus::kOk: return "ok";
-    case EgoStatus::kEgoEndOfRoute: return "end_of_route";
-    case EgoStatus::kEgoOffNetwork: return "off_network";
-    case EgoStatus::kEgoRemoved: return "removed";
+    case EgoStatus::kOk:
+      return "ok";
+    case EgoStatus::kEgoEndOfRoute:
+      return "end_of_route";
+    case EgoStatus::kEgoOffNetwork:
+      return "off_network";
+    case EgoStatus::kEgoRemoved:
+      return "removed";
   }
   return "unknown";
 }
@@ -57,8 +61,9 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   std::ostringstream step;
   step.precision(17);
   step << config_.step_s;
-  std::vector<std::string> options = {"--step-length", step.str(), "--seed", std::to_string(config_.seed),
-                                      "--collision.action", "warn", "--begin", "0"};
+  std::vector<std::string> options = {
+      "--step-length",      step.str(), "--seed",  std::to_string(config_.seed),
+      "--collision.action", "warn",     "--begin", "0"};
   options.insert(options.end(), config_.extra_options.begin(), config_.extra_options.end());
   SumoLaunch launch;
   launch.use_traci = config_.use_traci;
@@ -80,8 +85,8 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     // start, so inserting the ego does not place it on top of one.
     if (config_.warmup_s > 0) {
       constexpr double kMaxExtraWait = 60.0, kClearance = 3.0;  // [s], [m] around the footprint
-      OrientedBox clear = FootprintFromPose(ego_cg, config_.ego_length_m, config_.ego_width_m,
-                                            config_.cg_to_front_bumper_m);
+      OrientedBox clear =
+          FootprintFromPose(ego_cg, config_.ego_length_m, config_.ego_width_m, config_.cg_to_front_bumper_m);
       clear.length_m += 2 * kClearance;
       clear.width_m += 2 * kClearance;
       const auto steps = static_cast<long>(std::llround(config_.warmup_s / config_.step_s));
@@ -99,11 +104,11 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     const std::string route = config_.ego_id + "_route";
     api.AddRoute(route, config_.route_edges);
     const SumoPose b = CgToSumo(ego_cg, config_.cg_to_front_bumper_m);
-    const CentreLineProjection pr =
-        ProjectOnCentreLine(centre_line_, {b.x, b.y}, 0.0, centre_line_.Length());
+    const CentreLineProjection pr = ProjectOnCentreLine(centre_line_, {b.x, b.y}, 0.0, centre_line_.Length());
     if (pr.distance > config_.off_route_distance_m) {
-      throw InputError(file, "start", "the ego's start pose is " + std::to_string(pr.distance) +
-                                          " m from the route centre line");
+      throw InputError(
+          file, "start",
+          "the ego's start pose is " + std::to_string(pr.distance) + " m from the route centre line");
     }
     const double first_lane_len = centre_line_.pieces.front().s1;
     const double depart_pos = std::clamp(pr.s, 0.0, std::max(0.0, first_lane_len - 0.1));
@@ -165,8 +170,8 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
   const CentreLineProjection pr =
       ProjectOnCentreLine(centre_line_, {b.x, b.y}, ego_front_s_ - kBackWindow, ego_front_s_ + kAheadWindow);
   if (pr.distance > config_.off_route_distance_m) {
-    EnterRemoved(EgoStatus::kEgoOffNetwork, "ego front bumper " + std::to_string(pr.distance) +
-                                                " m from the route centre line");
+    EnterRemoved(EgoStatus::kEgoOffNetwork,
+                 "ego front bumper " + std::to_string(pr.distance) + " m from the route centre line");
     return status_;
   }
   ego_front_s_ = pr.s;
@@ -227,7 +232,8 @@ void SumoBridge::ReadVehicles() {
   for (const std::string& id : api_->VehicleIDs()) {
     if (id == config_.ego_id) continue;
     auto it = sizes_.find(id);
-    if (it == sizes_.end()) it = sizes_.emplace(id, Size{api_->VehicleLength(id), api_->VehicleWidth(id)}).first;
+    if (it == sizes_.end())
+      it = sizes_.emplace(id, Size{api_->VehicleLength(id), api_->VehicleWidth(id)}).first;
     const auto [px, py] = api_->VehiclePosition(id);
     BackgroundVehicle v;
     v.id = id;

@@ -75,15 +75,15 @@ class SumoBridge final : public Traffic {
     std::string source_file;
     std::string net_file;
     std::vector<std::string> demand_files;
-    double step_s = 0.02;     // SUMO step length [s]
-    std::uint64_t seed = 1;   // SUMO's --seed
+    double step_s = 0.02;    // SUMO step length [s]
+    std::uint64_t seed = 1;  // SUMO's --seed
     // Appended to the SUMO command line, e.g. {"--no-warnings", "true"}. The bridge already
     // passes --collision.action warn, --step-length, --seed, --begin 0.
     std::vector<std::string> extra_options;
     // Ego, passed in as numbers (vehicle/params.h owns them).
     std::string ego_id = "ego";
     double ego_length_m = 3.9, ego_width_m = 1.7;
-    double ego_max_speed_mps = 30.0;      // SUMO keeps the old speed above the vType max
+    double ego_max_speed_mps = 30.0;  // SUMO keeps the old speed above the vType max
     double cg_to_front_bumper_m = 2.3;
     std::vector<std::string> route_edges;
     int route_lane = 0;
@@ -123,7 +123,7 @@ class SumoBridge final : public Traffic {
   // Advances SUMO by one step and refreshes Vehicles(). Returns the ego status after it.
   EgoStatus Step() override;
 
-  double Time() const;        // SUMO simulation time [s]
+  double Time() const;  // SUMO simulation time [s]
   double StepLength() const { return config_.step_s; }
   EgoStatus Status() const { return status_; }
   const std::string& LastError() const override { return last_error_; }
@@ -142,7 +142,9 @@ class SumoBridge final : public Traffic {
  private:
   void EnterRemoved(EgoStatus status, const std::string& why);
   void ReadVehicles();
-  struct Size { double length_m = 0, width_m = 0; };
+  struct Size {
+    double length_m = 0, width_m = 0;
+  };
 
   Config config_;
   std::unique_ptr<SumoSession> session_;

@@ -12,7 +12,8 @@ std::array<Eigen::Vector2d, 4> OrientedBox::Corners() const {
   return {centre + hl + hw, centre - hl + hw, centre - hl - hw, centre + hl - hw};
 }
 
-OrientedBox FootprintFromPose(const PlanarPose& pose, double length_m, double width_m, double ref_to_front_m) {
+OrientedBox FootprintFromPose(const PlanarPose& pose, double length_m, double width_m,
+                              double ref_to_front_m) {
   // centre = front - L/2 along heading = ref + (ref_to_front - L/2) along heading.
   const double ahead = ref_to_front_m - 0.5 * length_m;
   OrientedBox b;

@@ -14,9 +14,8 @@
 // Overlap: separating-axis theorem for two convex polygons; for rectangles the candidate
 // axes are the two edge normals of each box (4 axes). Two boxes overlap iff their
 // projections overlap on every axis. Touching (zero-gap) boxes count as overlapping.
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "src/sumo/frames.h"
 

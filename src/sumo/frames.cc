@@ -13,9 +13,7 @@ double YawToSumoAngleDeg(double yaw_rad) {
   return a;
 }
 
-double SumoAngleDegToYaw(double angle_deg) {
-  return WrapAngle(DegToRad(90.0 - angle_deg));
-}
+double SumoAngleDegToYaw(double angle_deg) { return WrapAngle(DegToRad(90.0 - angle_deg)); }
 
 SumoPose CgToSumo(const PlanarPose& cg, double cg_to_front_bumper_m) {
   return {cg.x + cg_to_front_bumper_m * std::cos(cg.yaw), cg.y + cg_to_front_bumper_m * std::sin(cg.yaw),
@@ -24,7 +22,8 @@ SumoPose CgToSumo(const PlanarPose& cg, double cg_to_front_bumper_m) {
 
 PlanarPose SumoToCg(const SumoPose& bumper, double cg_to_front_bumper_m) {
   const double yaw = SumoAngleDegToYaw(bumper.angle_deg);
-  return {bumper.x - cg_to_front_bumper_m * std::cos(yaw), bumper.y - cg_to_front_bumper_m * std::sin(yaw), yaw};
+  return {bumper.x - cg_to_front_bumper_m * std::cos(yaw), bumper.y - cg_to_front_bumper_m * std::sin(yaw),
+          yaw};
 }
 
 }  // namespace teleopsim::sumo

@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
+#include "common/errors.h"
 #include "src/sumo/backend.h"
 #include "src/sumo/session.h"
-#include "common/errors.h"
 
 namespace teleopsim::sumo {
 namespace {
@@ -42,7 +42,8 @@ void Append(RouteCentreLine& line, const std::vector<Eigen::Vector2d>& shape) {
   }
 }
 
-void AddPiece(Backend& api, RouteCentreLine& line, const std::string& lane_id, int route_index, bool internal) {
+void AddPiece(Backend& api, RouteCentreLine& line, const std::string& lane_id, int route_index,
+              bool internal) {
   const double s0 = line.s.empty() ? 0.0 : line.s.back();
   Append(line, ToPoints(api.LaneShape(lane_id)));
   line.pieces.push_back({lane_id, route_index, internal, s0, line.s.back()});
@@ -74,7 +75,8 @@ NetworkGeometry ReadNetworkGeometry(Backend& api) {
   return g;
 }
 
-RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane, const std::string& error_file) {
+RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane,
+                                    const std::string& error_file) {
   return ReadRouteCentreLine(SumoSession::Current().Api(), edges, lane, error_file);
 }
 
@@ -86,9 +88,11 @@ RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string field = "route.edges[" + std::to_string(i) + "]";
     if (!edges[i].empty() && edges[i][0] == ':') {
-      throw InputError(error_file, field, "'" + edges[i] + "' is a junction-internal edge; list normal edges only");
+      throw InputError(error_file, field,
+                       "'" + edges[i] + "' is a junction-internal edge; list normal edges only");
     }
-    if (!known.count(edges[i])) throw InputError(error_file, field, "edge '" + edges[i] + "' is not in the network");
+    if (!known.count(edges[i]))
+      throw InputError(error_file, field, "edge '" + edges[i] + "' is not in the network");
     const int n = api.EdgeLaneNumber(edges[i]);
     if (lane < 0 || lane >= n) {
       throw InputError(error_file, "route.lane",
@@ -122,8 +126,8 @@ RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>
         }
       }
       std::ostringstream msg;
-      msg << "edge '" << next << "' does not follow edge '" << edges[i] << "' from lane " << lane << " onto lane "
-          << lane;
+      msg << "edge '" << next << "' does not follow edge '" << edges[i] << "' from lane " << lane
+          << " onto lane " << lane;
       if (from_lanes.empty()) {
         msg << " (no connection from '" << edges[i] << "' to '" << next << "' at all)";
       } else {
@@ -161,8 +165,8 @@ NetworkGeometry LoadNetworkGeometry(const std::string& net_file) {
   return ReadNetworkGeometry();
 }
 
-RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges, int lane,
-                                    const std::string& error_file) {
+RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges,
+                                    int lane, const std::string& error_file) {
   SumoSession session(net_file, {}, {});
   return ReadRouteCentreLine(edges, lane, error_file);
 }
@@ -171,7 +175,8 @@ PlanarPose PoseAt(const RouteCentreLine& line, double s) {
   const std::size_t n = line.points.size();
   TELEOPSIM_CHECK(n >= 2, "PoseAt on a centre line with fewer than two points");
   s = std::clamp(s, 0.0, line.Length());
-  std::size_t i = static_cast<std::size_t>(std::upper_bound(line.s.begin(), line.s.end(), s) - line.s.begin());
+  std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(line.s.begin(), line.s.end(), s) - line.s.begin());
   i = std::clamp<std::size_t>(i, 1, n - 1) - 1;  // segment [i, i + 1] with s[i] <= s < s[i + 1]
   const Eigen::Vector2d d = line.points[i + 1] - line.points[i];
   const double t = (s - line.s[i]) / (line.s[i + 1] - line.s[i]);
@@ -187,7 +192,8 @@ CentreLineProjection ProjectOnCentreLine(const RouteCentreLine& line, const Eige
   if (n == 0) return best;
   if (n == 1) return {0.0, (p - line.points[0]).norm(), line.pieces.empty() ? -1 : 0};
   // First segment that can reach s_min.
-  std::size_t i0 = static_cast<std::size_t>(std::upper_bound(line.s.begin(), line.s.end(), s_min) - line.s.begin());
+  std::size_t i0 =
+      static_cast<std::size_t>(std::upper_bound(line.s.begin(), line.s.end(), s_min) - line.s.begin());
   i0 = i0 == 0 ? 0 : i0 - 1;
   for (std::size_t i = i0; i + 1 < n && line.s[i] <= s_max; ++i) {
     const Eigen::Vector2d a = line.points[i], ab = line.points[i + 1] - a;

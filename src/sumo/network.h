@@ -10,19 +10,18 @@
 // connection e_i_k -> e_{i+1}_k, following chained via lanes), then lane e_{i+1}_k, and so
 // on. Consecutive duplicate points are dropped. Arc length s is the cumulative polyline
 // length from the first point.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "src/sumo/frames.h"
 
 namespace teleopsim::sumo {
 
 struct LaneInfo {
-  std::string id;       // SUMO lane id, e.g. "t_C_0" or ":J2_11_0"
-  std::string edge_id;  // the lane's edge ("t_C", ":J2_11")
-  int index = 0;        // lane index within the edge, 0 = rightmost
+  std::string id;                      // SUMO lane id, e.g. "t_C_0" or ":J2_11_0"
+  std::string edge_id;                 // the lane's edge ("t_C", ":J2_11")
+  int index = 0;                       // lane index within the edge, 0 = rightmost
   std::vector<Eigen::Vector2d> shape;  // centre line [m], world frame
   double width_m = 0;
   bool internal = false;  // junction-internal lane (edge id starts with ':')
@@ -67,14 +66,15 @@ NetworkGeometry ReadNetworkGeometry(Backend& api);
 // network or internal ("route.edges[i]"), lane index missing on some edge ("route.lane"), an
 // edge pair not connected from lane `lane` ("route.edges[i+1]", naming both edges and the
 // lanes from which they are connected, if any).
-RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane, const std::string& error_file);
+RouteCentreLine ReadRouteCentreLine(const std::vector<std::string>& edges, int lane,
+                                    const std::string& error_file);
 RouteCentreLine ReadRouteCentreLine(Backend& api, const std::vector<std::string>& edges, int lane,
                                     const std::string& error_file);
 
 // Convenience: open the net alone, read, close.
 NetworkGeometry LoadNetworkGeometry(const std::string& net_file);
-RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges, int lane,
-                                    const std::string& error_file);
+RouteCentreLine LoadRouteCentreLine(const std::string& net_file, const std::vector<std::string>& edges,
+                                    int lane, const std::string& error_file);
 
 // Pose on the centre line at arc length s (clamped to [0, Length()]): position interpolated
 // linearly on the polyline, yaw = direction of the segment containing s (the later segment

@@ -105,7 +105,8 @@ std::string CheckXmlFile(const std::string& path, const std::string& field, cons
   std::error_code ec;
   if (path.empty()) throw InputError(path, field, std::string("no ") + what + " file given");
   if (!fs::exists(path, ec)) throw InputError(path, field, std::string(what) + " file does not exist");
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, field, std::string(what) + " path is not a regular file");
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path, field, std::string(what) + " path is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, field, std::string(what) + " file is not readable");
   return RootElement(in);
@@ -116,16 +117,18 @@ std::string CheckXmlFile(const std::string& path, const std::string& field, cons
 void CheckNetFile(const std::string& path, const std::string& field) {
   const std::string root = CheckXmlFile(path, field, "SUMO network");
   if (root != "net") {
-    throw InputError(path, field,
-                     "not a SUMO network (root element <" + root + ">, expected <net>; build it with netconvert)");
+    throw InputError(
+        path, field,
+        "not a SUMO network (root element <" + root + ">, expected <net>; build it with netconvert)");
   }
 }
 
 void CheckDemandFile(const std::string& path, const std::string& field) {
   const std::string root = CheckXmlFile(path, field, "SUMO demand");
   if (root != "routes" && root != "additional") {
-    throw InputError(path, field, "not a SUMO route/demand file (root element <" + root +
-                                      ">, expected <routes> or <additional>)");
+    throw InputError(
+        path, field,
+        "not a SUMO route/demand file (root element <" + root + ">, expected <routes> or <additional>)");
   }
 }
 
@@ -142,17 +145,18 @@ SumoSession::SumoSession(const std::string& net_file, const std::vector<std::str
     throw;
   }
   static std::atomic<int> counter{0};
-  error_log_path_ = (std::filesystem::temp_directory_path() /
-                     ("teleopsim_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".log"))
-                        .string();
+  error_log_path_ =
+      (std::filesystem::temp_directory_path() /
+       ("teleopsim_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".log"))
+          .string();
   std::vector<std::string> args = {"-n", net_file};
   if (!demand_files.empty()) {
     std::string r;
     for (const auto& f : demand_files) r += (r.empty() ? "" : ",") + f;
     args.insert(args.end(), {"-r", r});
   }
-  args.insert(args.end(), {"--no-step-log", "true", "--xml-validation", "never", "--xml-validation.net", "never",
-                           "--error-log", error_log_path_, "--duration-log.disable", "true"});
+  args.insert(args.end(), {"--no-step-log", "true", "--xml-validation", "never", "--xml-validation.net",
+                           "never", "--error-log", error_log_path_, "--duration-log.disable", "true"});
   if (launch.use_traci && launch.binary.find("gui") != std::string::npos) {
     args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
   }
@@ -170,7 +174,8 @@ SumoSession::SumoSession(const std::string& net_file, const std::vector<std::str
     std::filesystem::remove(error_log_path_, ec);
     g_active = false;
     const std::string what = log.empty() ? std::string(e.what()) : log;
-    throw InputError(net_file, "", "SUMO could not load the simulation: " + (early.empty() ? what : early + "; " + what));
+    throw InputError(net_file, "",
+                     "SUMO could not load the simulation: " + (early.empty() ? what : early + "; " + what));
   }
   capture.reset();  // replays anything SUMO printed while loading (warnings)
   g_current = this;

@@ -32,7 +32,8 @@ std::string PhaseState(const SignalPreemption::Approach& a, char ego_char, bool 
 }  // namespace
 
 SignalPreemption::SignalPreemption(const Config& config, TrafficLightApi& lights,
-                                   const std::vector<std::string>& route_edges, const RouteCentreLine& centre_line)
+                                   const std::vector<std::string>& route_edges,
+                                   const RouteCentreLine& centre_line)
     : config_(config), lights_(&lights) {
   TELEOPSIM_CHECK(config_.distance_m >= 0 && config_.yellow_s >= 0 && config_.all_red_s >= 0,
                   "signal pre-emption distances and times must be >= 0");

@@ -37,9 +37,9 @@ class SignalPreemption {
  public:
   struct Config {
     bool enabled = true;
-    double distance_m = 60.0;  // pre-empt when the front bumper is this close to the stop line
-    double yellow_s = 3.0;     // other approaches' yellow
-    double all_red_s = 1.0;    // all red before the ego's green
+    double distance_m = 60.0;   // pre-empt when the front bumper is this close to the stop line
+    double yellow_s = 3.0;      // other approaches' yellow
+    double all_red_s = 1.0;     // all red before the ego's green
     double ego_length_m = 3.9;  // the ego has left the junction when its rear has
   };
 
@@ -49,13 +49,13 @@ class SignalPreemption {
   struct Approach {
     std::string tls;
     int route_index = 0;
-    double stop_s = 0;   // stop line on the centre line [m]
-    double clear_s = 0;  // the ego has left the junction [m]
+    double stop_s = 0;           // stop line on the centre line [m]
+    double clear_s = 0;          // the ego has left the junction [m]
     std::vector<bool> ego_link;  // per link index: leaves the ego's approach edge
     Phase phase = Phase::kIdle;
-    double t0 = 0;              // [s] when the pre-emption began
-    std::string program;        // the fixed-time program to restore
-    std::string entry_state;    // signal state when the pre-emption began
+    double t0 = 0;            // [s] when the pre-emption began
+    std::string program;      // the fixed-time program to restore
+    std::string entry_state;  // signal state when the pre-emption began
   };
 
   // Finds the approaches on the route (reads TlsIDs and TlsLinks when enabled; SUMO errors

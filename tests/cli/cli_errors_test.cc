@@ -10,18 +10,16 @@
 // network check, the route check in BuildWorld), before any simulated time passes, so every
 // case takes well under a second. The timeout turns a missed validation (a run that starts)
 // or a hang into a failure instead of a stuck suite.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -74,15 +72,19 @@ class CliErrors : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = (fs::temp_directory_path() / ("teleopsim_cli_" + std::to_string(::getpid()) + "_" + info->name())).string();
+    dir_ = (fs::temp_directory_path() / ("teleopsim_cli_" + std::to_string(::getpid()) + "_" + info->name()))
+               .string();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // The shipped scenario with its relative paths made absolute, so the variant can live
     // in the temporary directory.
     base_ = ReadFile(kSource + "/scenarios/paper_track.yaml");
-    base_ = Replace(base_, "../sumo_net/paper_track/paper_track.net.xml", kSource + "/sumo_net/paper_track/paper_track.net.xml");
-    base_ = Replace(base_, "../sumo_net/paper_track/paper_track.rou.xml", kSource + "/sumo_net/paper_track/paper_track.rou.xml");
-    base_ = Replace(base_, "../vehicle/params/small_fwd_car.yaml", kSource + "/vehicle/params/small_fwd_car.yaml");
+    base_ = Replace(base_, "../sumo_net/paper_track/paper_track.net.xml",
+                    kSource + "/sumo_net/paper_track/paper_track.net.xml");
+    base_ = Replace(base_, "../sumo_net/paper_track/paper_track.rou.xml",
+                    kSource + "/sumo_net/paper_track/paper_track.rou.xml");
+    base_ = Replace(base_, "../vehicle/params/small_fwd_car.yaml",
+                    kSource + "/vehicle/params/small_fwd_car.yaml");
     params_ = ReadFile(kSource + "/vehicle/params/small_fwd_car.yaml");
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -92,7 +94,8 @@ class CliErrors : public ::testing::Test {
   // Writes the scenario text and runs it.
   CliResult RunScenario(const std::string& text, const std::string& extra = "") {
     WriteFile(Path("s.yaml"), text);
-    return RunCli("run --scenario " + Path("s.yaml") + " --mode nodelay --no-images -q --out " + Path("out") + " " + extra);
+    return RunCli("run --scenario " + Path("s.yaml") + " --mode nodelay --no-images -q --out " + Path("out") +
+                  " " + extra);
   }
 
   // Exit code 2, exactly one line "teleopsim: error: ..." containing every `needle`.
@@ -102,7 +105,8 @@ class CliErrors : public ::testing::Test {
     EXPECT_EQ(r.err.rfind("teleopsim: error: ", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line:\n" << r.err;
     EXPECT_EQ(r.err.back(), '\n');
-    for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "missing '" << n << "' in: " << r.err;
+    for (const auto& n : needles)
+      EXPECT_NE(r.err.find(n), std::string::npos) << "missing '" << n << "' in: " << r.err;
   }
 
   std::string dir_, base_, params_;
@@ -187,7 +191,8 @@ TEST_F(CliErrors, SectionBeyondTheRoute) {
 }
 
 TEST_F(CliErrors, RouteEdgesNotConnected) {
-  const auto r = RunScenario(Replace(base_, "edges: [t_start, t_AB, t_C, t_DE, t_F]", "edges: [t_start, t_C, t_DE, t_F]"));
+  const auto r = RunScenario(
+      Replace(base_, "edges: [t_start, t_AB, t_C, t_DE, t_F]", "edges: [t_start, t_C, t_DE, t_F]"));
   ExpectOneLineError(r, {Path("s.yaml"), "route.edges[1]", "'t_C' does not follow edge 't_start'"});
 }
 
@@ -209,32 +214,38 @@ TEST_F(CliErrors, NegativeLaneIndex) {
 // --- SUMO network and demand files -----------------------------------------------------------
 
 TEST_F(CliErrors, MissingNetworkFile) {
-  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("nope.net.xml")));
+  const auto r = RunScenario(
+      Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("nope.net.xml")));
   ExpectOneLineError(r, {"sumo.net", "file not found", Path("nope.net.xml")});
 }
 
 TEST_F(CliErrors, TextFileRenamedNetXml) {
   WriteFile(Path("fake.net.xml"), "this is a text file, not a SUMO network\n");
-  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("fake.net.xml")));
+  const auto r = RunScenario(
+      Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("fake.net.xml")));
   ExpectOneLineError(r, {Path("fake.net.xml"), "not a SUMO network"});
 }
 
 TEST_F(CliErrors, EmptyNetworkFile) {
   WriteFile(Path("empty.net.xml"), "");
-  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("empty.net.xml")));
+  const auto r = RunScenario(
+      Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("empty.net.xml")));
   ExpectOneLineError(r, {Path("empty.net.xml"), "not a SUMO network"});
 }
 
 TEST_F(CliErrors, TruncatedNetworkFile) {
   // A real <net> cut in the middle: passes the root-element check, SUMO's parser fails.
-  WriteFile(Path("cut.net.xml"), ReadFile(kSource + "/sumo_net/paper_track/paper_track.net.xml").substr(0, 6000));
-  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("cut.net.xml")));
+  WriteFile(Path("cut.net.xml"),
+            ReadFile(kSource + "/sumo_net/paper_track/paper_track.net.xml").substr(0, 6000));
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml", Path("cut.net.xml")));
   ExpectOneLineError(r, {Path("cut.net.xml"), "SUMO could not load"});
 }
 
 TEST_F(CliErrors, BadSumoOption) {
   // SUMO prints option errors on stderr itself; they must end up in the one line.
-  const auto r = RunScenario(Replace(base_, "options: [\"--no-warnings\"]", "options: [\"--no-such-option\"]"));
+  const auto r =
+      RunScenario(Replace(base_, "options: [\"--no-warnings\"]", "options: [\"--no-such-option\"]"));
   ExpectOneLineError(r, {"SUMO could not load", "no-such-option"});
 }
 
@@ -248,24 +259,28 @@ TEST_F(CliErrors, DemandFileIsANetwork) {
 
 TEST_F(CliErrors, VehicleNegativeMass) {
   WriteFile(Path("car.yaml"), Replace(params_, "mass_kg: 1180.0", "mass_kg: -1180.0"));
-  const auto r = RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
   ExpectOneLineError(r, {Path("car.yaml"), "mass_kg"});
 }
 
 TEST_F(CliErrors, VehicleDuplicateField) {
   WriteFile(Path("car.yaml"), Replace(params_, "mass_kg: 1180.0", "mass_kg: 1180.0\nmass_kg: 11800.0"));
-  const auto r = RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
   ExpectOneLineError(r, {Path("car.yaml"), "mass_kg", "given more than once"});
 }
 
 TEST_F(CliErrors, VehicleMissingField) {
   WriteFile(Path("car.yaml"), Replace(params_, "yaw_inertia_kgm2: 2066.0", ""));
-  const auto r = RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("car.yaml")));
   ExpectOneLineError(r, {Path("car.yaml"), "yaw_inertia_kgm2", "missing"});
 }
 
 TEST_F(CliErrors, VehicleFileMissing) {
-  const auto r = RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("nope.yaml")));
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/vehicle/params/small_fwd_car.yaml", Path("nope.yaml")));
   ExpectOneLineError(r, {"ego.vehicle", "file not found"});
 }
 
@@ -304,7 +319,8 @@ TEST_F(CliTraceErrors, EmptyTrace) {
 
 TEST_F(CliErrors, UnknownMode) {
   WriteFile(Path("s.yaml"), base_);
-  const auto r = RunCli("run --scenario " + Path("s.yaml") + " --mode warp --no-images -q --out " + Path("out"));
+  const auto r =
+      RunCli("run --scenario " + Path("s.yaml") + " --mode warp --no-images -q --out " + Path("out"));
   ExpectOneLineError(r, {"--mode", "unknown mode 'warp'"});
 }
 
@@ -329,7 +345,8 @@ TEST_F(CliErrors, MissingScenarioOption) {
 }
 
 TEST_F(CliErrors, ScenarioFileMissing) {
-  const auto r = RunCli("run --scenario " + Path("nope.yaml") + " --mode nodelay --no-images -q --out " + Path("out"));
+  const auto r =
+      RunCli("run --scenario " + Path("nope.yaml") + " --mode nodelay --no-images -q --out " + Path("out"));
   ExpectOneLineError(r, {Path("nope.yaml"), "cannot open"});
 }
 

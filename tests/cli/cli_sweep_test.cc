@@ -1,6 +1,7 @@
 // `teleopsim sweep --quiet` (like `run --quiet`): no progress lines and no summary. Run on an
 // output directory whose only seed is already done, so the sweep starts no run and takes
 // well under a second; it still aggregates and writes sweep.json.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -55,8 +54,9 @@ class CliSweep : public ::testing::Test {
   // Exit code of `teleopsim sweep ... extra`, its stdout and stderr in files.
   int Sweep(const std::string& extra) {
     const std::string cmd = "timeout 60 " + kBinary + " sweep --scenario " + kSource +
-                            "/scenarios/paper_track.yaml --seeds 1 --mode nodelay --out " + (dir_ / "out").string() +
-                            " " + extra + " >" + (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
+                            "/scenarios/paper_track.yaml --seeds 1 --mode nodelay --out " +
+                            (dir_ / "out").string() + " " + extra + " >" + (dir_ / "stdout").string() +
+                            " 2>" + (dir_ / "stderr").string();
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
@@ -68,7 +68,8 @@ TEST_F(CliSweep, WithoutQuietReportsProgressAndSummary) {
   ASSERT_EQ(Sweep(""), 0) << ReadFile(dir_ / "stderr");
   EXPECT_EQ(ReadFile(dir_ / "stderr"), "teleopsim sweep: 0 runs to do, 1 already done, 2 at a time\n");
   const std::string out = ReadFile(dir_ / "stdout");
-  EXPECT_NE(out.find("| nodelay | 1/1 | 0.040 +- 0.000 [0.040, 0.040] | 0.050 +- 0.000 |"), std::string::npos) << out;
+  EXPECT_NE(out.find("| nodelay | 1/1 | 0.040 +- 0.000 [0.040, 0.040] | 0.050 +- 0.000 |"), std::string::npos)
+      << out;
   EXPECT_NE(out.find("results in " + (dir_ / "out").string() + "/"), std::string::npos) << out;
 }
 

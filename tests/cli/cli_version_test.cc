@@ -3,6 +3,7 @@
 // read from the build's CMakeCache.txt (TELEOPSIM_IPOPT_ABI, TELEOPSIM_IPOPT_ABI_SUMMARY,
 // CMAKE_PROJECT_VERSION), not from the generated header the binary was compiled with, so a
 // stale or mis-generated header fails here.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -10,8 +11,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace {
 

@@ -2,11 +2,11 @@
 // round trips and exact values.
 #include "common/units.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim {
 namespace {
@@ -16,9 +16,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kUlpPi = 2.0 * std::numeric_limits<double>::epsilon();
 
 TEST(WrapAngle, HalfOpenIntervalAtPlusMinusPi) {
-  EXPECT_EQ(WrapAngle(kPi), kPi);    // +pi stays
-  EXPECT_EQ(WrapAngle(-kPi), kPi);   // -pi is mapped to +pi: (-pi, pi]
-  EXPECT_EQ(WrapAngle(2.0 * kPi), 0.0);   // 2 pi is exact in double: a whole turn
+  EXPECT_EQ(WrapAngle(kPi), kPi);        // +pi stays
+  EXPECT_EQ(WrapAngle(-kPi), kPi);       // -pi is mapped to +pi: (-pi, pi]
+  EXPECT_EQ(WrapAngle(2.0 * kPi), 0.0);  // 2 pi is exact in double: a whole turn
   EXPECT_EQ(WrapAngle(-2.0 * kPi), 0.0);
   // Just inside the boundaries nothing moves.
   EXPECT_EQ(WrapAngle(kPi - kUlpPi), kPi - kUlpPi);
@@ -69,7 +69,7 @@ TEST(Units, RoundTrips) {
   for (double kmh = 0.0; kmh <= 250.0; kmh += 2.5) {
     EXPECT_NEAR(MpsToKmh(KmhToMps(kmh)), kmh, 4 * std::numeric_limits<double>::epsilon() * kmh) << kmh;
   }
-  EXPECT_EQ(KmhToMps(36.0), 10.0);   // 36 / 3.6 rounds to exactly 10
+  EXPECT_EQ(KmhToMps(36.0), 10.0);  // 36 / 3.6 rounds to exactly 10
   EXPECT_EQ(KmhToMps(20.0), 20.0 / 3.6);
   EXPECT_NEAR(KmhToMps(20.0), 5.5555555555555556, 1e-15);  // the paper's V_ref
   EXPECT_EQ(MpsToKmh(10.0), 36.0);

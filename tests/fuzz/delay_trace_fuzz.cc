@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (teleopsim::SimTime t : {teleopsim::SimTime{0}, teleopsim::SimTime{33'333}, d.Period(),
                                    d.Period() + 1, teleopsim::SimTime{3'600'000'000}}) {
         if (d.Sample(t) < 0) {
-          std::fprintf(stderr, "fuzz finding: negative replayed delay at t = %lld us\n", static_cast<long long>(t));
+          std::fprintf(stderr, "fuzz finding: negative replayed delay at t = %lld us\n",
+                       static_cast<long long>(t));
           std::abort();
         }
       }

@@ -7,12 +7,12 @@
 // brake_to_stop, vehicle safe_stop_decel_mps2), and drives on when poses return.
 // smith / delayed: the vehicle holds the last steering command and speed reference that
 // arrived; whatever follows is an outcome in the results, not a crash.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
@@ -98,8 +98,9 @@ TEST(ConnectionLoss, SrptStopsOnTheRoadAndResumes) {
     const double d = stop->s_m - s0;
     const double d_ideal = v0 * v0 / (2 * a);
     const double bound = d_ideal + v0 * 0.1 + 1.0;
-    std::printf("srpt outage %.1f-%.1f s: v0 %.3f m/s, stop at t %.2f s after %.2f m (ideal %.2f m, bound %.2f m)\n",
-                o.from_s, o.to_s, v0, stop->t_s, d, d_ideal, bound);
+    std::printf(
+        "srpt outage %.1f-%.1f s: v0 %.3f m/s, stop at t %.2f s after %.2f m (ideal %.2f m, bound %.2f m)\n",
+        o.from_s, o.to_s, v0, stop->t_s, d, d_ideal, bound);
     EXPECT_LE(d, bound);
     // Not an emergency stop harder than the stated deceleration either: at most 3.0 m/s^2
     // means at least the ideal distance less the 0.05 m/s stop threshold's share (~0).
@@ -126,7 +127,8 @@ TEST(ConnectionLoss, SrptStopsOnTheRoadAndResumes) {
     //    (0.9 m/s^2 off the snowy section), so 90 % V_ref takes 0.9 V_ref / a_max = 5.6 s;
     //    x 1.15 because in the curve the friction ellipse shares the tyres with cornering.
     //    Measured: 5.91 s after the straight outage, 6.29 s after the one in curve A.
-    const double a_max = teleop::NmpcConfig{}.accel_max_per_mu * Section{}.mu_cons;  // A and off-section: default
+    const double a_max =
+        teleop::NmpcConfig{}.accel_max_per_mu * Section{}.mu_cons;  // A and off-section: default
     EXPECT_GT(t_resume, o.to_s);
     EXPECT_LT(t_resume, o.to_s + 0.6 + 1.15 * 0.9 * v_ref / a_max);
   }
@@ -140,9 +142,10 @@ void CheckHoldsLastCommand(Mode mode) {
   opt.quiet = true;
   RunResult r;
   ASSERT_NO_THROW(r = RunMode(w, mode, opt));
-  const std::vector<std::string> outcomes = {"finished", "left_road", "collision", "timeout",
-                                             "stopped", "end_of_route", "non_finite_state"};
-  EXPECT_NE(std::find(outcomes.begin(), outcomes.end(), OutcomeName(r.outcome)), outcomes.end()) << OutcomeName(r.outcome);
+  const std::vector<std::string> outcomes = {"finished", "left_road",    "collision",       "timeout",
+                                             "stopped",  "end_of_route", "non_finite_state"};
+  EXPECT_NE(std::find(outcomes.begin(), outcomes.end(), OutcomeName(r.outcome)), outcomes.end())
+      << OutcomeName(r.outcome);
   if (r.outcome != Outcome::kFinished) {
     bool has_event = false;
     for (const auto& e : r.events) has_event |= e.kind == OutcomeName(r.outcome);
@@ -159,7 +162,8 @@ void CheckHoldsLastCommand(Mode mode) {
   for (const Outage& o : Outages(w)) {
     if (r.sim_s < o.to_s) break;
     const double d0 = At(r, o.from_s + 0.5).steer_rad, d1 = At(r, o.to_s).steer_rad;
-    std::printf("  outage %.1f-%.1f s: steer %.3f -> %.3f deg\n", o.from_s, o.to_s, d0 * 180 / M_PI, d1 * 180 / M_PI);
+    std::printf("  outage %.1f-%.1f s: steer %.3f -> %.3f deg\n", o.from_s, o.to_s, d0 * 180 / M_PI,
+                d1 * 180 / M_PI);
     EXPECT_NEAR(d1, d0, 0.1 * M_PI / 180);
   }
 }

@@ -92,7 +92,7 @@ TEST(Determinism, SrptSameSeedGivesIdenticalSummaryAndTrajectory) {
   EXPECT_EQ(a.summary, b.summary);
   ExpectSameTrajectory(a.runs[0], b.runs[0]);
   ASSERT_TRUE(a.runs[0].nmpc.has_value());
-  EXPECT_GT(a.runs[0].nmpc->solves, 300);  // 50 Hz over ~7 s: the NMPC really ran
+  EXPECT_GT(a.runs[0].nmpc->solves, 300);                           // 50 Hz over ~7 s: the NMPC really ran
   EXPECT_NE(a.summary.find("mean_iterations"), std::string::npos);  // nmpc counts kept
 }
 

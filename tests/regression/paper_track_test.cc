@@ -30,10 +30,11 @@ void ExpectUnderBounds(const std::string& key) {
   for (const SectionDigest& s : d.sections) {
     EXPECT_TRUE(s.complete) << key << " section " << s.id << " not completed";
     const auto it = rb.max_rms_m.find(s.id);
-    ASSERT_NE(it, rb.max_rms_m.end()) << key << ": bounds.yaml has no bound for section " << s.id
-                                      << " (run tools/rebaseline)";
-    EXPECT_LE(s.rms_m, it->second) << key << " section " << s.id << ": RMS " << s.rms_m << " m above the bound "
-                                   << it->second << " m (baseline " << rb.measured_rms_m.at(s.id) << " m)";
+    ASSERT_NE(it, rb.max_rms_m.end())
+        << key << ": bounds.yaml has no bound for section " << s.id << " (run tools/rebaseline)";
+    EXPECT_LE(s.rms_m, it->second) << key << " section " << s.id << ": RMS " << s.rms_m
+                                   << " m above the bound " << it->second << " m (baseline "
+                                   << rb.measured_rms_m.at(s.id) << " m)";
   }
   EXPECT_LE(d.overall_rms_m, rb.max_rms_m.at("overall")) << key << " overall";
 }
@@ -166,7 +167,8 @@ TEST(PaperTrackSrpt, SpeedInDoubleLaneChangeAndSlalomMatchesBaseline) {
   const double v_ref = KmhToMps(srpt.speed_kmh);
   for (const std::string id : {"C", "F"}) {
     const double ratio = srpt.Section(id).min_speed_mps / v_ref;
-    std::printf("srpt section %s: min speed %.3f m/s = %.4f V_ref\n", id.c_str(), srpt.Section(id).min_speed_mps, ratio);
+    std::printf("srpt section %s: min speed %.3f m/s = %.4f V_ref\n", id.c_str(),
+                srpt.Section(id).min_speed_mps, ratio);
     EXPECT_NEAR(ratio, rb.min_speed_ratio.at(id), 0.02) << "section " << id;
   }
 }
@@ -187,7 +189,8 @@ TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
   EXPECT_LT(ac.overall_rms_m, 0.8 * sum.overall_rms_m);
   for (const std::string id : {"A", "B", "C", "D", "E"})
     EXPECT_LT(ac.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
-  std::printf("slalom F: srpt (acados cost) %.4f m, smith %.4f m\n", ac.Section("F").rms_m, smith.Section("F").rms_m);
+  std::printf("slalom F: srpt (acados cost) %.4f m, smith %.4f m\n", ac.Section("F").rms_m,
+              smith.Section("F").rms_m);
   const RunBounds& rb = B().Run("paper_srpt_acados");
   for (const std::string id : {"C", "F"})
     EXPECT_NEAR(ac.Section(id).min_speed_mps / KmhToMps(ac.speed_kmh), rb.min_speed_ratio.at(id), 0.02) << id;
@@ -217,7 +220,8 @@ TEST(PaperTrackSrptAcadosCost, SlowsDownWhereTheSteerRateLimitBindsAtThirtyKmh) 
     std::printf("srpt (acados cost) 30 km/h section %s: min speed %.4f V_ref\n", id.c_str(), ratio);
     EXPECT_LT(ratio, 0.95) << "section " << id;
   }
-  for (const std::string id : {"A", "D"}) EXPECT_GT(ac.Section(id).min_speed_mps / v_ref, 0.99) << "section " << id;
+  for (const std::string id : {"A", "D"})
+    EXPECT_GT(ac.Section(id).min_speed_mps / v_ref, 0.99) << "section " << id;
   EXPECT_EQ(smith.outcome, "left_road");
 }
 

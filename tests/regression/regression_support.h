@@ -17,6 +17,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdint>
@@ -26,21 +27,21 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
-
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
 
 namespace teleopsim::regression {
 
-inline std::string SourcePath(const std::string& rel) { return std::string(TELEOPSIM_SOURCE_DIR) + "/" + rel; }
+inline std::string SourcePath(const std::string& rel) {
+  return std::string(TELEOPSIM_SOURCE_DIR) + "/" + rel;
+}
 
 // One closed-loop run the suite needs.
 struct RunSpec {
@@ -91,7 +92,8 @@ inline RunDigest Digest(const sim::World& world, const sim::RunResult& r) {
   d.overall_rms_m = r.overall.rms_lateral_m;
   d.overall_max_abs_m = r.overall.max_abs_lateral_m;
   d.snapshots = static_cast<int>(r.traffic.size());
-  for (const auto& s : r.traffic) d.max_vehicles_in_snapshot = std::max<int>(d.max_vehicles_in_snapshot, s.vehicles.size());
+  for (const auto& s : r.traffic)
+    d.max_vehicles_in_snapshot = std::max<int>(d.max_vehicles_in_snapshot, s.vehicles.size());
   if (r.nmpc) {
     d.nmpc_solves = static_cast<int>(r.nmpc->solves);
     d.nmpc_failures = static_cast<int>(r.nmpc->failures);
@@ -122,16 +124,27 @@ inline RunDigest Digest(const sim::World& world, const sim::RunResult& r) {
 }
 
 inline nlohmann::json ToJson(const RunDigest& d) {
-  nlohmann::json j = {{"outcome", d.outcome}, {"completed", d.completed}, {"collisions", d.collisions},
-                      {"speed_kmh", d.speed_kmh}, {"sim_s", d.sim_s}, {"wall_s", d.wall_s},
-                      {"overall_rms_m", d.overall_rms_m}, {"overall_max_abs_m", d.overall_max_abs_m},
-                      {"max_vehicles_in_snapshot", d.max_vehicles_in_snapshot}, {"snapshots", d.snapshots},
-                      {"nmpc_solves", d.nmpc_solves}, {"nmpc_failures", d.nmpc_failures},
-                      {"nmpc_fallbacks", d.nmpc_fallbacks}, {"nmpc_safe_stops", d.nmpc_safe_stops}};
+  nlohmann::json j = {{"outcome", d.outcome},
+                      {"completed", d.completed},
+                      {"collisions", d.collisions},
+                      {"speed_kmh", d.speed_kmh},
+                      {"sim_s", d.sim_s},
+                      {"wall_s", d.wall_s},
+                      {"overall_rms_m", d.overall_rms_m},
+                      {"overall_max_abs_m", d.overall_max_abs_m},
+                      {"max_vehicles_in_snapshot", d.max_vehicles_in_snapshot},
+                      {"snapshots", d.snapshots},
+                      {"nmpc_solves", d.nmpc_solves},
+                      {"nmpc_failures", d.nmpc_failures},
+                      {"nmpc_fallbacks", d.nmpc_fallbacks},
+                      {"nmpc_safe_stops", d.nmpc_safe_stops}};
   j["sections"] = nlohmann::json::array();
   for (const auto& s : d.sections)
-    j["sections"].push_back({{"id", s.id}, {"rms_m", s.rms_m}, {"max_abs_m", s.max_abs_m},
-                             {"min_speed_mps", s.min_speed_mps}, {"mean_speed_mps", s.mean_speed_mps},
+    j["sections"].push_back({{"id", s.id},
+                             {"rms_m", s.rms_m},
+                             {"max_abs_m", s.max_abs_m},
+                             {"min_speed_mps", s.min_speed_mps},
+                             {"mean_speed_mps", s.mean_speed_mps},
                              {"complete", s.complete}});
   return j;
 }
@@ -188,8 +201,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
     material += std::to_string(std::filesystem::last_write_time(exe, ec).time_since_epoch().count());
   }
   material += "|" + spec.key + "|" + spec.scenario + "|" + sim::ModeName(spec.mode) + "|" +
-              (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" + std::to_string(spec.seed) +
-              "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
+              (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" +
+              std::to_string(spec.seed) + "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
               (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
@@ -238,11 +251,11 @@ inline RunDigest ComputeRun(const RunSpec& spec, bool* fresh = nullptr) {
 struct RunBounds {
   RunSpec spec;
   std::string reason;
-  std::map<std::string, double> measured_rms_m;  // section id or "overall" -> measured at baseline
-  std::map<std::string, double> max_rms_m;       // the bound asserted (check_rms runs)
-  std::map<std::string, double> min_speed_ratio; // measured min speed / V_ref per section
+  std::map<std::string, double> measured_rms_m;   // section id or "overall" -> measured at baseline
+  std::map<std::string, double> max_rms_m;        // the bound asserted (check_rms runs)
+  std::map<std::string, double> min_speed_ratio;  // measured min speed / V_ref per section
   bool check_rms = true;
-  std::string outcome;                           // measured at baseline
+  std::string outcome;  // measured at baseline
 };
 
 struct Bounds {
@@ -275,7 +288,8 @@ inline Bounds LoadBounds() {
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");
     if (n["measured_rms_m"])
-      for (const auto& kv : n["measured_rms_m"]) rb.measured_rms_m[kv.first.as<std::string>()] = kv.second.as<double>();
+      for (const auto& kv : n["measured_rms_m"])
+        rb.measured_rms_m[kv.first.as<std::string>()] = kv.second.as<double>();
     if (n["max_rms_m"])
       for (const auto& kv : n["max_rms_m"]) rb.max_rms_m[kv.first.as<std::string>()] = kv.second.as<double>();
     if (n["min_speed_ratio"])

@@ -46,7 +46,8 @@ TEST(RmsBars, ErrorBarsAndMissingValuesDoNotChangeTheBars) {
   // and a second group with a missing value.
   const cv::Mat with_err =
       DrawRmsBars(modes, {{"D", {0.3, 0.15}, {0.05, 0.02}}, {"E", {std::nan(""), 0.1}, {}}}, "errors");
-  EXPECT_NEAR(TallestColumnRun(with_err, ModeColor("smith")), TallestColumnRun(plain, ModeColor("smith")), 1.0);
+  EXPECT_NEAR(TallestColumnRun(with_err, ModeColor("smith")), TallestColumnRun(plain, ModeColor("smith")),
+              1.0);
   EXPECT_NEAR(TallestColumnRun(with_err, ModeColor("srpt")), TallestColumnRun(plain, ModeColor("srpt")), 1.0);
 }
 

@@ -1,13 +1,13 @@
 // Renders the whole image set for the synthetic scene (tests/render/synthetic_scene.h) into
 // $TELEOPSIM_RENDER_EXAMPLES_DIR, or BUILD/render_examples, so a person can look at them;
 // asserts every file is there and decodes at the size the layout promises.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "src/render/bars.h"
 #include "src/render/overlay.h"

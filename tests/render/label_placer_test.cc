@@ -1,9 +1,9 @@
 #include "src/render/label_placer.h"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "src/render/style.h"
 
@@ -70,7 +70,8 @@ TEST(LabelPlacer, ManyLabelsAroundOnePointDoNotOverlap) {
   for (int k = 0; k < 12; ++k) boxes.push_back(p.Place({50, 16}, cands));
   for (std::size_t a = 0; a < boxes.size(); ++a) {
     EXPECT_TRUE(Inside(boxes[a], kMap)) << a;
-    for (std::size_t b = a + 1; b < boxes.size(); ++b) EXPECT_EQ((boxes[a] & boxes[b]).area(), 0) << a << " " << b;
+    for (std::size_t b = a + 1; b < boxes.size(); ++b)
+      EXPECT_EQ((boxes[a] & boxes[b]).area(), 0) << a << " " << b;
   }
   // On white every free box scores 2 i: the labels take the first twelve candidates in order.
   for (std::size_t k = 0; k < boxes.size(); ++k) {

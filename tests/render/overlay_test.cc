@@ -1,13 +1,13 @@
 #include "src/render/overlay.h"
 
-#include <filesystem>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "src/render/style.h"
 #include "common/errors.h"
+#include "src/render/style.h"
 
 namespace teleopsim::render {
 namespace {
@@ -70,7 +70,8 @@ TEST(Overlay, ReferencePixelsAreWhereTheGeometrySays) {
     // Nowhere else in that column, beyond the 2 px line and its anti-aliased edge.
     for (int v = o.title_band_px; v < img.rows; ++v) {
       if (std::abs(v - row) <= 2 || r.legend_px.contains({on.x, v})) continue;
-      ASSERT_FALSE(Near(img.at<cv::Vec3b>(v, on.x), palette::kReference)) << "column " << on.x << " row " << v;
+      ASSERT_FALSE(Near(img.at<cv::Vec3b>(v, on.x), palette::kReference))
+          << "column " << on.x << " row " << v;
     }
     ++dashes;
   }

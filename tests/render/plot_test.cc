@@ -1,6 +1,7 @@
 #include "src/render/plot.h"
 
 #include <gtest/gtest.h>
+
 #include <opencv2/imgproc.hpp>
 
 #include "src/render/canvas.h"
@@ -64,8 +65,10 @@ TEST(Style, ModeColoursAreDistinctAndStable) {
 
 TEST(Style, SmallestTextIsAtLeastFourteenPixelsTall) {
   // Cap height of "H" at the smallest text style: the brief asks for >= 14 px.
-  EXPECT_GE(cv::getTextSize("H", cv::FONT_HERSHEY_SIMPLEX, text::kSmall.scale, text::kSmall.thickness, nullptr).height,
-            14);
+  EXPECT_GE(
+      cv::getTextSize("H", cv::FONT_HERSHEY_SIMPLEX, text::kSmall.scale, text::kSmall.thickness, nullptr)
+          .height,
+      14);
 }
 
 }  // namespace

@@ -12,7 +12,9 @@ int CountColor(const cv::Mat& img, const cv::Scalar& color, double tol) {
   for (int v = 0; v < img.rows; ++v) {
     for (int u = 0; u < img.cols; ++u) {
       const cv::Vec3b p = img.at<cv::Vec3b>(v, u);
-      if (std::abs(p[0] - color[0]) <= tol && std::abs(p[1] - color[1]) <= tol && std::abs(p[2] - color[2]) <= tol) ++n;
+      if (std::abs(p[0] - color[0]) <= tol && std::abs(p[1] - color[1]) <= tol &&
+          std::abs(p[2] - color[2]) <= tol)
+        ++n;
     }
   }
   return n;

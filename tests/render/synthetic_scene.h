@@ -10,13 +10,12 @@
 //   start --80 m-->(A: left R40, 90 deg) --60 m north--> (B: right R35, 90 deg)
 //         --150 m east (C: lane change +3.5 m)--> (D: left R45, 120 deg, ice)
 //         --60 m--> (E: right R50, 90 deg, wind) --150 m (F: slalom +-1.5 m)--> --30 m--> end
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "src/render/scene.h"
 #include "teleop/path.h"
@@ -102,7 +101,8 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
     }
     const double f0 = F.start_m + 5, f1 = F.end_m - 5;  // slalom, faded in and out over 20 m
     if (s > f0 && s < f1) {
-      d = 1.5 * std::sin(2 * pi * (s - f0) / 40.0) * SmoothStep((s - f0) / 20.0) * SmoothStep((f1 - s) / 20.0);
+      d = 1.5 * std::sin(2 * pi * (s - f0) / 40.0) * SmoothStep((s - f0) / 20.0) *
+          SmoothStep((f1 - s) / 20.0);
     }
     return d;
   };
@@ -130,8 +130,9 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
     scene.lanes.push_back({back, kW, false, "-e" + std::to_string(edge), 0});
   }
   const teleop::PathSample js = base.At(junction_s);
-  const Eigen::Vector2d jc(js.x - kW * std::sin(js.heading), js.y + kW * std::cos(js.heading));  // road centre
-  const double half_road = 1.5 * kW + 4.0;  // crossing edges stop short of the main road
+  const Eigen::Vector2d jc(js.x - kW * std::sin(js.heading),
+                           js.y + kW * std::cos(js.heading));  // road centre
+  const double half_road = 1.5 * kW + 4.0;                     // crossing edges stop short of the main road
   for (int dir : {1, -1}) {
     // North-bound lane east of the crossing's centre line, south-bound lane west of it.
     const double x = jc.x() + dir * 0.5 * kW;
@@ -142,8 +143,12 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
     }
     scene.lanes.push_back({near, kW, false, dir > 0 ? "n_in" : "s_in", 0});
     scene.lanes.push_back({far, kW, false, dir > 0 ? "n_out" : "s_out", 0});
-    scene.lanes.push_back({{Eigen::Vector2d(x, jc.y() - dir * half_road), Eigen::Vector2d(x, jc.y() + dir * half_road)},
-                           kW, true, ":j0_" + std::to_string(dir), 0});
+    scene.lanes.push_back(
+        {{Eigen::Vector2d(x, jc.y() - dir * half_road), Eigen::Vector2d(x, jc.y() + dir * half_road)},
+         kW,
+         true,
+         ":j0_" + std::to_string(dir),
+         0});
   }
 
   // Friction patch over D, wind zone over E (road width + margins).
@@ -156,13 +161,20 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
     return poly;
   };
   scene.friction.push_back({band(D.start_m, D.end_m, 2.5, 6.0), 0.3});
-  scene.wind.push_back({band(E.start_m - 10, E.end_m + 10, 15, 22), Eigen::Vector2d(100 / 3.6 / std::sqrt(2.0), 100 / 3.6 / std::sqrt(2.0))});
+  scene.wind.push_back({band(E.start_m - 10, E.end_m + 10, 15, 22),
+                        Eigen::Vector2d(100 / 3.6 / std::sqrt(2.0), 100 / 3.6 / std::sqrt(2.0))});
 
   // Traffic: a parked obstacle in lane 0 in the middle of C, oncoming cars, crossing cars.
   auto on_lane = [&](double s, double d, bool reverse, double t) {
     const teleop::PathSample q = base.At(s);
-    return Footprint{q.x - d * std::sin(q.heading), q.y + d * std::cos(q.heading),
-                     q.heading + (reverse ? pi : 0.0), 4.6, 1.9, t, false, ""};
+    return Footprint{q.x - d * std::sin(q.heading),
+                     q.y + d * std::cos(q.heading),
+                     q.heading + (reverse ? pi : 0.0),
+                     4.6,
+                     1.9,
+                     t,
+                     false,
+                     ""};
   };
   scene.traffic.push_back(on_lane(C.start_m + 60, 0, false, 0));
   for (double s : {130.0, 260.0, 420.0, 600.0}) scene.traffic.push_back(on_lane(s, 2 * kW, true, s / 5.0));
@@ -192,8 +204,8 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
       const double s = Lref * static_cast<double>(i) / static_cast<double>(n - 1);
       const teleop::PathSample q = scene.reference.At(s);
       const double k_now = demand(s), k_lag = demand(s - f.lag_m);
-      const bool dip = (s > C.start_m && s < C.end_m) || (s > F.start_m && s < F.end_m) ||
-                       (s > D.start_m && s < D.end_m);
+      const bool dip =
+          (s > C.start_m && s < C.end_m) || (s > F.start_m && s < F.end_m) || (s > D.start_m && s < D.end_m);
       const double v = (f.speed_kmh - (dip ? f.dip_kmh : 0.0)) / 3.6;
       const bool disturbed = (s > D.start_m && s < D.end_m) || (s > E.start_m && s < E.end_m);
       noisy = 0.97 * noisy + (disturbed ? f.noise : 0.2 * f.noise) * 0.25 * normal(rng);

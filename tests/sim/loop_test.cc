@@ -3,15 +3,15 @@
 // run can end becomes its Outcome.
 #include "src/sim/loop.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <map>
 #include <memory>
 #include <set>
 #include <utility>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "teleop/delay.h"
 #include "vehicle/params.h"
@@ -70,7 +70,9 @@ class ProbeStation final : public teleop::Station {
   std::vector<std::pair<SimTime, SimTime>> frames;  // (receive time, capture time)
   std::vector<SimTime> commands;
   const char* Name() const override { return "ProbeStation"; }
-  void OnFrame(SimTime now, const teleop::StateFrame& f) override { frames.emplace_back(now, f.capture_time); }
+  void OnFrame(SimTime now, const teleop::StateFrame& f) override {
+    frames.emplace_back(now, f.capture_time);
+  }
   std::optional<teleop::UplinkMessage> Command(SimTime now) override {
     commands.push_back(now);
     if (frames.empty()) return std::nullopt;  // as every station: nothing to act on yet
@@ -118,7 +120,8 @@ std::unique_ptr<teleop::DelayModel> Constant(double ms) {
 struct Bench {
   teleop::ReferencePath reference =
       teleop::ReferencePath::FromPolyline({Eigen::Vector2d(0, 0), Eigen::Vector2d(300, 0)}, 0.25, 0.0);
-  std::vector<SectionRange> sections = {{"A", "first", "straight", 10.0, 30.0}, {"B", "second", "straight", 30.0, 60.0}};
+  std::vector<SectionRange> sections = {{"A", "first", "straight", 10.0, 30.0},
+                                        {"B", "second", "straight", 30.0, 60.0}};
   vehicle::VehicleParams params;
   vehicle::Car car{params, 5.0, 0.0, 0.0, kSpeed};
   vehicle::UniformEnvironment environment;
@@ -168,7 +171,8 @@ TEST(Loop, PhasesRunInTheirFixedOrderWithinEveryTick) {
   for (const auto& [p, t] : b.phases.log) {
     const SimTime tick = p == Phase::kRecord ? t - kPlantTick : t;
     const std::pair<SimTime, int> key{tick, Rank(p)};
-    ASSERT_LE(prev, key) << PhaseName(p) << " at " << t << " us after rank " << prev.second << " at " << prev.first;
+    ASSERT_LE(prev, key) << PhaseName(p) << " at " << t << " us after rank " << prev.second << " at "
+                         << prev.first;
     prev = key;
     ++checked;
   }

@@ -1,9 +1,9 @@
 // Paper eq. 34 on hand-worked trajectories.
 #include "src/sim/metrics.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace teleopsim::sim {
 namespace {

@@ -2,12 +2,12 @@
 // message naming the file and the field.
 #include "src/sim/scenario.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/errors.h"
 
@@ -23,15 +23,19 @@ const std::string kSrc = TELEOPSIM_SOURCE_DIR;
 // A minimal valid scenario whose paths point into the source tree.
 std::string Base() {
   return "name: t\n"
-         "sumo:\n  net: " + kSrc + "/sumo_net/paper_track/paper_track.net.xml\n"
-         "ego:\n  vehicle: " + kSrc + "/vehicle/params/small_fwd_car.yaml\n"
+         "sumo:\n  net: " +
+         kSrc +
+         "/sumo_net/paper_track/paper_track.net.xml\n"
+         "ego:\n  vehicle: " +
+         kSrc +
+         "/vehicle/params/small_fwd_car.yaml\n"
          "  route: {edges: [t_start, t_AB], lane: 0}\n";
 }
 
 std::string Write(const std::string& text) {
   static int n = 0;
-  const fs::path p = fs::temp_directory_path() / ("teleopsim_scenario_test_" + std::to_string(::getpid()) + "_" +
-                                                  std::to_string(n++) + ".yaml");
+  const fs::path p = fs::temp_directory_path() / ("teleopsim_scenario_test_" + std::to_string(::getpid()) +
+                                                  "_" + std::to_string(n++) + ".yaml");
   std::ofstream(p) << text;
   return p.string();
 }
@@ -54,8 +58,7 @@ TEST(Scenario, ShippedPaperTrackLoads) {
 TEST(Scenario, ControllerModelIsTableIUnlessTheScenarioNamesAFile) {
   EXPECT_EQ(LoadScenario(Write(Base())).controller_model_file, "");  // World: Paper()
   const std::string file = kSrc + "/vehicle/params/paper_table1_single_track.yaml";
-  const std::string with =
-      Base() + "  controller_model: " + file + "\n";
+  const std::string with = Base() + "  controller_model: " + file + "\n";
   EXPECT_EQ(LoadScenario(Write(with)).controller_model_file, file);
   const std::string missing = Base() + "  controller_model: /nonexistent/model.yaml\n";
   EXPECT_THAT([&] { LoadScenario(Write(missing)); },
@@ -95,26 +98,34 @@ void ExpectError(const std::string& yaml, const std::string& fragment) {
 }
 
 TEST(Scenario, RejectsBadInputNamingTheField) {
-  ExpectError("name: t\nsumo: [1, 2\n", "line");                                  // YAML syntax
-  ExpectError(Base() + "speed_kmh: fast\n", "speed_kmh: expected a number");      // wrong type
-  ExpectError(Base() + "speed_kmh: -3\n", "speed_kmh: must be in");                // out of range
-  ExpectError(Base() + "sped_kmh: 20\n", "sped_kmh: unknown field");               // typo
-  ExpectError("name: t\nego: {}\n", "sumo: missing required field");              // missing
-  ExpectError(Base() + "friction:\n  - {mu: 2.5, start_m: 1, end_m: 5}\n", "friction[0].mu: must be in (0, 1.5]");
+  ExpectError("name: t\nsumo: [1, 2\n", "line");                              // YAML syntax
+  ExpectError(Base() + "speed_kmh: fast\n", "speed_kmh: expected a number");  // wrong type
+  ExpectError(Base() + "speed_kmh: -3\n", "speed_kmh: must be in");           // out of range
+  ExpectError(Base() + "sped_kmh: 20\n", "sped_kmh: unknown field");          // typo
+  ExpectError("name: t\nego: {}\n", "sumo: missing required field");          // missing
+  ExpectError(Base() + "friction:\n  - {mu: 2.5, start_m: 1, end_m: 5}\n",
+              "friction[0].mu: must be in (0, 1.5]");
   ExpectError(Base() + "friction:\n  - {mu: 0, start_m: 1, end_m: 5}\n", "friction[0].mu");
-  ExpectError(Base() + "sections:\n  - {id: A, start_m: 50, end_m: 40}\n", "sections[0].end_m: must be greater");
-  ExpectError(Base() + "sections:\n  - {id: A, start_m: 10, end_m: 40}\n  - {id: B, start_m: 30, end_m: 60}\n",
-              "sections[1].start_m: sections must be in order");
-  ExpectError(Base() + "sections:\n  - {id: A, start_m: 10, end_m: 20, maneuver: {type: slalom, wavelength_m: 22}}\n",
-              "sections[0].maneuver: the manoeuvre");
-  ExpectError(Base() + "network:\n  downlink: {model: gev, sigma_ms: -1}\n", "network.downlink.sigma_ms: must be positive");
-  ExpectError(Base() + "network:\n  downlink: {model: pareto}\n", "network.downlink.model: 'pareto' is not one of");
-  ExpectError(Base() + "network:\n  uplink: {model: trace, file: /nonexistent.csv}\n", "network.uplink.file: file not found");
+  ExpectError(Base() + "sections:\n  - {id: A, start_m: 50, end_m: 40}\n",
+              "sections[0].end_m: must be greater");
+  ExpectError(
+      Base() + "sections:\n  - {id: A, start_m: 10, end_m: 40}\n  - {id: B, start_m: 30, end_m: 60}\n",
+      "sections[1].start_m: sections must be in order");
+  ExpectError(
+      Base() + "sections:\n  - {id: A, start_m: 10, end_m: 20, maneuver: {type: slalom, wavelength_m: 22}}\n",
+      "sections[0].maneuver: the manoeuvre");
+  ExpectError(Base() + "network:\n  downlink: {model: gev, sigma_ms: -1}\n",
+              "network.downlink.sigma_ms: must be positive");
+  ExpectError(Base() + "network:\n  downlink: {model: pareto}\n",
+              "network.downlink.model: 'pareto' is not one of");
+  ExpectError(Base() + "network:\n  uplink: {model: trace, file: /nonexistent.csv}\n",
+              "network.uplink.file: file not found");
   ExpectError("name: t\nsumo:\n  net: /nonexistent/x.net.xml\n", "sumo.net: file not found");
   // A horizon that is not whole 20 ms NMPC intervals used to pass the loader and fail at run
   // time in the SRPT controller, without naming the file.
   ExpectError(Base() + "srpt: {horizon_s: 0.55}\n", "srpt.horizon_s: must be a whole multiple of the 0.02 s");
-  ExpectError(Base() + "srpt: {cost_scaling: scaled}\n", "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
+  ExpectError(Base() + "srpt: {cost_scaling: scaled}\n",
+              "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
   ExpectError(Base() + "srpt: {kkt_solver: ma27}\n", "srpt.kkt_solver: 'ma27' is not one of: riccati, mumps");
   ExpectError(Base() + "sumo2: 1\n", "sumo2");
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");

@@ -1,8 +1,8 @@
 #include "src/sim/sweep_stats.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace teleopsim::sim {
 namespace {

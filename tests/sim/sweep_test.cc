@@ -2,14 +2,14 @@
 // files written with the run's own writer (ModeMetricsJson), read back with LoadSummary.
 #include "src/sim/sweep.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "src/sim/results.h"
 
@@ -111,14 +111,15 @@ TEST_F(SweepTest, StatisticsOverSeedsSkippingUnreadableRuns) {
   // 0.15 -+ 0.2484; srpt B {0.30, 0.70, 0.50} (partly covered counts) -> 0.5 -+ 4.303 x 0.2 /
   // sqrt 3 = 0.4969. Overall: smith {0.2, 0.3, 0.4}, srpt {0.1, 0.2, 0.3}.
   // SRPT below Smith where both completed: A in seeds 1 and 3 of 3; B in seed 1 of 1, 2.
-  EXPECT_EQ(a.markdown,
-            "\n## all runs (3 seeds)\n\n"
-            "RMS lateral deviation [m]: mean +- std [95 % CI]\n\n"
-            "| mode | completed | A | B | overall |\n"
-            "|---|---|---|---|---|\n"
-            "| smith | 2/3 | 0.200 +- 0.100 [-0.048, 0.448] | 0.500 +- 0.141 [-0.771, 1.771] | 0.300 +- 0.100 |\n"
-            "| srpt | 1/3 | 0.150 +- 0.100 [-0.098, 0.398] | 0.500 +- 0.200 [0.003, 0.997] | 0.200 +- 0.100 |\n"
-            "\nSRPT below Smith (runs where both completed the section): A 2/3; B 1/2;\n");
+  EXPECT_EQ(
+      a.markdown,
+      "\n## all runs (3 seeds)\n\n"
+      "RMS lateral deviation [m]: mean +- std [95 % CI]\n\n"
+      "| mode | completed | A | B | overall |\n"
+      "|---|---|---|---|---|\n"
+      "| smith | 2/3 | 0.200 +- 0.100 [-0.048, 0.448] | 0.500 +- 0.141 [-0.771, 1.771] | 0.300 +- 0.100 |\n"
+      "| srpt | 1/3 | 0.150 +- 0.100 [-0.098, 0.398] | 0.500 +- 0.200 [0.003, 0.997] | 0.200 +- 0.100 |\n"
+      "\nSRPT below Smith (runs where both completed the section): A 2/3; B 1/2;\n");
 
   const ordered_json& j = a.json;
   EXPECT_EQ(j["seeds"], ordered_json({1, 2, 3, 4, 5, 6}));
@@ -167,7 +168,8 @@ TEST_F(SweepTest, GridPointsAreSeparateGroupsAndTheBarsShowTheFirst) {
   // A single seed: the CI collapses to the mean, the bar gets no error bar (n = 1).
   EXPECT_EQ(g["modes"]["srpt"]["sections"][0]["ci95_low_m"], 0.5);
   EXPECT_NE(a.markdown.find("\n## speed_kmh=20 (1 seeds)\n"), std::string::npos);
-  EXPECT_NE(a.markdown.find("| srpt | 1/1 | 0.500 +- 0.000 [0.500, 0.500] | 0.500 +- 0.000 |\n"), std::string::npos);
+  EXPECT_NE(a.markdown.find("| srpt | 1/1 | 0.500 +- 0.000 [0.500, 0.500] | 0.500 +- 0.000 |\n"),
+            std::string::npos);
   EXPECT_EQ(a.bar_modes, (std::vector<std::string>{"smith", "srpt"}));  // the first point's
 }
 

@@ -1,12 +1,12 @@
 #include "src/sumo/bridge.h"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "common/errors.h"
 
@@ -33,7 +33,8 @@ SumoBridge::Config UrbanConfig() {
   c.source_file = "urban.yaml";
   c.net_file = kDir + "urban/urban.net.xml";
   c.demand_files = {kDir + "urban/urban.rou.xml"};
-  c.route_edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0", "B0B1", "B1B2", "B2C2", "C2D2", "D2E2", "E2right2"};
+  c.route_edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
+                   "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
   c.extra_options = {"--no-warnings", "true"};
   return c;
 }
@@ -62,9 +63,9 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
     ASSERT_EQ(bridge.MoveEgo(p), EgoStatus::kOk) << bridge.LastError();
     ASSERT_EQ(bridge.Step(), EgoStatus::kOk) << bridge.LastError();
     max_vehicles = std::max<int>(max_vehicles, static_cast<int>(bridge.Vehicles().size()));
-    collisions += !bridge.CollidingVehicles(FootprintFromPose(p, c.ego_length_m, c.ego_width_m,
-                                                              c.cg_to_front_bumper_m))
-                       .empty();
+    collisions +=
+        !bridge.CollidingVehicles(FootprintFromPose(p, c.ego_length_m, c.ego_width_m, c.cg_to_front_bumper_m))
+             .empty();
   }
   EXPECT_NEAR(bridge.Time(), 0.02 * (steps + 1), 1e-9);
   // s_cg = 5 + 5.556 * 10 = 60.56 m: in junction J1 (centre at s = 60), the front bumper at
@@ -86,7 +87,8 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
   // The parked obstacle: front bumper at lane position 48.8 m of t_C_0 (lane from x = 169.2
   // at y = 77.75, heading east), length 4.5 m: centre at x = 169.2 + 48.8 - 2.25 = 215.75.
   const auto& v = bridge.Vehicles();
-  const auto it = std::find_if(v.begin(), v.end(), [](const BackgroundVehicle& b) { return b.id == "obstacle_C"; });
+  const auto it =
+      std::find_if(v.begin(), v.end(), [](const BackgroundVehicle& b) { return b.id == "obstacle_C"; });
   ASSERT_NE(it, v.end());
   EXPECT_NEAR(it->pose.x, 215.75, 1e-6);
   EXPECT_NEAR(it->pose.y, 77.75, 1e-6);
@@ -108,9 +110,9 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
     const PlanarPose p = OnLine(line, s0 + kV * c.step_s * k);
     ASSERT_EQ(bridge.MoveEgo(p), EgoStatus::kOk);
     ASSERT_EQ(bridge.Step(), EgoStatus::kOk);
-    collisions += !bridge.CollidingVehicles(FootprintFromPose(p, c.ego_length_m, c.ego_width_m,
-                                                              c.cg_to_front_bumper_m))
-                       .empty();
+    collisions +=
+        !bridge.CollidingVehicles(FootprintFromPose(p, c.ego_length_m, c.ego_width_m, c.cg_to_front_bumper_m))
+             .empty();
   }
   EXPECT_GT(crossing_speed(), 0.5);
   EXPECT_EQ(collisions, 0);  // no footprint overlap in 12 s

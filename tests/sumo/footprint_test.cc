@@ -1,9 +1,9 @@
 #include "src/sumo/footprint.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::sumo {
 namespace {
@@ -22,16 +22,16 @@ TEST(FootprintTest, CornersOfAnEgoFromItsCg) {
   const auto c = b.Corners();
   EXPECT_NEAR(c[0].x(), -0.85, 1e-12);
   EXPECT_NEAR(c[0].y(), 2.3, 1e-12);
-  EXPECT_NEAR(c[2].x(), 0.85, 1e-12);   // rear-right
-  EXPECT_NEAR(c[2].y(), -1.6, 1e-12);   // 0.35 - 1.95
+  EXPECT_NEAR(c[2].x(), 0.85, 1e-12);  // rear-right
+  EXPECT_NEAR(c[2].y(), -1.6, 1e-12);  // 0.35 - 1.95
 }
 
 TEST(FootprintTest, AxisAlignedGapAndOverlap) {
   // Two 4 x 2 boxes side by side along x: they touch when the centres are 4 m apart.
   const OrientedBox a = Box(0, 0, 0, 4, 2);
-  EXPECT_TRUE(Overlap(a, Box(3.9, 0, 0, 4, 2)));    // 0.1 m overlap
-  EXPECT_FALSE(Overlap(a, Box(4.1, 0, 0, 4, 2)));   // 0.1 m gap
-  EXPECT_TRUE(Overlap(a, Box(0, 1.95, 0, 4, 2)));   // lateral: touch at 2 m
+  EXPECT_TRUE(Overlap(a, Box(3.9, 0, 0, 4, 2)));   // 0.1 m overlap
+  EXPECT_FALSE(Overlap(a, Box(4.1, 0, 0, 4, 2)));  // 0.1 m gap
+  EXPECT_TRUE(Overlap(a, Box(0, 1.95, 0, 4, 2)));  // lateral: touch at 2 m
   EXPECT_FALSE(Overlap(a, Box(0, 2.05, 0, 4, 2)));
 }
 

@@ -1,9 +1,9 @@
 #include "src/sumo/frames.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::sumo {
 namespace {
@@ -18,10 +18,10 @@ TEST(FramesTest, CardinalHeadings) {
     double yaw, bx, by, angle;
   };
   const Case cases[] = {
-      {0.0, 12.3, 20.0, 90.0},         // east: bumper 2.3 m east, angle 90 - 0 = 90
-      {kPi / 2, 10.0, 22.3, 0.0},      // north: angle 90 - 90 = 0
-      {kPi, 7.7, 20.0, 270.0},         // west: 90 - 180 = -90 -> 270
-      {-kPi / 2, 10.0, 17.7, 180.0},   // south: 90 + 90 = 180
+      {0.0, 12.3, 20.0, 90.0},        // east: bumper 2.3 m east, angle 90 - 0 = 90
+      {kPi / 2, 10.0, 22.3, 0.0},     // north: angle 90 - 90 = 0
+      {kPi, 7.7, 20.0, 270.0},        // west: 90 - 180 = -90 -> 270
+      {-kPi / 2, 10.0, 17.7, 180.0},  // south: 90 + 90 = 180
   };
   for (const Case& c : cases) {
     const SumoPose s = CgToSumo({10.0, 20.0, c.yaw}, d);

@@ -1,10 +1,10 @@
 #include "src/sumo/network.h"
 
-#include <cmath>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
 
 #include "common/errors.h"
 
@@ -33,7 +33,9 @@ double SignedRadius(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Ei
 
 class PaperTrack : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { line_ = new RouteCentreLine(LoadRouteCentreLine(kPaperNet, kPaperRoute, 0, "x.yaml")); }
+  static void SetUpTestSuite() {
+    line_ = new RouteCentreLine(LoadRouteCentreLine(kPaperNet, kPaperRoute, 0, "x.yaml"));
+  }
   static void TearDownTestSuite() { delete line_; }
   static RouteCentreLine* line_;
 };
@@ -104,8 +106,10 @@ TEST_F(PaperTrack, SectionGeometryMatchesTheTable) {
     const char* id;
     double s0, s1, radius;
   };
-  const Arc arcs[] = {{"A", 85.00, 124.27, 25.0}, {"B", 164.27, 192.54, -18.0},
-                      {"D", 392.54, 439.66, -30.0}, {"E", 479.66, 518.92, 25.0}};
+  const Arc arcs[] = {{"A", 85.00, 124.27, 25.0},
+                      {"B", 164.27, 192.54, -18.0},
+                      {"D", 392.54, 439.66, -30.0},
+                      {"E", 479.66, 518.92, 25.0}};
   for (const Arc& a : arcs) {
     const double r = SignedRadius(At(l, a.s0 + 2), At(l, 0.5 * (a.s0 + a.s1)), At(l, a.s1 - 2));
     EXPECT_NEAR(r, a.radius, 0.1) << a.id;
@@ -146,7 +150,8 @@ TEST(NetworkTest, GeometryListsLanesAndJunctions) {
   // 5 track edges x 2 directions x 2 lanes + 4 junctions x 4 side edges x 1 lane = 36.
   EXPECT_EQ(normal, 36);
   EXPECT_GT(internal, 0);
-  const auto it = std::find_if(g.lanes.begin(), g.lanes.end(), [](const LaneInfo& l) { return l.id == "t_C_1"; });
+  const auto it =
+      std::find_if(g.lanes.begin(), g.lanes.end(), [](const LaneInfo& l) { return l.id == "t_C_1"; });
   ASSERT_NE(it, g.lanes.end());
   EXPECT_DOUBLE_EQ(it->width_m, 3.5);
   EXPECT_EQ(it->edge_id, "t_C");

@@ -1,11 +1,11 @@
 #include "src/sumo/signal_preemption.h"
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "src/sumo/session.h"
 
@@ -28,7 +28,9 @@ class FakeLights : public TrafficLightApi {
   bool fail_set_program = false;
 
   std::vector<std::string> TlsIDs() override { return ids; }
-  std::vector<std::vector<libsumo::TraCILink>> TlsLinks(const std::string& tls) override { return links.at(tls); }
+  std::vector<std::vector<libsumo::TraCILink>> TlsLinks(const std::string& tls) override {
+    return links.at(tls);
+  }
   std::string TlsProgram(const std::string&) override { return "0"; }
   std::string TlsState(const std::string& tls) override { return state.at(tls); }
   void TlsSetState(const std::string& tls, const std::string& s) override {
@@ -61,8 +63,11 @@ FakeLights ThreeSignals() {
 RouteCentreLine ThreeSignalLine() {
   RouteCentreLine l;
   l.edges = {"a", "b", "c"};
-  l.pieces = {{"a_0", 0, false, 0, 100},   {":J_0_0", 0, true, 100, 110}, {"b_0", 1, false, 110, 250},
-              {":L_0_0", 1, true, 250, 262}, {"c_0", 2, false, 262, 400}};
+  l.pieces = {{"a_0", 0, false, 0, 100},
+              {":J_0_0", 0, true, 100, 110},
+              {"b_0", 1, false, 110, 250},
+              {":L_0_0", 1, true, 250, 262},
+              {"c_0", 2, false, 262, 400}};
   return l;
 }
 
@@ -174,7 +179,7 @@ TEST(SignalPreemptionTest, ReleaseWithAFailingSimulationSkipsTheRestore) {
 // sets signal states; time is an input).
 TEST(SignalPreemptionTest, UrbanRouteTurnsA1GreenForTheEgo) {
   const std::string dir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/urban/";
-  const std::vector<std::string> edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",  "B0B1",
+  const std::vector<std::string> edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
                                           "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
   SumoSession session(dir + "urban.net.xml", {}, {"--no-warnings", "true"});
   Backend& api = session.Api();
@@ -222,7 +227,8 @@ TEST(SignalPreemptionTest, UrbanRouteTurnsA1GreenForTheEgo) {
   EXPECT_EQ(p.Approaches()[0].phase, Phase::kAllRed);
   p.Update(4.02, 10.5);
   const std::string green = api.TlsState("A1");
-  for (std::size_t k = 0; k < links.size(); ++k) EXPECT_EQ(green[k], a1.ego_link[k] ? 'G' : 'r') << "link " << k;
+  for (std::size_t k = 0; k < links.size(); ++k)
+    EXPECT_EQ(green[k], a1.ego_link[k] ? 'G' : 'r') << "link " << k;
   p.Update(5.0, a1.clear_s);
   EXPECT_EQ(p.Approaches()[0].phase, Phase::kDone);
   EXPECT_EQ(api.TlsProgram("A1"), program);

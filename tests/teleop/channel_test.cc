@@ -2,10 +2,10 @@
 // extra-delay windows.
 #include "teleop/channel.h"
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "teleop/messages.h"
 
@@ -101,7 +101,8 @@ TEST(FifoChannel, OutageDropsPacketsSentInsideAndKeepsTheOthersDelays) {
 TEST(FifoChannel, ExtraDelayWindowAddsToPacketsSentInside) {
   FifoChannel<SteerCommand> ch(std::make_unique<ConstantDelay>(60'000));
   ch.AddExtraDelay(1'000'000, 2'000'000, 500'000);
-  for (SimTime t : {SimTime{999'999}, SimTime{1'000'000}, SimTime{1'999'999}, SimTime{2'000'000}}) ch.Send(t, {});
+  for (SimTime t : {SimTime{999'999}, SimTime{1'000'000}, SimTime{1'999'999}, SimTime{2'000'000}})
+    ch.Send(t, {});
   const auto d = ch.ReceiveDeliveries(100'000'000);
   ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(d[0].arrival_time, 1'059'999);

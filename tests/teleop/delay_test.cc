@@ -1,12 +1,12 @@
 // Delay models: constant, GEV (seeded), trace replay (loop/stop) and trace validation.
 #include "teleop/delay.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/errors.h"
 
@@ -132,18 +132,20 @@ TEST_P(MalformedTrace, NamesFileLineAndColumn) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, MalformedTrace,
-    ::testing::Values(BadTrace{"nonnumeric", "send_time_s,delay_ms\n0,50\n0.1,abc\n", "line 3, column 2", "not a number"},
-                      BadTrace{"nonnumeric_time", "0,50\nx1,50\n", "line 2, column 1", "not a number"},
-                      BadTrace{"three_columns", "0,50\n0.1,60,7\n", "line 2, column 3", "expected 2 columns"},
-                      BadTrace{"one_column", "0,50\n0.1\n", "line 2, column 2", "expected 2 columns"},
-                      BadTrace{"negative", "0,50\n0.1,-3\n", "line 2, column 2", "must be >= 0"},
-                      // libFuzzer found this one: 4.4e77 ms overflowed SimTime to a negative delay.
-                      BadTrace{"huge_delay", "21.5,44444444444444444444444444444444444444444444444444444444444444444444444444448\n",
-                               "line 1, column 2", "must be <= 60000"},
-                      BadTrace{"huge_time", "0,50\n2e12,60\n", "line 2, column 1", "must be <= 1e12"},
-                      BadTrace{"decreasing", "0,50\n0.2,60\n0.1,60\n", "line 3, column 1", "decreases"},
-                      BadTrace{"empty", "", "", "no data rows"},
-                      BadTrace{"header_only", "send_time_s,delay_ms\n", "", "no data rows"}),
+    ::testing::Values(
+        BadTrace{"nonnumeric", "send_time_s,delay_ms\n0,50\n0.1,abc\n", "line 3, column 2", "not a number"},
+        BadTrace{"nonnumeric_time", "0,50\nx1,50\n", "line 2, column 1", "not a number"},
+        BadTrace{"three_columns", "0,50\n0.1,60,7\n", "line 2, column 3", "expected 2 columns"},
+        BadTrace{"one_column", "0,50\n0.1\n", "line 2, column 2", "expected 2 columns"},
+        BadTrace{"negative", "0,50\n0.1,-3\n", "line 2, column 2", "must be >= 0"},
+        // libFuzzer found this one: 4.4e77 ms overflowed SimTime to a negative delay.
+        BadTrace{"huge_delay",
+                 "21.5,44444444444444444444444444444444444444444444444444444444444444444444444444448\n",
+                 "line 1, column 2", "must be <= 60000"},
+        BadTrace{"huge_time", "0,50\n2e12,60\n", "line 2, column 1", "must be <= 1e12"},
+        BadTrace{"decreasing", "0,50\n0.2,60\n0.1,60\n", "line 3, column 1", "decreases"},
+        BadTrace{"empty", "", "", "no data rows"},
+        BadTrace{"header_only", "send_time_s,delay_ms\n", "", "no data rows"}),
     [](const auto& case_info) { return std::string(case_info.param.name); });
 
 TEST(TraceDelay, MissingFileIsAnInputError) {

@@ -1,12 +1,12 @@
 // GEV distribution: analytic statistics, the inverse-CDF sampler and the ML fit.
 #include "teleop/gev.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::teleop {
 namespace {
@@ -34,7 +34,8 @@ TEST(Gev, AnalyticValuesOfThePaperDistribution) {
 TEST(Gev, QuantileInvertsTheCdf) {
   constexpr double kTol = 1e-12;  // round-off in exp/log chains
   for (const GevParams& p : {kPaper, GevParams{-0.2, 10.0, 2.0}, GevParams{0.0, 5.0, 1.0}})
-    for (double prob : {1e-6, 0.01, 0.3, 0.5, 0.9, 0.999999}) EXPECT_NEAR(GevCdf(p, GevQuantile(p, prob)), prob, kTol);
+    for (double prob : {1e-6, 0.01, 0.3, 0.5, 0.9, 0.999999})
+      EXPECT_NEAR(GevCdf(p, GevQuantile(p, prob)), prob, kTol);
 }
 
 TEST(Gev, GumbelLimitIsContinuous) {
@@ -70,7 +71,8 @@ TEST(Gev, SampleMomentsAndQuantilesMatchTheAnalyticOnes) {
   // sd sqrt(p(1-p)/n); 5 sd.
   for (double p : {0.5, 0.99, 0.999}) {
     const double q = GevQuantile(kPaper, p);
-    const double frac = static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return v <= q; })) / kN;
+    const double frac =
+        static_cast<double>(std::count_if(x.begin(), x.end(), [&](double v) { return v <= q; })) / kN;
     EXPECT_NEAR(frac, p, 5 * std::sqrt(p * (1 - p) / kN)) << "p = " << p;
   }
   // Lower bound: no draw below mu - sigma/xi; the minimum of n draws lies in

@@ -3,11 +3,11 @@
 // AutoDiff reference.
 #include "teleop/nmpc_hessian.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "teleop/cubic_spline.h"
 #include "tests/teleop/nmpc_test_util.h"
@@ -30,8 +30,8 @@ TEST(NmpcHessian, GaussNewtonHessianIsExactAtZeroResidual) {
   Eigen::VectorXd w = probe.Rollout(0.02, 0.1);
   const int n = probe.num_variables();
   const int xN = probe.layout().X(probe.layout().N, 0);
-  const CubicSpline s = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y,
-                                                    prob.target_V.yaw, prob.x0[vs::kBeta]);
+  const CubicSpline s =
+      CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, prob.target_V.yaw, prob.x0[vs::kBeta]);
   w[xN + vs::kPosY] = s.Value(w[xN + vs::kPosX]);
   w[xN + vs::kYaw] = std::atan(s.Slope(w[xN + vs::kPosX]));
   const Eigen::MatrixXd H = probe.Hessian(w, Eigen::VectorXd::Zero(probe.num_constraints()));
@@ -40,8 +40,7 @@ TEST(NmpcHessian, GaussNewtonHessianIsExactAtZeroResidual) {
     a[i] += kFdStep;
     b[i] -= kFdStep;
     const Eigen::VectorXd fd = (probe.Gradient(a) - probe.Gradient(b)) / (2 * kFdStep);
-    for (int j = 0; j < n; ++j)
-      ASSERT_NEAR(H(j, i), fd[j], 1e-4 * (1.0 + std::abs(fd[j]))) << j << "," << i;
+    for (int j = 0; j < n; ++j) ASSERT_NEAR(H(j, i), fd[j], 1e-4 * (1.0 + std::abs(fd[j]))) << j << "," << i;
   }
 }
 
@@ -65,7 +64,8 @@ TEST(NmpcHessian, KinematicCurvatureApproximatesPositionRows) {
     p[a] += kFdStep;
     m[a] -= kFdStep;
     const Eigen::VectorXd fd = (probe.ConstraintJacobian(p).transpose() * lambda -
-                                probe.ConstraintJacobian(m).transpose() * lambda) / (2 * kFdStep);
+                                probe.ConstraintJacobian(m).transpose() * lambda) /
+                               (2 * kFdStep);
     for (int b : idx) {
       if (a == idx[2] && b == idx[2]) continue;  // d2/dV2 = 0 in both
       EXPECT_NEAR(H(b, a), fd[b], 0.1 * std::abs(fd[b]) + 1e-6) << a << "," << b;
@@ -109,7 +109,7 @@ TEST(NmpcHessian, EulerExactCurvatureMatchesContinuousModel) {
     return s;
   };
   const double h = config.dt(), st = 1e-4;
-  const int curved[9] = {vs::kBeta, vs::kYawRate, vs::kYaw, vs::kFyF, vs::kFyR, vs::kDelta,
+  const int curved[9] = {vs::kBeta,  vs::kYawRate,         vs::kYaw,        vs::kFyF, vs::kFyR, vs::kDelta,
                          vs::kSpeed, kNx + vs::kSteerRate, kNx + vs::kAccel};
   double worst_rk4 = 0;
   for (int a : curved)
@@ -129,14 +129,16 @@ TEST(NmpcHessian, EulerExactCurvatureMatchesContinuousModel) {
     pa[base + a] += kFdStep;
     ma[base + a] -= kFdStep;
     const Eigen::VectorXd g = (probe.ConstraintJacobian(pa).transpose() * lambda -
-                               probe.ConstraintJacobian(ma).transpose() * lambda) / (2 * kFdStep);
+                               probe.ConstraintJacobian(ma).transpose() * lambda) /
+                              (2 * kFdStep);
     exact.col(a) = g.segment(base, kNz);
   }
   const double big = exact.cwiseAbs().maxCoeff();
   for (int a = 0; a < kNz; ++a)
     for (int b = 0; b < kNz; ++b)
       if (std::abs(exact(a, b)) > 0.1 * big)
-        worst_rk4 = std::max(worst_rk4, std::abs(H(base + a, base + b) - exact(a, b)) / std::abs(exact(a, b)));
+        worst_rk4 =
+            std::max(worst_rk4, std::abs(H(base + a, base + b) - exact(a, b)) / std::abs(exact(a, b)));
   EXPECT_LT(worst_rk4, 0.6);
   RecordProperty("worst_relative_vs_rk4", std::to_string(worst_rk4));
 }

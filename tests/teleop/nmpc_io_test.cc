@@ -1,15 +1,15 @@
 // Tests of the NMPC problem records (teleop/nmpc_io.h).
 #include "teleop/nmpc_io.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
-#include "tests/teleop/nmpc_test_util.h"
 #include "common/errors.h"
+#include "tests/teleop/nmpc_test_util.h"
 
 namespace teleopsim::teleop {
 namespace {
@@ -31,10 +31,17 @@ TEST(NmpcProblemJson, RoundTripsExactly) {
 }
 
 TEST(NmpcProblemJson, BadLinesNameTheField) {
-  EXPECT_THAT([] { NmpcProblemFromJsonLine(R"({"x0":[1,2],"target":[1,2,3],"v_ref":1,"mu_cons":0.9})", "p.jsonl", 3); },
-              ThrowsMessage<InputError>(HasSubstr("p.jsonl: line 3: x0")));
-  EXPECT_THAT([] { NmpcProblemFromJsonLine(R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":1,"mu_cons":0})", "p.jsonl", 4); },
-              ThrowsMessage<InputError>(HasSubstr("line 4: mu_cons")));
+  EXPECT_THAT(
+      [] {
+        NmpcProblemFromJsonLine(R"({"x0":[1,2],"target":[1,2,3],"v_ref":1,"mu_cons":0.9})", "p.jsonl", 3);
+      },
+      ThrowsMessage<InputError>(HasSubstr("p.jsonl: line 3: x0")));
+  EXPECT_THAT(
+      [] {
+        NmpcProblemFromJsonLine(R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":1,"mu_cons":0})",
+                                "p.jsonl", 4);
+      },
+      ThrowsMessage<InputError>(HasSubstr("line 4: mu_cons")));
   EXPECT_THAT([] { NmpcProblemFromJsonLine("{not json", "p.jsonl", 5); },
               ThrowsMessage<InputError>(HasSubstr("line 5")));
 }
@@ -55,10 +62,10 @@ TEST(NmpcProblemJson, ReadsFilesAndNamesTheLine) {
   EXPECT_EQ(read[1].v_ref_mps, 3.25);
   {
     std::ofstream out(path, std::ios::app);
-    out << R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":-1,"mu_cons":0.9})" << "\n";
+    out << R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":-1,"mu_cons":0.9})"
+        << "\n";
   }
-  EXPECT_THAT([&] { ReadNmpcProblems(path); },
-              ThrowsMessage<InputError>(HasSubstr("line 4: v_ref")));
+  EXPECT_THAT([&] { ReadNmpcProblems(path); }, ThrowsMessage<InputError>(HasSubstr("line 4: v_ref")));
   std::remove(path.c_str());
   EXPECT_THAT([&] { ReadNmpcProblems(path); }, ThrowsMessage<InputError>(HasSubstr("cannot open")));
 }

@@ -2,11 +2,11 @@
 // without a solver: layout, cost, defects, bounds and the first derivatives.
 #include "teleop/nmpc_ocp.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <gtest/gtest.h>
 
 #include "tests/teleop/nmpc_test_util.h"
 

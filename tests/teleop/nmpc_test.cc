@@ -2,15 +2,15 @@
 // The OCP's functions and derivatives: nmpc_ocp_test.cc and nmpc_hessian_test.cc.
 #include "teleop/nmpc.h"
 
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "common/errors.h"
 #include "teleop/cubic_spline.h"
 #include "tests/teleop/nmpc_test_util.h"
-#include "common/errors.h"
 
 namespace teleopsim::teleop {
 namespace {
@@ -92,8 +92,8 @@ void ExpectPlanFeasible(const NmpcResult& r, const NmpcProblem& prob) {
       EXPECT_LE(std::abs(x[vs::kDelta]), 25.0 * kDeg + kBoundTol) << k;
       EXPECT_GE(x[vs::kSpeed], -kBoundTol) << k;
     }
-    const auto t = vs::SingleTrackTyres<double>(p, prob.mu_cons, x[vs::kBeta], x[vs::kYawRate],
-                                                x[vs::kDelta], x[vs::kSpeed], u[vs::kAccel]);
+    const auto t = vs::SingleTrackTyres<double>(p, prob.mu_cons, x[vs::kBeta], x[vs::kYawRate], x[vs::kDelta],
+                                                x[vs::kSpeed], u[vs::kAccel]);
     const double uf = std::hypot(t.zeta_F * p.C_alpha_f * t.alpha_F, t.Fx_F) / (p.mF() * p.g);
     const double ur = std::hypot(t.zeta_R * p.C_alpha_r * t.alpha_R, t.Fx_R) / (p.mR() * p.g);
     worst_util = std::max({worst_util, uf, ur});
@@ -107,7 +107,8 @@ void ExpectPlanFeasible(const NmpcResult& r, const NmpcProblem& prob) {
       EXPECT_NEAR(r.states[k + 1][j], next[j], 1e-5 * scale) << "node " << k << " state " << j;
     }
   }
-  for (int j = 0; j < vs::kSt9Size; ++j) EXPECT_NEAR(r.states[0][j], prob.x0[j], 1e-6 * (1 + std::abs(prob.x0[j])));
+  for (int j = 0; j < vs::kSt9Size; ++j)
+    EXPECT_NEAR(r.states[0][j], prob.x0[j], 1e-6 * (1 + std::abs(prob.x0[j])));
 }
 
 // Constraints hold on every solution of a warm-started sequence of lane-change targets, and
@@ -136,8 +137,8 @@ TEST(Nmpc, ConstraintsRespectedInEverySolution) {
   const SingleTrackParams p = SingleTrackParams::Paper();
   for (std::size_t k = 0; k < r.inputs.size(); ++k) {
     const auto& x = r.states[k];
-    const auto t = vs::SingleTrackTyres<double>(p, 0.25, x[vs::kBeta], x[vs::kYawRate],
-                                                x[vs::kDelta], x[vs::kSpeed], r.inputs[k][vs::kAccel]);
+    const auto t = vs::SingleTrackTyres<double>(p, 0.25, x[vs::kBeta], x[vs::kYawRate], x[vs::kDelta],
+                                                x[vs::kSpeed], r.inputs[k][vs::kAccel]);
     max_util = std::max(max_util, std::hypot(t.zeta_F * p.C_alpha_f * t.alpha_F, t.Fx_F) / (p.mF() * p.g));
   }
   EXPECT_GT(max_util, 0.24);
@@ -157,14 +158,17 @@ TEST(Nmpc, AcadosCostScalingEqualsTerminalWeightsTimesN) {
   NmpcConfig heavy = TestConfig();
   heavy.p_lateral *= heavy.num_intervals / heavy.horizon_s;
   heavy.p_heading *= heavy.num_intervals / heavy.horizon_s;
-  Nmpc a(SingleTrackParams::Paper(), acados), h(SingleTrackParams::Paper(), heavy), s(SingleTrackParams::Paper(), TestConfig());
+  Nmpc a(SingleTrackParams::Paper(), acados), h(SingleTrackParams::Paper(), heavy),
+      s(SingleTrackParams::Paper(), TestConfig());
   const NmpcResult ra = a.Solve(prob), rh = h.Solve(prob), rs = s.Solve(prob);
-  ASSERT_TRUE(IsUsable(ra.status) && IsUsable(rh.status) && IsUsable(rs.status)) << ra.reason << rh.reason << rs.reason;
+  ASSERT_TRUE(IsUsable(ra.status) && IsUsable(rh.status) && IsUsable(rs.status))
+      << ra.reason << rh.reason << rs.reason;
   for (std::size_t k = 0; k < ra.inputs.size(); ++k) {
     EXPECT_NEAR(ra.inputs[k][vs::kSteerRate], rh.inputs[k][vs::kSteerRate], 1e-6) << k;
     EXPECT_NEAR(ra.inputs[k][vs::kAccel], rh.inputs[k][vs::kAccel], 1e-6) << k;
   }
-  const CubicSpline spline = CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, prob.target_V.yaw, 0.0);
+  const CubicSpline spline =
+      CubicSpline::FromPoseTarget(prob.target_V.x, prob.target_V.y, prob.target_V.yaw, 0.0);
   auto lateral_residual = [&](const NmpcResult& r) {
     const auto& xN = r.states.back();
     return std::abs(spline.Value(xN[vs::kPosX]) - xN[vs::kPosY]);

@@ -1,11 +1,10 @@
 #pragma once
 // NMPC problems, configuration and a dense view of the NLP shared by the NMPC tests
 // (nmpc_*_test.cc).
+#include <Eigen/Core>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "teleop/nmpc_hessian.h"
 #include "teleop/nmpc_ocp.h"
@@ -46,8 +45,7 @@ inline NmpcConfig TestConfig() {
 // derivative tests (variables are the scaled NLP variables, NmpcLayout).
 class DenseNlp {
  public:
-  DenseNlp(const vehicle::SingleTrackParams& params, const NmpcConfig& config,
-           const NmpcProblem& problem)
+  DenseNlp(const vehicle::SingleTrackParams& params, const NmpcConfig& config, const NmpcProblem& problem)
       : ocp_(params, config), hessian_(&ocp_) {
     ocp_.SetProblem(problem);
   }
@@ -74,8 +72,7 @@ class DenseNlp {
     std::vector<double> v(ocp_.jacobian_rows().size());
     ocp_.JacobianValues(w.data(), v.data());
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(num_constraints(), num_variables());
-    for (std::size_t e = 0; e < v.size(); ++e)
-      J(ocp_.jacobian_rows()[e], ocp_.jacobian_cols()[e]) += v[e];
+    for (std::size_t e = 0; e < v.size(); ++e) J(ocp_.jacobian_rows()[e], ocp_.jacobian_cols()[e]) += v[e];
     return J;
   }
   // Hessian of the Lagrangian f + lambda' g as given to Ipopt, full symmetric.

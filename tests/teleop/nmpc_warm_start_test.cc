@@ -1,9 +1,9 @@
 // Tests of the NMPC's warm start (teleop/nmpc_warm_start.h): the shift by one interval.
 #include "teleop/nmpc_warm_start.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/teleop/nmpc_test_util.h"
 
@@ -39,8 +39,7 @@ TEST(NmpcWarmStart, ShiftedRolloutIsTheRolloutFromNodeOne) {
                                     before[L.X(k + 1, vs::kPosY)] - before[L.X(1, vs::kPosY)]);
     EXPECT_NEAR(std::hypot(after[L.X(k, vs::kPosX)], after[L.X(k, vs::kPosY)]), d_old, kTol) << k;
     EXPECT_EQ(after[L.X(k, vs::kSpeed)], before[L.X(k + 1, vs::kSpeed)]) << k;
-    EXPECT_NEAR(after[L.X(k, vs::kYaw)],
-                before[L.X(k + 1, vs::kYaw)] - before[L.X(1, vs::kYaw)], kTol);
+    EXPECT_NEAR(after[L.X(k, vs::kYaw)], before[L.X(k + 1, vs::kYaw)] - before[L.X(1, vs::kYaw)], kTol);
   }
   EXPECT_EQ(after[L.S(2, NmpcLayout::kFront)], 0.4);
   EXPECT_EQ(after[L.U(L.N - 1, vs::kAccel)], before[L.U(L.N - 1, vs::kAccel)]);

@@ -1,9 +1,9 @@
 // ReferencePath geometry against hand-worked values on a straight, an arc and a lane change.
 #include "teleop/path.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace teleopsim::teleop {
 namespace {
@@ -86,7 +86,7 @@ TEST(ReferencePath, HintKeepsProjectionLocalOnAHairpin) {
   pts.emplace_back(0, 10);
   const auto path = ReferencePath::FromPolyline(pts, 0.25);
   EXPECT_NEAR(path.Project({25, 4}).lateral, 4.0, 1e-3);  // global: outbound leg, left of travel
-  const double s_return = 50 + M_PI * 5 + 25;              // x = 25 on the return leg
+  const double s_return = 50 + M_PI * 5 + 25;             // x = 25 on the return leg
   const auto local = path.Project({25, 4}, s_return, 20.0);
   EXPECT_NEAR(local.s, s_return, 0.05);
   EXPECT_NEAR(local.lateral, 6.0, 1e-3);  // travelling west, the point is south: left is south

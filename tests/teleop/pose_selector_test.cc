@@ -1,11 +1,11 @@
 // Look-ahead pose selector (paper Section III) with hand-worked values.
 #include "teleop/pose_selector.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::teleop {
 namespace {
@@ -58,8 +58,8 @@ TEST(PoseSelector, ArcTargetLiesOnTheArcWithTheTangentHeading) {
   // L = 4 (0.24 + 0.06 + 1) = 5.2 m -> s* = 15.2 m, angle 0.76 rad:
   // (20 cos 0.76, 20 sin 0.76) = (14.495, 13.780), heading 0.76 + pi/2 = 2.3308 rad.
   const double a = 0.5;
-  const PoseCommand c = sel.Select(Frame(0, 19.7 * std::cos(a), 19.7 * std::sin(a), a + kPi / 2, 4), 240'000, 5.56,
-                                   0.25);
+  const PoseCommand c =
+      sel.Select(Frame(0, 19.7 * std::cos(a), 19.7 * std::sin(a), a + kPi / 2, 4), 240'000, 5.56, 0.25);
   EXPECT_NEAR(c.x, 20 * std::cos(0.76), kArcTol);
   EXPECT_NEAR(c.y, 20 * std::sin(0.76), kArcTol);
   EXPECT_NEAR(c.yaw, 0.76 + kPi / 2, kArcTol);

@@ -3,13 +3,13 @@
 // shifted by tau1), under the paper's variable downlink delay.
 #include "teleop/smith.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "teleop/channel.h"
 #include "teleop/delay.h"
@@ -104,10 +104,10 @@ ReferencePath TestTrack() {
   return ReferencePath::FromPolyline(p);
 }
 
-constexpr double kSpeed = 20.0 / 3.6;     // 20 km/h, the paper's V_ref
-constexpr SimTime kEngage = 1'000'000;    // the operator steers from 1 s on (see below)
-constexpr SimTime kEnd = 20'000'000;      // 20 s, ~111 m: the whole test track
-constexpr double kH = 1e-3;               // plant and P' step [s]
+constexpr double kSpeed = 20.0 / 3.6;   // 20 km/h, the paper's V_ref
+constexpr SimTime kEngage = 1'000'000;  // the operator steers from 1 s on (see below)
+constexpr SimTime kEnd = 20'000'000;    // 20 s, ~111 m: the whole test track
+constexpr double kH = 1e-3;             // plant and P' step [s]
 
 // 30 Hz on the 1 ms tick: tick k starts a period when floor(30 k / 1000) increments.
 bool Every30Hz(SimTime t) {
@@ -149,7 +149,8 @@ LoopRun RunNoDelay(const ReferencePath& path) {
 // delays, commands up a FIFO channel with `tau1`. The plant starts V tau1 behind the
 // nodelay start so that at t = tau1, when the first command reaches it, it stands where the
 // nodelay plant stood at t = 0 (both drive straight before that).
-LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, SimTime tau1, bool compensate = true,
+LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, SimTime tau1,
+                 bool compensate = true,
                  const vehicle::SingleTrackParams& plant_params = vehicle::SingleTrackParams::Paper()) {
   MatchedPlant plant(-kSpeed * ToSeconds(tau1), 0, 0, kSpeed);
   plant.params = plant_params;
@@ -197,7 +198,8 @@ LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, Si
   for (const auto& [t, xp] : r.predictions) {
     const auto k = static_cast<std::size_t>((t + tau1) / kPlantTick);
     if (k < r.states.size())
-      r.max_prediction_error = std::max(r.max_prediction_error, std::hypot(xp.x - r.states[k].x, xp.y - r.states[k].y));
+      r.max_prediction_error =
+          std::max(r.max_prediction_error, std::hypot(xp.x - r.states[k].x, xp.y - r.states[k].y));
   }
   return r;
 }
@@ -234,7 +236,8 @@ TEST(SmithPredictor, MatchedPlantGivesTheUndelayedTrajectoryShiftedByTau1) {
   }
   // The same commands, sent tau1 earlier relative to the plant: equal values.
   ASSERT_EQ(sm.commands.size() >= nd.commands.size(), true);
-  for (std::size_t i = 0; i < nd.commands.size(); ++i) ASSERT_NEAR(sm.commands[i].second, nd.commands[i].second, kTol);
+  for (std::size_t i = 0; i < nd.commands.size(); ++i)
+    ASSERT_NEAR(sm.commands[i].second, nd.commands[i].second, kTol);
 }
 
 TEST(SmithPredictor, WithoutCompensationTheSameDelaysDegradeTracking) {
@@ -275,7 +278,8 @@ TEST(SmithPredictor, ZeroDelayGivesExactlyTheStanleyCommands) {
   // tau1 = tau2 = 0: X_p = X(now) composed with the identity, so every command and every
   // state is bit-identical.
   ASSERT_EQ(sm.commands.size(), nd.commands.size());
-  for (std::size_t i = 0; i < nd.commands.size(); ++i) ASSERT_EQ(sm.commands[i].second, nd.commands[i].second) << i;
+  for (std::size_t i = 0; i < nd.commands.size(); ++i)
+    ASSERT_EQ(sm.commands[i].second, nd.commands[i].second) << i;
   for (std::size_t k = 0; k < nd.states.size(); ++k) {
     ASSERT_EQ(sm.states[k].x, nd.states[k].x);
     ASSERT_EQ(sm.states[k].y, nd.states[k].y);

@@ -1,11 +1,11 @@
 // Tests of the vehicle-side SRPT controller (teleop/srpt_controller.h).
 #include "teleop/srpt_controller.h"
 
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "common/errors.h"
 

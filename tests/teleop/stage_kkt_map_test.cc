@@ -4,13 +4,13 @@
 // LDL', both against a dense LU solve of the same matrix.
 #include "teleop/stage_kkt_map.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <numeric>
 #include <random>
 #include <utility>
-
-#include <Eigen/Dense>
-#include <gtest/gtest.h>
 
 namespace teleopsim::teleop {
 namespace {
@@ -150,8 +150,8 @@ TEST(StageKktMap, SolvesThePermutedAugmentedSystemLikeDenseLu) {
   const Eigen::VectorXd ref = K.fullPivLu().solve(rhs);
   const int os = p.n_x, oc = p.n_x + p.n_d, od = oc + p.n_c;
   Eigen::VectorXd sol(K.rows());
-  map.Solve(p, P.values, rhs.data(), rhs.data() + os, rhs.data() + oc, rhs.data() + od,
-            sol.data(), sol.data() + os, sol.data() + oc, sol.data() + od);
+  map.Solve(p, P.values, rhs.data(), rhs.data() + os, rhs.data() + oc, rhs.data() + od, sol.data(),
+            sol.data() + os, sol.data() + oc, sol.data() + od);
   EXPECT_LT((sol - ref).norm(), kSolveRelTol * ref.norm());
 }
 
@@ -164,8 +164,8 @@ TEST(AugSystemLdlt, SolvesAQuasiDefiniteSystemAndCountsItsInertia) {
   const AugSystemPattern& p = P.pattern;
   const double delta_c = 1e-2;
   AugSystemLdlt ldlt;
-  ASSERT_TRUE(ldlt.Factor(p, P.values, std::vector<double>(p.n_c, -delta_c),
-                          std::vector<double>(p.n_d, -P.delta_d)));
+  ASSERT_TRUE(
+      ldlt.Factor(p, P.values, std::vector<double>(p.n_c, -delta_c), std::vector<double>(p.n_d, -P.delta_d)));
   EXPECT_EQ(ldlt.negative_eigenvalues(), p.n_c + p.n_d);
   const Eigen::MatrixXd K = Dense(P, delta_c, P.delta_d);
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).eigenvalues();
@@ -174,8 +174,8 @@ TEST(AugSystemLdlt, SolvesAQuasiDefiniteSystemAndCountsItsInertia) {
   const Eigen::VectorXd ref = K.fullPivLu().solve(rhs);
   const int os = p.n_x, oc = p.n_x + p.n_d, od = oc + p.n_c;
   Eigen::VectorXd sol(K.rows());
-  ldlt.Solve(p, rhs.data(), rhs.data() + os, rhs.data() + oc, rhs.data() + od, sol.data(),
-             sol.data() + os, sol.data() + oc, sol.data() + od);
+  ldlt.Solve(p, rhs.data(), rhs.data() + os, rhs.data() + oc, rhs.data() + od, sol.data(), sol.data() + os,
+             sol.data() + oc, sol.data() + od);
   EXPECT_LT((sol - ref).norm(), kSolveRelTol * ref.norm());
 }
 

@@ -3,11 +3,11 @@
 // between them: stage_kkt_map_test.cc.
 #include "teleop/stage_kkt.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "teleop/nmpc.h"
 #include "teleop/stage_kkt_ipopt.h"

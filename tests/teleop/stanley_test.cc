@@ -1,11 +1,11 @@
 // Stanley operator (paper eq. stanley) with hand-worked values.
 #include "teleop/stanley.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::teleop {
 namespace {
@@ -83,7 +83,8 @@ TEST(Stanley, OnAnArcInsideTheCurve) {
   // psi_e = 0, e = -0.5: delta = atan(-0.7 * 0.5 / 5) = -0.0698860 rad.
   const double phi = 1.0, yaw = phi + kPi / 2;
   const double fx = 19.5 * std::cos(phi), fy = 19.5 * std::sin(phi);
-  EXPECT_NEAR(op.Steer(fx - kLf * std::cos(yaw), fy - kLf * std::sin(yaw), yaw, 5), -0.0698860016346425, kArcTol);
+  EXPECT_NEAR(op.Steer(fx - kLf * std::cos(yaw), fy - kLf * std::sin(yaw), yaw, 5), -0.0698860016346425,
+              kArcTol);
   EXPECT_NEAR(op.last_projection().s, 20 * phi, 0.01);
 }
 

@@ -1,12 +1,12 @@
 // SteerActuator limits and servo shape, torque distribution, cruise controller.
 #include "vehicle/actuators.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "vehicle/cruise.h"
 

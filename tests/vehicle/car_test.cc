@@ -2,12 +2,12 @@
 // that must hold"). Each tolerance states what it allows for.
 #include "vehicle/car.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace teleopsim::vehicle {
 namespace {
@@ -101,8 +101,8 @@ TEST(CarTest, LinearRangeYawGainMatchesBicycle) {
     // side slip at x_cp (+2 N m), combined-slip loss of Fy, small angles. Measured: +0.18 %,
     // +0.21 %, +0.56 % at 20, 50, 80 km/h.
     EXPECT_NEAR(gain, formula, 0.0075 * formula) << v_kmh << " km/h";
-    std::printf("yaw-rate gain %.0f km/h: 14-dof %.4f 1/s, bicycle %.4f 1/s (%+.2f %%)\n", v_kmh,
-                gain, formula, 100.0 * (gain - formula) / formula);
+    std::printf("yaw-rate gain %.0f km/h: 14-dof %.4f 1/s, bicycle %.4f 1/s (%+.2f %%)\n", v_kmh, gain,
+                formula, 100.0 * (gain - formula) / formula);
   }
 }
 
@@ -122,7 +122,7 @@ TEST(CarTest, CoastDownMatchesClosedForm) {
   const double m_eff = car.plant().EffectiveMass();
   const double F = p.rolling_resistance * p.mass_kg * kG, c = p.aero_drag_n_per_mps2;
   const double t_cf = m_eff / std::sqrt(F * c) * std::atan(v0 * std::sqrt(c / F));  // 23.21 s
-  const double x_cf = m_eff / (2 * c) * std::log(1 + c * v0 * v0 / F);             // 64.02 m
+  const double x_cf = m_eff / (2 * c) * std::log(1 + c * v0 * v0 / F);              // 64.02 m
   // 0.5 %: tyre slip losses, the stop threshold (1 mm/s = 4 ms at 0.25 m/s^2).
   EXPECT_NEAR(k * kDt, t_cf, 0.005 * t_cf);
   EXPECT_NEAR(car.State().x, x_cf, 0.005 * x_cf);

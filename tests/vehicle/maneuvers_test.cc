@@ -2,14 +2,14 @@
 // exists, contract keys in the JSON, input errors by message.
 #include "vehicle/maneuvers.h"
 
-#include <cmath>
-#include <numbers>
-#include <fstream>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
 
 #include "common/errors.h"
 
@@ -104,7 +104,8 @@ TEST(ManeuversTest, SteadyCircle14DofMildUndersteer) {
   const auto& ay = r.tables.at("level_lateral_accel_mps2");
   const auto& d = r.tables.at("level_steer_deg");
   ASSERT_GE(ay.size(), 10u);
-  const double lin = r.metrics.at("steer_intercept_rad") * 180 / std::numbers::pi + K * 180 / std::numbers::pi * ay.back();
+  const double lin =
+      r.metrics.at("steer_intercept_rad") * 180 / std::numbers::pi + K * 180 / std::numbers::pi * ay.back();
   EXPECT_GT(d.back(), lin);
 }
 
@@ -147,8 +148,7 @@ TEST(ManeuversTest, WritesContractKeys) {
 }
 
 TEST(ManeuversTest, BadOptionsRejectedByMessage) {
-  EXPECT_THAT([] { ParseManeuverType("fishhook"); },
-              ThrowsMessage<InputError>(HasSubstr("--type")));
+  EXPECT_THAT([] { ParseManeuverType("fishhook"); }, ThrowsMessage<InputError>(HasSubstr("--type")));
   EXPECT_THAT([] { ParseManeuverModel("8dof"); }, ThrowsMessage<InputError>(HasSubstr("--model")));
   ManeuverOptions o;
   o.mu = 0.0;

@@ -3,6 +3,9 @@
 // names the file and the field.
 #include "vehicle/params.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -10,9 +13,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/errors.h"
 #include "vehicle/paper_table1.h"
@@ -104,15 +104,14 @@ TEST(VehicleParamsTest, TableILinesAgreeWithPaperTable1) {
 TEST(VehicleParamsTest, MissingFieldNamed) {
   const std::string path = WriteTemp("missing", WithLine("mass_kg", ""));
   EXPECT_THAT([&] { LoadVehicleParams(path); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr(path), HasSubstr("mass_kg"),
-                                              HasSubstr("missing"))));
+              ThrowsMessage<InputError>(AllOf(HasSubstr(path), HasSubstr("mass_kg"), HasSubstr("missing"))));
 }
 
 TEST(VehicleParamsTest, WrongTypeNamed) {
   const std::string path = WriteTemp("type", WithLine("damper_rear_ns_per_m", "damper_rear_ns_per_m: soft"));
-  EXPECT_THAT([&] { LoadVehicleParams(path); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr("damper_rear_ns_per_m"),
-                                              HasSubstr("must be a number"))));
+  EXPECT_THAT(
+      [&] { LoadVehicleParams(path); },
+      ThrowsMessage<InputError>(AllOf(HasSubstr("damper_rear_ns_per_m"), HasSubstr("must be a number"))));
 }
 
 TEST(VehicleParamsTest, NegativeMassRejected) {
@@ -139,16 +138,15 @@ TEST(VehicleParamsTest, UnknownKeyRejected) {
 }
 
 TEST(VehicleParamsTest, TableLengthMismatchRejected) {
-  const std::string path = WriteTemp(
-      "table", WithLine("side_force_table_coeff", "side_force_table_coeff: [0, 0.5, 0]"));
+  const std::string path =
+      WriteTemp("table", WithLine("side_force_table_coeff", "side_force_table_coeff: [0, 0.5, 0]"));
   EXPECT_THAT([&] { LoadVehicleParams(path); },
               ThrowsMessage<InputError>(HasSubstr("side_force_table_coeff")));
 }
 
 TEST(VehicleParamsTest, MissingFileRejected) {
   EXPECT_THAT([] { LoadVehicleParams("/nonexistent/car.yaml"); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr("/nonexistent/car.yaml"),
-                                              HasSubstr("cannot open"))));
+              ThrowsMessage<InputError>(AllOf(HasSubstr("/nonexistent/car.yaml"), HasSubstr("cannot open"))));
 }
 
 TEST(VehicleParamsTest, SyntaxErrorGivesLine) {

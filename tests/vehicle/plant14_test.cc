@@ -2,12 +2,12 @@
 // load transfer arising from the suspension, tyre curve properties.
 #include "vehicle/plant14.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <complex>
 #include <cstdio>
-
-#include <Eigen/Dense>
-#include <gtest/gtest.h>
 
 namespace teleopsim::vehicle {
 namespace {
@@ -51,8 +51,10 @@ TEST(Plant14Test, Rk4StableAtOneMillisecondAtAllSpeeds) {
       max_re = std::max(max_re, lam.real());
       max_amp = std::max(max_amp, Rk4Amplification(lam * kH));
     }
-    std::printf("v = %5.2f m/s: max |lambda| = %6.1f 1/s (|lambda| h = %.3f), max Re = %.2e, "
-                "max |R| = %.6f\n", v, max_abs, max_abs * kH, max_re, max_amp);
+    std::printf(
+        "v = %5.2f m/s: max |lambda| = %6.1f 1/s (|lambda| h = %.3f), max Re = %.2e, "
+        "max |R| = %.6f\n",
+        v, max_abs, max_abs * kH, max_re, max_amp);
     // 1e-6 above 1: zero eigenvalues (x, y, yaw, wheel angle-free modes) give |R| = 1 up to
     // the finite-difference noise of the Jacobian.
     EXPECT_LE(max_amp, 1.0 + 1e-6) << v;

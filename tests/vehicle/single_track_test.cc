@@ -1,6 +1,9 @@
 // Tests of the paper's single-track models (vehicle/single_track.h), eq. (statesDot).
 #include "vehicle/single_track.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -8,9 +11,6 @@
 #include <sstream>
 #include <string>
 #include <tuple>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/errors.h"
 
@@ -24,8 +24,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // Integrates the 9-state model with u = 0 (constant speed, steer held) from straight driving
 // at speed V with steer delta, for duration T at step h; returns the final state.
-void Simulate9(const SingleTrackParams& p, double mu, double V, double delta, double T, double h,
-               double* x) {
+void Simulate9(const SingleTrackParams& p, double mu, double V, double delta, double T, double h, double* x) {
   for (int i = 0; i < kSt9Size; ++i) x[i] = 0.0;
   x[kSpeed] = V;
   x[kDelta] = delta;
@@ -60,7 +59,9 @@ TEST(SingleTrack9, SteadyStateYawRateGainMatchesLinearBicycle) {
   const double mu = 0.9;
   const double delta = 0.5 * kDeg;
   const double K = p.m / p.L() * (p.lr / p.C_alpha_f - p.lf / p.C_alpha_r);
-  struct Case { double kmh, note_gain; };
+  struct Case {
+    double kmh, note_gain;
+  };
   for (const Case c : {Case{20, 1.842}, Case{50, 4.628}, Case{80, 7.475}}) {
     const double V = c.kmh / 3.6;
     double x[kSt9Size];
@@ -87,8 +88,7 @@ TEST(SingleTrack9, FrontForceFollowsRelaxationLag) {
   const double mu = 0.9, V = 20.0 / 3.6, delta = 1.0 * kDeg, T = 0.005;
   double x[kSt9Size];
   Simulate9(p, mu, V, delta, T, 1e-4, x);
-  const SingleTrackTyreTerms<double> t0 =
-      SingleTrackTyres<double>(p, mu, 0.0, 0.0, delta, V, 0.0);
+  const SingleTrackTyreTerms<double> t0 = SingleTrackTyres<double>(p, mu, 0.0, 0.0, delta, V, 0.0);
   const double target = t0.zeta_F * p.C_alpha_f * t0.alpha_F;  // ~ 802 N
   const double expected = target * (1.0 - std::exp(-V * T / p.relaxation_m));
   // beta and yaw rate grow from zero and reduce alpha_F by ~0.1 % over 5 ms (measured 0.14 %).
@@ -175,7 +175,6 @@ TEST(SingleTrack9, Rk4StepIsFourthOrder) {
   EXPECT_LT(ea / eb, 24.0);
 }
 
-
 // ---- LoadSingleTrackParams (vehicle/params/paper_table1_single_track.yaml) ----
 
 const std::string kShippedSingleTrack =
@@ -216,15 +215,21 @@ TEST(LoadSingleTrackParams, ShippedFileIsPaperTableI) {
   EXPECT_EQ(p.f_roll, paper_table1::kRollingResistance);
   EXPECT_EQ(p.m, 1180.0);  // and Table I itself, so an edit of paper_table1.h is seen too
   EXPECT_EQ(p.C_alpha_f, 46000.0);
-  for (const auto& [name, a, b] :
-       {std::tuple{"m", p.m, q.m}, {"Iz", p.Iz, q.Iz}, {"lf", p.lf, q.lf}, {"lr", p.lr, q.lr},
-        {"C_alpha_f", p.C_alpha_f, q.C_alpha_f}, {"C_alpha_r", p.C_alpha_r, q.C_alpha_r},
-        {"relaxation_m", p.relaxation_m, q.relaxation_m}, {"brake_bias", p.brake_bias, q.brake_bias},
-        {"c_aero", p.c_aero, q.c_aero}, {"f_roll", p.f_roll, q.f_roll}, {"g", p.g, q.g},
-        {"v_floor_mps", p.v_floor_mps, q.v_floor_mps},
-        {"v_floor_smooth_mps", p.v_floor_smooth_mps, q.v_floor_smooth_mps},
-        {"accel_blend_mps2", p.accel_blend_mps2, q.accel_blend_mps2},
-        {"zeta_min", p.zeta_min, q.zeta_min}}) {
+  for (const auto& [name, a, b] : {std::tuple{"m", p.m, q.m},
+                                   {"Iz", p.Iz, q.Iz},
+                                   {"lf", p.lf, q.lf},
+                                   {"lr", p.lr, q.lr},
+                                   {"C_alpha_f", p.C_alpha_f, q.C_alpha_f},
+                                   {"C_alpha_r", p.C_alpha_r, q.C_alpha_r},
+                                   {"relaxation_m", p.relaxation_m, q.relaxation_m},
+                                   {"brake_bias", p.brake_bias, q.brake_bias},
+                                   {"c_aero", p.c_aero, q.c_aero},
+                                   {"f_roll", p.f_roll, q.f_roll},
+                                   {"g", p.g, q.g},
+                                   {"v_floor_mps", p.v_floor_mps, q.v_floor_mps},
+                                   {"v_floor_smooth_mps", p.v_floor_smooth_mps, q.v_floor_smooth_mps},
+                                   {"accel_blend_mps2", p.accel_blend_mps2, q.accel_blend_mps2},
+                                   {"zeta_min", p.zeta_min, q.zeta_min}}) {
     EXPECT_EQ(a, b) << name;
   }
 }

@@ -1,9 +1,9 @@
 // Rendering speed (issue 6 target: all images of a ~1 km track with 4 modes and 10,000
 // samples each in under 2 s). One iteration = the whole set a `run --mode all` writes:
 // overlay_all.png, one overlay per section (6), signals.png and rms_by_section.png.
-#include <filesystem>
-
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 #include "src/render/bars.h"

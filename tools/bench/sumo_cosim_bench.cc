@@ -5,10 +5,10 @@
 // The ego follows its lane centre line at 20 km/h (one MoveEgo per 20 ms step). Before timing,
 // SUMO runs `warmup_s` with the ego held at its start pose so the background traffic is in its
 // steady state (the urban demand needs ~3 min to fill the grid).
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <string>
-
-#include <benchmark/benchmark.h>
 
 #include "src/sumo/bridge.h"
 
@@ -48,9 +48,10 @@ void RunCosim(benchmark::State& state, const std::string& net, const std::string
     }
     vehicles += bridge.Vehicles().size();
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
-  state.counters["vehicles"] = static_cast<double>(vehicles) / static_cast<double>(std::max<int64_t>(1, state.iterations()));
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["vehicles"] =
+      static_cast<double>(vehicles) / static_cast<double>(std::max<int64_t>(1, state.iterations()));
 }
 
 void BM_PaperTrackCosim(benchmark::State& state) {
@@ -59,7 +60,8 @@ void BM_PaperTrackCosim(benchmark::State& state) {
 }
 void BM_UrbanCosim(benchmark::State& state) {
   RunCosim(state, "urban/urban.net.xml", "urban/urban.rou.xml",
-           {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0", "B0B1", "B1B2", "B2C2", "C2D2", "D2E2", "E2right2"}, 300.0);
+           {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0", "B0B1", "B1B2", "B2C2", "C2D2", "D2E2", "E2right2"},
+           300.0);
 }
 // 5000 steps = 100 s of simulated time, 556 m of ego travel at 20 km/h.
 BENCHMARK(BM_PaperTrackCosim)->Iterations(5000)->Unit(benchmark::kMicrosecond);

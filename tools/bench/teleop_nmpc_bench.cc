@@ -148,8 +148,8 @@ LoopResult RunClosedLoop(const Scenario& sc, const NmpcConfig& nmpc_cfg,
     if ((x[vs::kDelta] >= steer_max && u[vs::kSteerRate] > 0) ||
         (x[vs::kDelta] <= -steer_max && u[vs::kSteerRate] < 0))
       u[vs::kSteerRate] = 0.0;
-    u[vs::kAccel] = cmd.brake_to_stop ? (V > 0.05 ? -3.0 : 0.0)
-                                      : cmd.accel_ff_mps2 + 1.0 * (cmd.speed_ref_mps - V);
+    u[vs::kAccel] =
+        cmd.brake_to_stop ? (V > 0.05 ? -3.0 : 0.0) : cmd.accel_ff_mps2 + 1.0 * (cmd.speed_ref_mps - V);
     double xn[vs::kSt9Size];
     vs::SingleTrack9Rk4Step(plant, 1.0, x, u, ToSeconds(dt), xn);
     std::copy(xn, xn + vs::kSt9Size, x);
@@ -173,8 +173,8 @@ NmpcConfig BenchConfig(NmpcHessian h) {
   return c;
 }
 
-void Report(benchmark::State& state, const NmpcStats& st, const std::vector<double>& cpu_ms,
-            double eval_ms, double linear_ms, double wall_ms, int max_it) {
+void Report(benchmark::State& state, const NmpcStats& st, const std::vector<double>& cpu_ms, double eval_ms,
+            double linear_ms, double wall_ms, int max_it) {
   NmpcStats cpu;  // the same distribution over thread CPU time (robust to other load)
   cpu.solve_ms = cpu_ms;
   state.counters["cpu_mean_ms"] = cpu.MeanMs();
@@ -209,9 +209,13 @@ void BM_ClosedLoop(benchmark::State& state, Scenario sc) {
   state.counters["max_lat_m"] = r.max_lateral_m;
   state.counters["min_v_mps"] = r.min_speed_mps;
 }
-BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_20kmh, DoubleLaneChange(20))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_20kmh, DoubleLaneChange(20))
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoop, slalom_20kmh, Slalom())->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_30kmh, DoubleLaneChange(30))->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_30kmh, DoubleLaneChange(30))
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 // Replays the problems a closed-loop run recorded (as `teleopsim bench nmpc` does from a file)
 // with each Hessian mode: 0 Gauss-Newton, 1 + kinematic, 2 Euler-exact, 3 limited-memory.

@@ -2,16 +2,15 @@
 // Car (target < 5 us, i.e. >= 200x real time on one core), one Plant14 derivative, and one
 // 9-state single-track derivative with its full Jacobian (forward-mode AutoDiff over the
 // 9 states + 2 inputs) and without.
-#include <cmath>
-#include <numbers>
+#include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
-#include <benchmark/benchmark.h>
+#include <cmath>
+#include <numbers>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "vehicle/autodiff_atan.h"  // before the model is instantiated on AutoDiffScalar
-
 #include "common/units.h"
+#include "vehicle/autodiff_atan.h"  // before the model is instantiated on AutoDiffScalar
 #include "vehicle/car.h"
 #include "vehicle/single_track.h"
 
