@@ -114,6 +114,7 @@ teleopsim_test_suite(regression_tests LABEL regression LIBS teleopsim_sim
 # and checks exit code 2 and the one-line message. Needs the binary, so it depends on it.
 teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
   SOURCES
+    cli/cli_diagram_test.cc
     cli/cli_errors_test.cc
     cli/cli_sweep_test.cc
     cli/cli_version_test.cc
