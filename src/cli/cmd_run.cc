@@ -80,7 +80,7 @@ void Run(const RunArgs& a) {
   const sim::World world = sim::BuildWorld(sc);
   if (a.print_diagram) {
     for (sim::Mode m : modes) {
-      const double v_ref = (a.speed_kmh > 0 ? a.speed_kmh : sc.SpeedKmh(sim::ModeName(m))) / kKmhPerMps;
+      const double v_ref = (a.speed_kmh > 0 ? a.speed_kmh : sc.SpeedKmh(m)) / kKmhPerMps;
       const sim::ModeDiagram d = sim::MakeModeDiagram(world, m, v_ref, sim::RunOptions{});
       std::printf("%s\n", sim::DescribeModeDiagram(world, m, v_ref, d).c_str());
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "common/units.h"
 #include "src/sim/yaml_reader.h"
@@ -143,7 +144,7 @@ Eigen::Vector2d WindZone::Velocity() const {
   return Eigen::Vector2d(-v * std::sin(b), -v * std::cos(b));
 }
 
-double Scenario::SpeedKmh(const std::string& mode) const {
+double Scenario::SpeedKmh(Mode mode) const {
   auto it = mode_speed_kmh.find(mode);
   return it == mode_speed_kmh.end() ? speed_kmh : it->second;
 }
@@ -210,9 +211,11 @@ Scenario LoadScenario(const std::string& path) {
   sc.speed_kmh = root.InRange("speed_kmh", 0.0, 150.0, 20.0, /*lo_open=*/true);
   if (root.Has("mode_speed_kmh")) {
     const YamlReader ms = root.Child("mode_speed_kmh");
-    ms.AllowOnly({"nodelay", "delayed", "smith", "srpt"});
-    for (const char* m : {"nodelay", "delayed", "smith", "srpt"})
-      if (ms.Has(m)) sc.mode_speed_kmh[m] = ms.InRange(m, 0.0, 150.0, std::nullopt, true);
+    std::set<std::string> names;
+    for (const auto& c : kModeNames) names.insert(c.name);
+    ms.AllowOnly(names);
+    for (const auto& c : kModeNames)
+      if (ms.Has(c.name)) sc.mode_speed_kmh[c.value] = ms.InRange(c.name, 0.0, 150.0, std::nullopt, true);
   }
 
   if (root.Has("sections")) {

@@ -93,7 +93,7 @@ struct Scenario {
   double reference_smoothing_m = 4.0;
   // Speeds
   double speed_kmh = 20.0;
-  std::map<std::string, double> mode_speed_kmh;  // per-mode override, e.g. delayed: 12
+  std::map<Mode, double> mode_speed_kmh;  // per-mode override, e.g. delayed: 12
   // Study
   std::vector<Section> sections;
   double base_mu = 1.0;  // road friction outside patches
@@ -115,7 +115,7 @@ struct Scenario {
   bool stop_on_collision = true;
   double max_time_s = 0.0;  // 0: 3 x (route length / speed) + 30 s
 
-  double SpeedKmh(const std::string& mode) const;
+  double SpeedKmh(Mode mode) const;
 };
 
 // Throws InputError(file, field, message) on any problem; never returns a half-read scenario.

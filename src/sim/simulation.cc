@@ -54,7 +54,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   const auto wall_start = Clock::now();
   RunResult res;
   res.mode = mode;
-  res.speed_kmh = options.speed_kmh ? *options.speed_kmh : sc.SpeedKmh(ModeName(mode));
+  res.speed_kmh = options.speed_kmh ? *options.speed_kmh : sc.SpeedKmh(mode);
   const double v_ref = KmhToMps(res.speed_kmh);
 
   // The plant, placed on the reference at start_s, heading along it, at V_ref.

@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // breaks the arithmetic (e.g. a zero-length manoeuvre) shows up under UBSan.
     for (const auto& s : sc.sections) (void)s.maneuver.Offset(0.5 * (s.end_m - s.start_m));
     for (const auto& z : sc.wind) (void)z.Velocity();
-    for (const char* m : {"nodelay", "delayed", "smith", "srpt"}) (void)sc.SpeedKmh(m);
+    for (const auto& m : teleopsim::kModeNames) (void)sc.SpeedKmh(m.value);
   });
   return 0;
 }

@@ -100,8 +100,8 @@ TEST(Determinism, SrptSameSeedGivesIdenticalSummaryAndTrajectory) {
 // different frames and steer differently: their overall RMS differs, and the recorded lateral
 // deviation differs somewhere by more than 0.05 mm (far above floating-point noise; measured
 // over A: delayed 3.2 mm, smith 0.21 mm; the smith RMS changes by only 0.04 mm, the predictor
-// compensates most of the delay difference, so the RMS alone is a weak witness). nodelay uses
-// no link and must not change.
+// compensates most of the delay difference, so the RMS alone is a weak witness). nodelay's
+// link has zero delay (no random draw) and must not change.
 double MaxLateralDifference(const RunResult& a, const RunResult& b) {
   double d = 0;
   for (std::size_t i = 0; i < std::min(a.trajectory.size(), b.trajectory.size()); ++i)

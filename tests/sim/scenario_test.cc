@@ -47,8 +47,8 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_EQ(sc.sections[2].id, "C");
   EXPECT_EQ(sc.sections[2].maneuver.type, Maneuver::Type::kDoubleLaneChange);
   EXPECT_DOUBLE_EQ(sc.sections[3].mu_cons, 0.25);
-  EXPECT_DOUBLE_EQ(sc.SpeedKmh("delayed"), 12.0);
-  EXPECT_DOUBLE_EQ(sc.SpeedKmh("srpt"), 20.0);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kDelayed), 12.0);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kSrpt), 20.0);
   EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
   EXPECT_EQ(sc.srpt_cost_scaling, CostScaling::kSum);  // eq. (cost0) as written (docs/nmpc.md)
