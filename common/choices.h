@@ -60,4 +60,11 @@ enum class KktSolver { kRiccati, kMumps };
 inline constexpr std::array<Choice<KktSolver>, 2> kKktSolverNames{
     {{KktSolver::kRiccati, "riccati"}, {KktSolver::kMumps, "mumps"}}};
 
+// Which direction of the link a scenario's outage cuts (network.outages[].direction).
+enum class LinkDirection { kUplink, kDownlink, kBoth };
+inline constexpr std::array<Choice<LinkDirection>, 3> kLinkDirectionNames{
+    {{LinkDirection::kUplink, "uplink"},
+     {LinkDirection::kDownlink, "downlink"},
+     {LinkDirection::kBoth, "both"}}};
+
 }  // namespace teleopsim

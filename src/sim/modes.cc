@@ -22,10 +22,10 @@ using teleop::UplinkMessage;
 template <class Packet>
 std::unique_ptr<FifoChannel<Packet>> FourGDirection(const teleop::DelaySpec& spec, std::uint64_t seed,
                                                     const std::vector<LinkConfig::Outage>& outages,
-                                                    const char* direction) {
+                                                    LinkDirection direction) {
   auto ch = std::make_unique<FifoChannel<Packet>>(teleop::MakeDelayModel(spec, seed));
   for (const auto& o : outages)
-    if (o.direction == "both" || o.direction == direction)
+    if (o.direction == LinkDirection::kBoth || o.direction == direction)
       ch->AddOutage(FromSeconds(o.from_s), FromSeconds(o.to_s));
   return ch;
 }
@@ -93,11 +93,11 @@ std::string DescribeDelay(const teleop::DelaySpec& d) {
   return buf;
 }
 
-std::string DescribeOutages(const LinkConfig& link, const char* direction) {
+std::string DescribeOutages(const LinkConfig& link, LinkDirection direction) {
   std::string s;
   char buf[96];
   for (const auto& o : link.outages) {
-    if (o.direction != "both" && o.direction != direction) continue;
+    if (o.direction != LinkDirection::kBoth && o.direction != direction) continue;
     std::snprintf(buf, sizeof buf, "%s[%.6g, %.6g) s", s.empty() ? ", outages " : " ", o.from_s, o.to_s);
     s += buf;
   }
@@ -114,9 +114,11 @@ std::string DescribeModeDiagram(const World& world, Mode mode, double v_ref_mps,
   o << buf;
   const bool ideal = mode == Mode::kNoDelay;
   const std::string down =
-      ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.downlink) + DescribeOutages(sc.link, "downlink");
+      ideal ? "zero delay (ideal)"
+            : DescribeDelay(sc.link.downlink) + DescribeOutages(sc.link, LinkDirection::kDownlink);
   const std::string up =
-      ideal ? "zero delay (ideal)" : DescribeDelay(sc.link.uplink) + DescribeOutages(sc.link, "uplink");
+      ideal ? "zero delay (ideal)"
+            : DescribeDelay(sc.link.uplink) + DescribeOutages(sc.link, LinkDirection::kUplink);
   const auto row = [&](const char* block, const char* type, const std::string& ports) {
     std::snprintf(buf, sizeof buf, "  %-9s %-20s %s\n", block, type, ports.c_str());
     o << buf;
@@ -154,10 +156,10 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
     d.downlink = ZeroDelayDirection<StateFrame>();
     d.uplink = ZeroDelayDirection<UplinkMessage>();
   } else {
-    d.downlink =
-        FourGDirection<StateFrame>(sc.link.downlink, StreamSeed(sc.seed, 1), sc.link.outages, "downlink");
-    d.uplink =
-        FourGDirection<UplinkMessage>(sc.link.uplink, StreamSeed(sc.seed, 2), sc.link.outages, "uplink");
+    d.downlink = FourGDirection<StateFrame>(sc.link.downlink, StreamSeed(sc.seed, 1), sc.link.outages,
+                                            LinkDirection::kDownlink);
+    d.uplink = FourGDirection<UplinkMessage>(sc.link.uplink, StreamSeed(sc.seed, 2), sc.link.outages,
+                                             LinkDirection::kUplink);
   }
 
   const SimTime tau1 = NominalUplinkDelay(sc.link);

@@ -288,7 +288,7 @@ Scenario LoadScenario(const std::string& path) {
       for (const auto& o : net.List("outages")) {
         o.AllowOnly({"direction", "from_s", "to_s"});
         LinkConfig::Outage out;
-        out.direction = o.Enum("direction", {"uplink", "downlink", "both"}, "both");
+        out.direction = o.Choose("direction", kLinkDirectionNames, LinkDirection::kBoth);
         out.from_s = o.InRange("from_s", 0.0, 1e6);
         out.to_s = o.Number("to_s");
         if (!(out.to_s > out.from_s)) o.Fail("to_s", "must be greater than from_s");

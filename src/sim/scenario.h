@@ -64,9 +64,9 @@ struct LinkConfig {
   double frame_rate_hz = 30.0;    // downlink state frames
   double command_rate_hz = 30.0;  // uplink commands / poses
   struct Outage {
-    std::string direction;
+    LinkDirection direction = LinkDirection::kBoth;
     double from_s = 0, to_s = 0;
-  };  // "uplink", "downlink", "both"
+  };
   std::vector<Outage> outages;
 };
 
