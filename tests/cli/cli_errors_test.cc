@@ -21,12 +21,13 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kSource = TELEOPSIM_SOURCE_DIR;
-const std::string kBinary = std::string(TELEOPSIM_BINARY_DIR) + "/teleopsim";
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -56,16 +57,8 @@ struct CliResult {
 
 CliResult RunCli(const std::string& args) {
   // stderr into the pipe, stdout discarded.
-  const std::string cmd = "timeout 60 " + kBinary + " " + args + " 2>&1 >/dev/null";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.err.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  const teleopsim::cli_test::CliRun r = teleopsim::cli_test::RunTeleopsim(args, "2>&1 >/dev/null");
+  return CliResult{r.exit_code, r.text};
 }
 
 class CliErrors : public ::testing::Test {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/cli_support.h"
+
 namespace {
 
 const std::string kBinaryDir = TELEOPSIM_BINARY_DIR;
@@ -22,16 +24,8 @@ struct Output {
 };
 
 Output RunTeleopsim(const std::string& args) {
-  const std::string cmd = "timeout 60 " + kBinaryDir + "/teleopsim " + args + " 2>/dev/null";
-  Output r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  const teleopsim::cli_test::CliRun r = teleopsim::cli_test::RunTeleopsim(args, "2>/dev/null");
+  return Output{r.exit_code, r.text};
 }
 
 // The value of `name` in CMakeCache.txt ("NAME:TYPE=value"); fails the test if absent.
