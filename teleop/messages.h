@@ -6,6 +6,7 @@
 
 #include "common/sim_time.h"
 #include "teleop/srpt_defaults.h"
+#include "teleop/street.h"
 
 namespace teleopsim::teleop {
 
@@ -16,6 +17,7 @@ struct StateFrame {
   double speed = 0;               // [m/s]
   double beta = 0, yaw_rate = 0;  // for the Smith predictor's P' initial state
   double steer = 0;               // road-wheel angle [rad]
+  StreetView street;              // road users and the signal/yield ahead (teleop/street.h)
 };
 
 // Uplink, station -> vehicle, 30 Hz: steer command (nodelay, delayed, smith modes).

@@ -71,8 +71,23 @@ const char* PhaseName(Phase p);
 
 struct Event {
   double t_s = 0, s_m = 0, x_m = 0, y_m = 0;
-  std::string kind;    // collision, left_road, end_of_route, non_finite_state, timeout, finished
-  std::string detail;  // e.g. the other vehicle's id
+  // collision, red_light_violation, aeb, left_road, end_of_route, non_finite_state, timeout,
+  // finished
+  std::string kind;
+  std::string detail;  // e.g. the other vehicle's id and pose
+  // Collisions: the other party and who ran into whom ("ego_ran_into_other": the other was
+  // ahead of the ego's front axle in the ego frame and the ego was closing; "other_ran_into_ego":
+  // behind the rear axle and closing; "side": anything else). Empty for other kinds.
+  std::string other_id, role;
+};
+
+// One instant of the street as it was and as the station had it (run --video): the truth is a
+// frame captured at t (ego state and street), the station's the latest frame delivered by t.
+struct ViewSample {
+  double t_s = 0;
+  teleop::StateFrame truth;
+  std::optional<teleop::StateFrame> station;
+  double cmd_speed_mps = 0;  // the speed reference the car is applying at t
 };
 
 struct TrafficSnapshot {
@@ -124,14 +139,16 @@ struct LoopRecord {
   std::vector<TrajectorySample> trajectory;
   std::vector<Event> events;
   std::vector<TrafficSnapshot> traffic;
-  TimeBreakdown time;  // wall time per block; other_s is left to the caller
+  std::vector<ViewSample> views;  // every LoopOptions::view_period (empty if 0)
+  TimeBreakdown time;             // wall time per block; other_s is left to the caller
 };
 
 struct LoopOptions {
   LoopObserver* observer = nullptr;
   // Progress line roughly every 0.5 s of wall time (label, section, percent, real-time factor).
   std::function<void(const std::string&)> progress;
-  std::string label;  // e.g. the mode name, at the start of progress lines
+  std::string label;        // e.g. the mode name, at the start of progress lines
+  SimTime view_period = 0;  // record a ViewSample this often (run --video); 0: none
 };
 
 LoopRecord RunLoop(const LoopBlocks& blocks, const ScheduleTable& schedule, const LoopLimits& limits,

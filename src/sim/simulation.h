@@ -75,6 +75,7 @@ struct RunResult {
   CostScaling nmpc_cost_scaling = CostScaling::kSum;  // srpt: Scenario::srpt_cost_scaling
   std::string nmpc_kkt_solver;           // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
   std::vector<TrafficSnapshot> traffic;  // a few instants, for the overlays
+  std::vector<ViewSample> views;         // run --video only (RunOptions::record_views)
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;
 };
@@ -84,6 +85,7 @@ struct RunOptions {
   bool quiet = false;
   bool gui = false;              // show the run live in sumo-gui (libtraci)
   std::string nmpc_record_path;  // SRPT: write every NMPC problem here (JSON lines)
+  bool record_views = false;     // fill RunResult::views at 10 Hz (run --video)
   // Progress callback (mode, section name, percent of route, real-time factor).
   std::function<void(const std::string&)> progress;
 };
