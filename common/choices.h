@@ -61,6 +61,12 @@ inline constexpr std::array<Choice<KktSolver>, 2> kKktSolverNames{
     {{KktSolver::kRiccati, "riccati"}, {KktSolver::kMumps, "mumps"}}};
 
 // Which direction of the link a scenario's outage cuts (network.outages[].direction).
+// How the operator chooses its speed (teleop/traffic_operator.h): a constant V_ref (the
+// paper's), or the IDM on the street it sees.
+enum class Longitudinal { kCruise, kTraffic };
+inline constexpr std::array<Choice<Longitudinal>, 2> kLongitudinalNames{
+    {{Longitudinal::kCruise, "cruise"}, {Longitudinal::kTraffic, "traffic"}}};
+
 enum class LinkDirection { kUplink, kDownlink, kBoth };
 inline constexpr std::array<Choice<LinkDirection>, 3> kLinkDirectionNames{
     {{LinkDirection::kUplink, "uplink"},

@@ -75,6 +75,6 @@ network:                        # paper Section II-A
     - {direction: both, from_s: 6.0, to_s: 9.0}     # straight before A
     - {direction: both, from_s: 20.0, to_s: 23.5}   # inside the left curve A
 
-operator: {stanley_k: 0.7}
+operator: {stanley_k: 0.7, longitudinal: cruise}   # the paper's operator: constant V_ref
 srpt: {horizon_s: 1.0, pose_timeout_s: 1.0}
 end: {left_road_m: 4.0, stop_on_collision: false}   # collisions are recorded, the run goes on

@@ -65,6 +65,6 @@ network:                        # paper Section II-A
   frame_rate_hz: 30
   command_rate_hz: 30
 
-operator: {stanley_k: 0.7}
+operator: {stanley_k: 0.7, longitudinal: cruise}   # the paper's operator: constant V_ref
 srpt: {horizon_s: 1.0, pose_timeout_s: 1.0}
 end: {left_road_m: 4.0, stop_on_collision: false}   # collisions are recorded, the run goes on

@@ -14,6 +14,7 @@ teleopsim_library(teleopsim_sumo
     sumo/network.cc
     sumo/session.cc
     sumo/signal_preemption.cc
+    sumo/perception.cc
   DEPS teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)
 
 teleopsim_library(teleopsim_render

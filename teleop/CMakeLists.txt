@@ -3,6 +3,7 @@
 # Source lists are explicit (one file per line, sorted): add a new .cc here.
 teleopsim_library(teleopsim_teleop
   SOURCES
+    corridor.cc
     delay.cc
     gev.cc
     nmpc.cc
@@ -21,6 +22,7 @@ teleopsim_library(teleopsim_teleop
     stage_kkt_map.cc
     stanley.cc
     station.cc
+    traffic_operator.cc
     vehicle_side.cc
   DEPS teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT nlohmann_json::nlohmann_json)
 

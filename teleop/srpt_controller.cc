@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "common/errors.h"
+#include "common/units.h"
 #include "teleop/nmpc_io.h"
 
 namespace teleopsim::teleop {
@@ -44,7 +45,11 @@ double NmpcStats::MeanIterations() const {
 
 SrptController::SrptController(const vs::SingleTrackParams& params, const NmpcConfig& nmpc_config,
                                const SrptConfig& config)
-    : params_(params), config_(config), nmpc_(params, nmpc_config) {
+    : params_(params),
+      config_(config),
+      nmpc_(params, nmpc_config),
+      steer_max_rad_(DegToRad(nmpc_config.steer_max_deg)),
+      steer_rate_max_radps_(DegToRad(nmpc_config.steer_rate_max_deg_s)) {
   config_.Validate();
   if (std::abs(config_.update_period_s - nmpc_config.dt()) > 1e-9)
     throw InputError("srpt", "update_period_s",
@@ -140,6 +145,24 @@ vs::CarCommand SrptController::Update(SimTime now, const vs::CarState& s) {
     return c;
   }
   if (ToSeconds(now - pose_time_) > config_.pose_timeout_s) return SafeStop();
+
+  if (const double v = std::hypot(s.vx, s.vy); v < config_.low_speed_mps) {
+    ++stats_.low_speed_updates;
+    if (stopping_ && !pose_fresh_) return SafeStop();  // resume only on a fresh pose
+    stopping_ = false;
+    have_plan_ = false;
+    consecutive_failures_ = 0;
+    nmpc_.ResetWarmStart();
+    const Pose2 t = ToVehicleFrame({s.x, s.y, s.yaw}, {pose_->x, pose_->y, pose_->yaw});
+    const double d2 = std::max(t.x * t.x + t.y * t.y, 1.0);
+    const double pp = std::clamp(std::atan(2.0 * params_.L() * t.y / d2), -steer_max_rad_, steer_max_rad_);
+    const double rate_max = steer_rate_max_radps_;
+    vs::CarCommand c;
+    c.steer_mode = vs::CarCommand::SteerMode::kRate;
+    c.steer_rate_radps = std::clamp(config_.low_speed_steer_gain * (pp - s.steer), -rate_max, rate_max);
+    c.speed_ref_mps = pose_->speed_ref_mps;
+    return c;
+  }
 
   const NmpcProblem problem = MakeProblem(s, yaw_accel);
   if (recorder_) *recorder_ << ToJsonLine(problem) << '\n';

@@ -22,6 +22,12 @@
 //   with Fx_F from eq. (Fxf) at a = 0. This reflects what the real car's tyres do now
 //   (including disturbances such as side wind, which the model attributes to the tyres),
 //   rather than the previous prediction, which would drift from the plant open-loop.
+// Low speed: below low_speed_mps (1 m/s) the NMPC is not called. The low-speed law holds the
+//   car at rest while the pose's V_ref is ~0 (cruise hold) and otherwise starts it on the
+//   cruise PI towards V_ref, steering at rate gain (delta_pp - delta) (clamped to the steer
+//   rate limit) towards the pure-pursuit angle of the pose, delta_pp = atan(2 L y_t / d^2)
+//   with (x_t, y_t) the pose in the vehicle frame and d its distance. The NMPC takes over,
+//   cold-started, once V >= low_speed_mps.
 // Fallback: a solve that fails (status not converged/acceptable) or exceeds time_budget_ms
 //   is not applied; the previous usable plan, shifted by the time elapsed since it was
 //   computed, supplies (delta_dot, a, V) instead. After max_consecutive_failures such updates,
@@ -50,17 +56,22 @@ struct SrptConfig {
   int max_consecutive_failures = 10;      // 0.2 s on the fallback plan, then a safe stop
   double pose_timeout_s = 1.0;            // no pose for this long -> safe stop
   std::string record_path;                // NmpcProblem JSON lines for `bench nmpc` ("" = off)
+  // Stopping and starting (docs/nmpc.md): below this speed the NMPC is not called (the
+  // single-track slip angles are singular at V = 0); the low-speed law below drives instead.
+  double low_speed_mps = 1.0;
+  double low_speed_steer_gain = 2.0;  // [1/s] steer rate = gain (delta_pp - delta), rate-limited
   // Throws teleopsim::InputError("srpt", field, message).
   void Validate() const;
 };
 
 // Counters and the solve-time distribution of one run (summary.json "nmpc" block).
 struct NmpcStats {
-  int solves = 0;       // NMPC solves attempted (Ipopt called or data rejected)
-  int failures = 0;     // solves whose status was not usable
-  int over_budget = 0;  // usable solves rejected for exceeding time_budget_ms
-  int fallbacks = 0;    // updates that applied the shifted previous plan
-  int safe_stops = 0;   // transitions into brake_to_stop
+  int solves = 0;             // NMPC solves attempted (Ipopt called or data rejected)
+  int failures = 0;           // solves whose status was not usable
+  int over_budget = 0;        // usable solves rejected for exceeding time_budget_ms
+  int fallbacks = 0;          // updates that applied the shifted previous plan
+  int safe_stops = 0;         // transitions into brake_to_stop
+  int low_speed_updates = 0;  // updates below low_speed_mps (low-speed law, no solve)
   long total_iterations = 0;
   std::array<int, 6> status_counts{};  // indexed by SolveStatus
   std::vector<double> solve_ms;        // wall time of every solve
@@ -97,6 +108,7 @@ class SrptController {
   vehicle::SingleTrackParams params_;
   SrptConfig config_;
   Nmpc nmpc_;
+  double steer_max_rad_, steer_rate_max_radps_;  // the NMPC's bounds, for the low-speed law
   NmpcStats stats_;
   NmpcResult last_result_;
   std::optional<PoseCommand> pose_;

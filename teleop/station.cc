@@ -1,24 +1,47 @@
 #include "teleop/station.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "common/errors.h"
 
 namespace teleopsim::teleop {
 
-StanleyStation::StanleyStation(const ReferencePath* reference, const StanleyParams& stanley, double v_ref_mps)
-    : stanley_(reference, stanley), v_ref_mps_(v_ref_mps) {}
+StreetView PredictStreet(const StreetView& captured, double dt, double ds) {
+  StreetView v = captured;
+  for (RoadUser& u : v.users) {
+    u.x += u.speed_mps * std::cos(u.yaw) * dt;
+    u.y += u.speed_mps * std::sin(u.yaw) * dt;
+  }
+  if (v.signal) v.signal->distance_m -= ds;
+  if (v.yield) {
+    v.yield->distance_m -= ds;
+    for (auto& f : v.yield->foes)
+      if (!f.in_junction) f.distance_m = std::max(0.0, f.distance_m - f.speed_mps * dt);
+  }
+  return v;
+}
+
+StanleyStation::StanleyStation(const ReferencePath* reference, const StanleyParams& stanley,
+                               LongitudinalOperator longitudinal)
+    : stanley_(reference, stanley), longitudinal_(std::move(longitudinal)) {}
 
 void StanleyStation::OnFrame(SimTime, const StateFrame& frame) { latest_ = frame; }
 
 std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
-  return SteerCommand{now, stanley_.Steer(*latest_), v_ref_mps_};
+  const StateFrame& f = *latest_;
+  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
+  return SteerCommand{now, stanley_.Steer(f), v_cmd};
 }
 
 SmithStation::SmithStation(const ReferencePath* reference, const StanleyParams& stanley,
-                           SmithPredictor predictor, double v_ref_mps)
-    : stanley_(reference, stanley), smith_(std::move(predictor)), v_ref_mps_(v_ref_mps) {}
+                           SmithPredictor predictor, LongitudinalOperator longitudinal)
+    : reference_(reference),
+      stanley_(reference, stanley),
+      smith_(std::move(predictor)),
+      longitudinal_(std::move(longitudinal)) {}
 
 void SmithStation::OnFrame(SimTime, const StateFrame& frame) {
   latest_ = frame;
@@ -29,9 +52,23 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   smith_.Advance(now);
   const auto p = smith_.Predict(now);
-  const double steer = p ? stanley_.Steer(*p) : stanley_.Steer(*latest_);
+  const StateFrame& shown = p ? *p : *latest_;
+  const double steer = stanley_.Steer(shown);
   smith_.OnCommand(now, steer);
-  return SteerCommand{now, steer, v_ref_mps_};
+  double v_cmd = 0;
+  if (p) {
+    // The predicted street: others moved to the prediction's instant, stop lines closer by
+    // the predicted ego's advance along the route.
+    const auto pf = reference_->Project(Eigen::Vector2d(latest_->x, latest_->y), s_frame_hint_, 30.0);
+    const auto pp = reference_->Project(Eigen::Vector2d(p->x, p->y), s_pred_hint_, 30.0);
+    s_frame_hint_ = pf.s, s_pred_hint_ = pp.s;
+    const StreetView street =
+        PredictStreet(latest_->street, ToSeconds(p->capture_time - latest_->capture_time), pp.s - pf.s);
+    v_cmd = longitudinal_.Command(now, p->x, p->y, p->speed, street);
+  } else {
+    v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street);
+  }
+  return SteerCommand{now, steer, v_cmd};
 }
 
 double MuConsTable::At(double s) const {
@@ -41,15 +78,17 @@ double MuConsTable::At(double s) const {
 }
 
 PoseSelectorStation::PoseSelectorStation(const ReferencePath* reference, const PoseSelectorConfig& selector,
-                                         MuConsTable mu_cons, double v_ref_mps)
-    : selector_(reference, selector), mu_cons_(std::move(mu_cons)), v_ref_mps_(v_ref_mps) {}
+                                         MuConsTable mu_cons, LongitudinalOperator longitudinal)
+    : selector_(reference, selector), mu_cons_(std::move(mu_cons)), longitudinal_(std::move(longitudinal)) {}
 
 void PoseSelectorStation::OnFrame(SimTime, const StateFrame& frame) { latest_ = frame; }
 
 std::optional<UplinkMessage> PoseSelectorStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
-  const PathProjection delayed = selector_.Locate(*latest_);
-  return selector_.SelectFrom(delayed, *latest_, now, v_ref_mps_, mu_cons_.At(delayed.s));
+  const StateFrame& f = *latest_;
+  const PathProjection delayed = selector_.Locate(f);
+  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
+  return selector_.SelectFrom(delayed, f, now, v_cmd, mu_cons_.At(delayed.s));
 }
 
 }  // namespace teleopsim::teleop

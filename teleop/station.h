@@ -15,6 +15,11 @@
 //   StanleyStation       nodelay, delayed: Stanley on the latest frame (paper eq. stanley).
 //   SmithStation         smith: Stanley on the Smith-predicted state (eqs. smith1-smith4).
 //   PoseSelectorStation  srpt: the look-ahead reference pose with V_ref and mu_cons.
+// Each also commands a speed through its LongitudinalOperator (teleop/traffic_operator.h):
+// V_ref with operator.longitudinal = cruise, the IDM in traffic on the street it sees with
+// traffic: the latest frame's (nodelay, delayed, srpt) or the Smith-predicted street (smith,
+// PredictStreet below).
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -25,8 +30,17 @@
 #include "teleop/pose_selector.h"
 #include "teleop/smith.h"
 #include "teleop/stanley.h"
+#include "teleop/traffic_operator.h"
 
 namespace teleopsim::teleop {
+
+// The street of a frame moved to the instant of a prediction (smith mode's predictive
+// display): every road user advanced at its own speed and heading over dt = predicted time -
+// capture time (constant velocity), and the stop-line distances of the signal and the yield
+// junction reduced by ds, the predicted ego's advance along the route since the frame; the
+// yield foes' distances to the junction reduced by their speed times dt. Signal states are
+// shown as captured (the station cannot know the next phase).
+StreetView PredictStreet(const StreetView& captured, double dt_s, double ds_m);
 
 class Station {
  public:
@@ -41,17 +55,19 @@ class Station {
 // Stanley on the latest received frame: the paper's operator model in nodelay (behind a
 // zero-delay link) and delayed (behind the 4G link, no compensation).
 //   Input: frames; state: the latest frame, Stanley's projection hint.
-//   Output: SteerCommand{now, delta = Stanley(x, y, yaw, V of the frame), V_ref}.
+//   Output: SteerCommand{now, delta = Stanley(x, y, yaw, V of the frame), v_cmd of the frame}.
 class StanleyStation final : public Station {
  public:
-  StanleyStation(const ReferencePath* reference, const StanleyParams& stanley, double v_ref_mps);
+  StanleyStation(const ReferencePath* reference, const StanleyParams& stanley,
+                 LongitudinalOperator longitudinal);
   const char* Name() const override { return "StanleyStation"; }
   void OnFrame(SimTime now, const StateFrame& frame) override;
   std::optional<UplinkMessage> Command(SimTime now) override;
+  const LongitudinalOperator& longitudinal() const { return longitudinal_; }
 
  private:
   StanleyOperator stanley_;
-  double v_ref_mps_;
+  LongitudinalOperator longitudinal_;
   std::optional<StateFrame> latest_;
 };
 
@@ -60,21 +76,26 @@ class StanleyStation final : public Station {
 //   the latest frame, Stanley's hint.
 //   Output, per command instant: P' advanced to now, X_p = Predict(now) (the latest frame
 //   while the predictor has none), delta = Stanley(X_p); delta is fed back to P' as the
-//   command the car will apply after tau1, and sent as SteerCommand{now, delta, V_ref}.
+//   command the car will apply after tau1, and sent as SteerCommand{now, delta, v_cmd},
+//   v_cmd from the longitudinal operator on X_p and PredictStreet(frame street, X_p).
 class SmithStation final : public Station {
  public:
   SmithStation(const ReferencePath* reference, const StanleyParams& stanley, SmithPredictor predictor,
-               double v_ref_mps);
+               LongitudinalOperator longitudinal);
   const char* Name() const override { return "SmithStation"; }
   void OnFrame(SimTime now, const StateFrame& frame) override;
   std::optional<UplinkMessage> Command(SimTime now) override;
   const SmithPredictor& predictor() const { return smith_; }
+  const LongitudinalOperator& longitudinal() const { return longitudinal_; }
 
  private:
+  const ReferencePath* reference_;
   StanleyOperator stanley_;
   SmithPredictor smith_;
-  double v_ref_mps_;
+  LongitudinalOperator longitudinal_;
   std::optional<StateFrame> latest_;
+  double s_frame_hint_ = std::numeric_limits<double>::quiet_NaN();
+  double s_pred_hint_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The conservative friction mu_cons the srpt operator assigns along the route (paper
@@ -93,22 +114,24 @@ struct MuConsTable {
 //   Input: frames; state: the latest frame and the selector (its arc-length estimate of the
 //   delayed car comes from projecting the received frames, each searched around the
 //   previous one: the station knows the route and what it has received, nothing else).
-//   Output: PoseCommand{now, pose tau2 + tau1 + T_horizon ahead of the delayed pose, V_ref,
+//   Output: PoseCommand{now, pose tau2 + tau1 + T_horizon ahead of the delayed pose, v_cmd
+//   (the longitudinal operator on the delayed frame and its street),
 //   mu_cons of the section the delayed car is in (at s_d, the delayed CG's projection)}.
 class PoseSelectorStation final : public Station {
  public:
   PoseSelectorStation(const ReferencePath* reference, const PoseSelectorConfig& selector, MuConsTable mu_cons,
-                      double v_ref_mps);
+                      LongitudinalOperator longitudinal);
   const char* Name() const override { return "PoseSelectorStation"; }
   void OnFrame(SimTime now, const StateFrame& frame) override;
   std::optional<UplinkMessage> Command(SimTime now) override;
   // The station's estimate of the delayed car's arc length (from received frames only).
   double estimated_s() const { return selector_.last_projection_s(); }
+  const LongitudinalOperator& longitudinal() const { return longitudinal_; }
 
  private:
   LookAheadPoseSelector selector_;
   MuConsTable mu_cons_;
-  double v_ref_mps_;
+  LongitudinalOperator longitudinal_;
   std::optional<StateFrame> latest_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "common/units.h"
 #include "src/sumo/footprint.h"
+#include "teleop/corridor.h"
 
 namespace teleopsim::sim {
 namespace {
@@ -19,8 +20,9 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 constexpr double kRecordProjectionWindowM = 15.0;
 constexpr double kStandstillMps = 0.05;  // below this at max_time the outcome is "stopped"
 
-teleop::StateFrame Capture(SimTime t, const vehicle::CarState& s) {
+teleop::StateFrame Capture(SimTime t, const vehicle::CarState& s, const teleop::StreetView& street) {
   teleop::StateFrame f;
+  f.street = street;
   f.capture_time = t;
   f.x = s.x, f.y = s.y, f.yaw = s.yaw;
   f.speed = s.speed();
@@ -28,6 +30,20 @@ teleop::StateFrame Capture(SimTime t, const vehicle::CarState& s) {
   f.yaw_rate = s.yaw_rate;
   f.steer = s.steer;
   return f;
+}
+
+// Who ran into whom, from the other's centre in the ego's body frame (x forward): beyond the
+// front half of the ego and the ego closing on it -> the ego ran into it; beyond the rear
+// half and it closing on the ego -> it ran into the ego; anything else is a side impact.
+std::string CollisionRole(const sumo::OrientedBox& ego, const vehicle::CarState& s,
+                          const sumo::BackgroundVehicle& v) {
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  const double dx = v.pose.x - ego.centre.x(), dy = v.pose.y - ego.centre.y();
+  const double fwd = c * dx + sn * dy;
+  const double v_other = v.speed_mps * std::cos(v.pose.yaw - s.yaw);  // along the ego's heading
+  if (fwd > 0.5 * ego.length_m && s.speed() > v_other) return "ego_ran_into_other";
+  if (fwd < -0.5 * ego.length_m && v_other > s.speed()) return "other_ran_into_ego";
+  return "side";
 }
 
 int SectionAt(const std::vector<SectionRange>& sections, double s) {
@@ -147,6 +163,11 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   std::optional<Outcome> outcome;
   bool in_collision = false;
   auto last_progress = Clock::now();
+  Schedule views = options.view_period > 0 ? Schedule::FromPeriod(options.view_period) : Schedule::Never();
+  std::optional<teleop::StateFrame> station_latest;  // the latest frame delivered (views)
+  // The true street's longitudinal picture, refreshed every traffic step (safety record).
+  std::optional<teleop::PathLeader> leader;
+  std::optional<teleop::SignalAhead> prev_signal;
 
   const auto event = [&](const char* kind, const std::string& detail, const vehicle::CarState& s,
                          double s_ref) {
@@ -178,16 +199,34 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       if (!hits.empty() && !in_collision) {
         ++rec.collisions;
         std::string who = hits.front();
+        std::string role = "side";
         for (const auto& v : b.traffic->Vehicles()) {
           if (v.id != who) continue;
           char buf[96];
           std::snprintf(buf, sizeof buf, " at (%.2f, %.2f) yaw %.1f deg", v.pose.x, v.pose.y,
                         RadToDeg(v.pose.yaw));
           who += buf;
+          role = CollisionRole(ego, s, v);
         }
         event("collision", who, s, s_recorded);
+        rec.events.back().other_id = hits.front();
+        rec.events.back().role = role;
       }
       in_collision = !hits.empty();
+      // The true street: the leader in the path corridor, and a red light run (the front
+      // bumper crossed the stop line while it showed red: the signal was ahead at the last
+      // step and is not now).
+      const teleop::StreetView& street = b.traffic->Street();
+      const auto pr_cg =
+          b.reference->Project(Eigen::Vector2d(s.x, s.y), s_recorded, kRecordProjectionWindowM);
+      leader =
+          teleop::LeaderInCorridor(*b.reference, pr_cg.s, b.cg_to_front_bumper_m, street.users, b.corridor);
+      if (prev_signal && prev_signal->distance_m > 0 && prev_signal->IsRed() &&
+          (!street.signal || street.signal->tls_id != prev_signal->tls_id ||
+           street.signal->distance_m <= 0)) {
+        event("red_light_violation", prev_signal->tls_id, s, s_recorded);
+      }
+      prev_signal = street.signal;
       if (in_collision && limits.stop_on_collision) {
         outcome = Outcome::kCollision;
         break;
@@ -206,10 +245,13 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
     // 2. Frame: the vehicle's camera and telemetry, stamped at capture.
     if (frames.Due(t)) {
       if (obs) obs->OnPhase(Phase::kFrame, t);
-      b.downlink->Send(t, Capture(t, state));
+      b.downlink->Send(t, Capture(t, state, b.traffic->Street()));
     }
     // 3. Station: what arrived, then the command if one is due.
-    for (auto& f : b.downlink->Receive(t)) b.station->OnFrame(t, f);
+    for (auto& f : b.downlink->Receive(t)) {
+      b.station->OnFrame(t, f);
+      if (options.view_period > 0) station_latest = std::move(f);
+    }
     if (commands.Due(t)) {
       if (obs) obs->OnPhase(Phase::kStation, t);
       if (auto m = b.station->Command(t)) b.uplink->Send(t, std::move(*m));
@@ -220,6 +262,10 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       b.vehicle_side->OnMessage(t, m);
     }
     rec.time.control_s += Seconds(Clock::now() - c1);
+    if (views.Due(t)) {
+      rec.views.push_back(ViewSample{ToSeconds(t), Capture(t, state, b.traffic->Street()), station_latest,
+                                     b.vehicle_side->Actuation().speed_ref_mps});
+    }
     if (updates.Due(t)) {
       if (obs) obs->OnPhase(Phase::kVehicleUpdate, t);
       const auto c2 = Clock::now();
@@ -255,6 +301,19 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       q.steer_rad = s.steer;
       q.steer_rate_radps = s.steer_rate;
       q.ay_mps2 = s.ay;
+      q.ax_mps2 = s.ax;
+      q.cmd_speed_mps = b.vehicle_side->Actuation().speed_ref_mps;
+      if (leader) {
+        const double v = s.speed();
+        q.gap_m = leader->gap_m;
+        q.leader_speed_mps = leader->speed_mps;
+        if (v > leader->speed_mps + 1e-3) q.ttc_s = leader->gap_m / (v - leader->speed_mps);
+        if (v > 0.1) q.headway_s = leader->gap_m / v;
+      }
+      if (const auto& sig = b.traffic->Street().signal) {
+        q.signal_state = sig->state;
+        q.signal_distance_m = sig->distance_m;
+      }
       q.section = SectionAt(*b.sections, pr.s);
       rec.trajectory.push_back(q);
       if (pr.s >= limits.end_s) {

@@ -41,6 +41,7 @@
 #include "src/sim/schedule.h"
 #include "src/sumo/traffic.h"
 #include "teleop/channel.h"
+#include "teleop/corridor.h"
 #include "teleop/messages.h"
 #include "teleop/path.h"
 #include "teleop/station.h"
@@ -116,6 +117,9 @@ struct LoopBlocks {
   teleop::FifoChannel<teleop::UplinkMessage>* uplink = nullptr;
   // Ego footprint for the collision check (vehicle params).
   double length_m = 3.9, width_m = 1.7, cg_to_front_bumper_m = 2.3;
+  // The path corridor in which the safety record looks for the leader (teleop/corridor.h):
+  // the same as the operator's.
+  teleop::CorridorConfig corridor;
 };
 
 struct LoopLimits {

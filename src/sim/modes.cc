@@ -77,6 +77,14 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   return std::make_unique<teleop::SrptController>(world.controller_model, nc, rc);
 }
 
+teleop::LongitudinalOperator OperatorFor(const World& world, double v_ref_mps) {
+  teleop::TrafficOperatorParams p = world.scenario.longitudinal;
+  p.corridor.half_width_m = 0.5 * world.vehicle.width_m + p.corridor_margin_m;
+  p.Validate();
+  return teleop::LongitudinalOperator(&world.reference, p, v_ref_mps, world.vehicle.cg_to_front_bumper_m,
+                                      1.0 / world.scenario.link.command_rate_hz);
+}
+
 std::string DescribeDelay(const teleop::DelaySpec& d) {
   char buf[200];
   switch (d.kind) {
@@ -166,7 +174,8 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
   switch (mode) {
     case Mode::kNoDelay:
     case Mode::kDelayed:
-      d.station = std::make_unique<teleop::StanleyStation>(&world.reference, StanleyFor(world), v_ref_mps);
+      d.station = std::make_unique<teleop::StanleyStation>(&world.reference, StanleyFor(world),
+                                                           OperatorFor(world, v_ref_mps));
       d.vehicle_side = std::make_unique<teleop::SteerVehicleSide>(v_ref_mps);
       break;
     case Mode::kSmith: {
@@ -175,7 +184,7 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       cfg.initial_speed_mps = v_ref_mps;  // P' starts in the same steady state as the car
       d.station = std::make_unique<teleop::SmithStation>(
           &world.reference, StanleyFor(world),
-          teleop::SmithPredictor(world.controller_model, world.vehicle, cfg), v_ref_mps);
+          teleop::SmithPredictor(world.controller_model, world.vehicle, cfg), OperatorFor(world, v_ref_mps));
       d.vehicle_side = std::make_unique<teleop::SteerVehicleSide>(v_ref_mps);
       break;
     }
@@ -186,8 +195,8 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       teleop::MuConsTable mu;
       for (std::size_t i = 0; i < world.sections.size(); ++i)
         mu.ranges.push_back({world.sections[i].start_m, world.sections[i].end_m, sc.sections[i].mu_cons});
-      d.station =
-          std::make_unique<teleop::PoseSelectorStation>(&world.reference, psc, std::move(mu), v_ref_mps);
+      d.station = std::make_unique<teleop::PoseSelectorStation>(&world.reference, psc, std::move(mu),
+                                                                OperatorFor(world, v_ref_mps));
       d.vehicle_side =
           std::make_unique<teleop::SrptVehicleSide>(MakeSrptController(world, options), v_ref_mps);
       break;

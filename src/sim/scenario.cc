@@ -167,7 +167,7 @@ Scenario LoadScenario(const std::string& path) {
   sc.seed = root.UInt64("seed", 1);
 
   const YamlReader sumo = root.Child("sumo");
-  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options"});
+  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options", "signal_priority"});
   sc.net_file = RequireFile(sumo, "net");
   if (sumo.Has("demand")) {
     const auto files = sumo.Strings("demand");
@@ -185,6 +185,7 @@ Scenario LoadScenario(const std::string& path) {
   if (std::abs(ticks - std::round(ticks)) > 1e-9) sumo.Fail("step_s", "must be a multiple of 0.001 s");
   sc.sumo_warmup_s = sumo.InRange("warmup_s", 0.0, 3600.0, 0.0);
   if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
+  sc.signal_priority = sumo.Bool("signal_priority", false);
 
   const YamlReader ego = root.Child("ego");
   ego.AllowOnly({"vehicle", "controller_model", "route", "start_m", "end_m", "reference"});
@@ -298,8 +299,24 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("operator")) {
     const YamlReader op = root.Child("operator");
-    op.AllowOnly({"stanley_k"});
+    op.AllowOnly({"stanley_k", "longitudinal", "reaction_s", "time_headway_s", "jam_distance_m",
+                  "max_accel_mps2", "comfort_decel_mps2", "max_decel_mps2", "stop_line_jam_m",
+                  "critical_gap_s", "corridor_margin_m", "perception_range_m"});
     sc.stanley_k = op.Positive("stanley_k", 0.7);
+    auto& lp = sc.longitudinal;
+    lp.law = op.Choose("longitudinal", kLongitudinalNames, Longitudinal::kTraffic);
+    lp.reaction_s = op.InRange("reaction_s", 0.0, 3.0, lp.reaction_s);
+    lp.time_headway_s = op.InRange("time_headway_s", 0.0, 10.0, lp.time_headway_s);
+    lp.jam_distance_m = op.InRange("jam_distance_m", 0.0, 20.0, lp.jam_distance_m);
+    lp.max_accel_mps2 = op.InRange("max_accel_mps2", 0.05, 10.0, lp.max_accel_mps2);
+    lp.comfort_decel_mps2 = op.InRange("comfort_decel_mps2", 0.05, 10.0, lp.comfort_decel_mps2);
+    lp.max_decel_mps2 = op.InRange("max_decel_mps2", lp.comfort_decel_mps2, 15.0, lp.max_decel_mps2);
+    lp.stop_line_jam_m = op.InRange("stop_line_jam_m", 0.0, 20.0, lp.stop_line_jam_m);
+    lp.critical_gap_s = op.InRange("critical_gap_s", 0.0, 20.0, lp.critical_gap_s);
+    const double margin = op.InRange("corridor_margin_m", 0.0, 3.0, 0.3);
+    sc.perception_range_m = op.InRange("perception_range_m", 10.0, 500.0, 80.0);
+    sc.longitudinal.corridor.range_m = sc.perception_range_m;
+    sc.longitudinal.corridor_margin_m = margin;
   }
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");

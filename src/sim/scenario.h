@@ -14,6 +14,7 @@
 #include "common/choices.h"
 #include "teleop/delay.h"
 #include "teleop/srpt_defaults.h"
+#include "teleop/traffic_operator.h"
 
 namespace teleopsim::sim {
 
@@ -102,6 +103,11 @@ struct Scenario {
   LinkConfig link;
   // Operators and vehicle controller
   double stanley_k = 0.7;
+  // The operator's longitudinal law and its parameters (operator.*; teleop/traffic_operator.h).
+  // Default: traffic; the paper track sets cruise so that its conditions stay the paper's.
+  teleop::TrafficOperatorParams longitudinal{.law = Longitudinal::kTraffic};
+  double perception_range_m = 80.0;  // the camera's range: road users, signal, yield junction
+  bool signal_priority = false;      // sumo.signal_priority: pre-empt signals for the ego
   double srpt_horizon_s = 1.0;
   double srpt_pose_timeout_s = 1.0;
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as

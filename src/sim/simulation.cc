@@ -33,6 +33,8 @@ sumo::SumoBridge::Config SumoConfigFor(const World& world, double v_ref_mps, con
   bc.cg_to_front_bumper_m = vp.cg_to_front_bumper_m;
   bc.ego_max_speed_mps = std::max(30.0, 2 * v_ref_mps);
   bc.warmup_s = sc.sumo_warmup_s;
+  bc.ego_signal_priority = sc.signal_priority;
+  bc.perception.range_m = sc.perception_range_m;
   if (options.gui) {
     bc.use_traci = true;
     bc.traci_binary = "sumo-gui";
@@ -82,6 +84,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   blocks.length_m = vp.length_m;
   blocks.width_m = vp.width_m;
   blocks.cg_to_front_bumper_m = vp.cg_to_front_bumper_m;
+  blocks.corridor = sc.longitudinal.corridor;
+  blocks.corridor.half_width_m = 0.5 * vp.width_m + sc.longitudinal.corridor_margin_m;
 
   LoopLimits limits;
   limits.start_s = world.start_s;
@@ -94,6 +98,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   LoopOptions lo;
   lo.progress = options.progress;
   lo.label = ModeName(mode);
+  if (options.record_views) lo.view_period = 100'000;  // 10 Hz
   LoopRecord rec = RunLoop(blocks, diagram.schedule, limits, lo);
 
   res.outcome = rec.outcome;
@@ -103,6 +108,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   res.trajectory = std::move(rec.trajectory);
   res.events = std::move(rec.events);
   res.traffic = std::move(rec.traffic);
+  res.views = std::move(rec.views);
   res.time = rec.time;
   // Packets that entered the link (not lost in an outage) and packets delivered.
   res.frames_sent = diagram.downlink->Sent() - diagram.downlink->Dropped();

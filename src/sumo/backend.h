@@ -69,6 +69,21 @@ class Backend : public TrafficLightApi {
   virtual std::vector<std::string> VehicleRoute(const std::string& id) = 0;
   virtual std::string VehicleRoad(const std::string& id) = 0;
   virtual void SetVehicleRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
+  // Perception (what the ego's camera shows; sumo/perception.h).
+  virtual std::vector<libsumo::TraCINextTLSData> VehicleNextTLS(const std::string& id) = 0;
+  virtual double VehicleLanePosition(const std::string& id) = 0;
+  virtual std::vector<std::string> LaneVehicleIDs(const std::string& lane) = 0;
+  virtual double LaneLength(const std::string& lane) = 0;
+  // Incoming lanes whose links have right of way over the connection from -> to.
+  virtual std::vector<std::string> LaneFoes(const std::string& from, const std::string& to) = 0;
+  // Junction-internal lanes crossing the internal lane `lane`.
+  virtual std::vector<std::string> LaneInternalFoes(const std::string& lane) = 0;
+  virtual std::vector<std::string> PersonIDs() = 0;
+  virtual std::pair<double, double> PersonPosition(const std::string& id) = 0;
+  virtual double PersonAngle(const std::string& id) = 0;
+  virtual double PersonSpeed(const std::string& id) = 0;
+  virtual double PersonLength(const std::string& id) = 0;
+  virtual double PersonWidth(const std::string& id) = 0;
 };
 
 // libsumo in this process.

@@ -78,6 +78,29 @@ class BACKEND_CLASS final : public teleopsim::sumo::Backend {
   void SetVehicleRoute(const std::string& id, const std::vector<std::string>& edges) override {
     api::Vehicle::setRoute(id, edges);
   }
+  std::vector<libsumo::TraCINextTLSData> VehicleNextTLS(const std::string& id) override {
+    return api::Vehicle::getNextTLS(id);
+  }
+  double VehicleLanePosition(const std::string& id) override { return api::Vehicle::getLanePosition(id); }
+  std::vector<std::string> LaneVehicleIDs(const std::string& lane) override {
+    return api::Lane::getLastStepVehicleIDs(lane);
+  }
+  double LaneLength(const std::string& lane) override { return api::Lane::getLength(lane); }
+  std::vector<std::string> LaneFoes(const std::string& from, const std::string& to) override {
+    return api::Lane::getFoes(from, to);
+  }
+  std::vector<std::string> LaneInternalFoes(const std::string& lane) override {
+    return api::Lane::getInternalFoes(lane);
+  }
+  std::vector<std::string> PersonIDs() override { return api::Person::getIDList(); }
+  std::pair<double, double> PersonPosition(const std::string& id) override {
+    const libsumo::TraCIPosition p = api::Person::getPosition(id);
+    return {p.x, p.y};
+  }
+  double PersonAngle(const std::string& id) override { return api::Person::getAngle(id); }
+  double PersonSpeed(const std::string& id) override { return api::Person::getSpeed(id); }
+  double PersonLength(const std::string& id) override { return api::Person::getLength(id); }
+  double PersonWidth(const std::string& id) override { return api::Person::getWidth(id); }
   BACKEND_EXTRA
 };
 

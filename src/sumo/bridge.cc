@@ -46,6 +46,7 @@ void SumoBridge::Config::Validate() const {
   require(end_of_route_margin_m >= 1.0, "end_of_route_margin_m", "must be >= 1 m");
   require(off_route_distance_m > 0, "off_route_distance_m", "must be > 0");
   require(warmup_s >= 0, "warmup_s", "must be >= 0");
+  require(perception.range_m > 0 && perception.foe_range_m > 0, "perception", "ranges must be > 0");
   require(signal_priority_distance_m >= 0 && signal_yellow_s >= 0 && signal_all_red_s >= 0, "signal priority",
           "distances and times must be >= 0");
 }
@@ -80,6 +81,7 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     signal_config.all_red_s = config_.signal_all_red_s;
     signal_config.ego_length_m = config_.ego_length_m;
     signals_.emplace(signal_config, api, config_.route_edges, centre_line_);
+    perception_.emplace(config_.perception, api, centre_line_, config_.ego_id);
     // Warm-up without the ego, so the background traffic is in its steady state when the run
     // begins; then wait (at most kMaxExtraWait) until no background vehicle is near the ego's
     // start, so inserting the ego does not place it on top of one.
@@ -117,11 +119,13 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     ego_front_s_ = pr.s;
   } catch (const InputError&) {
     api_ = nullptr;
+    perception_.reset();
     signals_.reset();
     session_.reset();
     throw;
   } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
     api_ = nullptr;
+    perception_.reset();
     signals_.reset();
     session_.reset();
     throw InputError(file, "", std::string("SUMO rejected the ego: ") + e.what());
@@ -129,6 +133,7 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   if (MoveEgo(ego_cg) != EgoStatus::kOk || Step() != EgoStatus::kOk) {
     const std::string why = last_error_;
     api_ = nullptr;
+    perception_.reset();
     signals_.reset();
     session_.reset();
     throw InputError(file, "start", "the ego could not be placed at its start pose: " + why);
@@ -175,6 +180,7 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
     return status_;
   }
   ego_front_s_ = pr.s;
+  ego_cg_ = ego_cg;
   if (ego_front_s_ >= centre_line_.Length() - config_.end_of_route_margin_m) {
     EnterRemoved(EgoStatus::kEgoEndOfRoute, "ego reached the end of its route");
     return status_;
@@ -221,6 +227,7 @@ EgoStatus SumoBridge::Step() {
       }
     }
     ReadVehicles();
+    if (ego_in_sumo_) street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);
   } catch (const std::exception& e) {
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO call failed after a step: ") + e.what());
   }

@@ -60,6 +60,7 @@
 #include "src/sumo/footprint.h"
 #include "src/sumo/frames.h"
 #include "src/sumo/network.h"
+#include "src/sumo/perception.h"
 #include "src/sumo/signal_preemption.h"
 #include "src/sumo/traffic.h"
 
@@ -94,9 +95,12 @@ class SumoBridge final : public Traffic {
     // state; the urban demand needs ~3 min), then until no vehicle is within 3 m of the ego's
     // start footprint (at most 60 s more). Time() then starts at the warm-up's end.
     double warmup_s = 0.0;
-    bool ego_signal_priority = true;
+    // Signal pre-emption for the ego (off by default: the operator stops for red; the
+    // scenario key sumo.signal_priority turns it on).
+    bool ego_signal_priority = false;
     double signal_priority_distance_m = 60.0;
     double signal_yellow_s = 3.0, signal_all_red_s = 1.0;
+    StreetPerception::Config perception;  // what the ego sees (sumo/perception.h)
     // Optional live view: run SUMO as a separate process through libtraci (same calls,
     // sumo/backend.h) instead of libsumo in-process. traci_binary "sumo-gui" shows the run
     // (started and closed automatically); "sumo" runs headless over TraCI. Default libsumo.
@@ -132,6 +136,8 @@ class SumoBridge final : public Traffic {
   const std::vector<BackgroundVehicle>& Vehicles() const override { return vehicles_; }
   // Ids of background vehicles whose footprint overlaps `ego` (sumo/footprint.h).
   std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const override;
+  const teleop::StreetView& Street() const override { return street_; }
+  const StreetPerception* Perception() const { return perception_ ? &*perception_ : nullptr; }
   // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
   double EgoFrontS() const { return ego_front_s_; }
   const RouteCentreLine& CentreLine() const { return centre_line_; }
@@ -150,7 +156,10 @@ class SumoBridge final : public Traffic {
   std::unique_ptr<SumoSession> session_;
   Backend* api_ = nullptr;  // session_'s backend
   RouteCentreLine centre_line_;
-  std::optional<SignalPreemption> signals_;  // from Start on; uses session_'s backend
+  std::optional<SignalPreemption> signals_;     // from Start on; uses session_'s backend
+  std::optional<StreetPerception> perception_;  // from Start on; uses session_'s backend
+  teleop::StreetView street_;
+  PlanarPose ego_cg_;  // the last pose given to MoveEgo
   std::vector<BackgroundVehicle> vehicles_;
   std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once
   bool sim_failed_ = false;

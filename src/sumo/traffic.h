@@ -4,7 +4,9 @@
 //
 //   Input  (per traffic step): the ego's CG pose from the plant, MoveEgo(pose), then Step().
 //   Output (after each step):  the ego's status, the background vehicles at the step's time
-//                              (footprints, speeds), the ids of those overlapping a footprint.
+//                              (footprints, speeds), the ids of those overlapping a footprint,
+//                              and the street as the ego's camera sees it (Street(): road users
+//                              near the ego, the next signal, the next minor link's foes).
 // Once MoveEgo or Step returns anything but kOk the ego is out of the simulation for good
 // (sticky), and the loop ends the run.
 #include <string>
@@ -12,6 +14,7 @@
 
 #include "src/sumo/footprint.h"
 #include "src/sumo/frames.h"
+#include "teleop/street.h"
 
 namespace teleopsim::sumo {
 
@@ -39,6 +42,8 @@ class Traffic {
   virtual const std::vector<BackgroundVehicle>& Vehicles() const = 0;
   // Ids of background vehicles whose footprint overlaps `ego` (sumo/footprint.h).
   virtual std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const = 0;
+  // The street around the ego after the last Step() (sumo/perception.h).
+  virtual const teleop::StreetView& Street() const = 0;
   // Why the ego left the simulation ("" if it did not or no reason is known).
   virtual const std::string& LastError() const = 0;
 };

@@ -52,6 +52,8 @@ class ScriptedTraffic final : public sumo::Traffic {
     return ids;
   }
   const std::string& LastError() const override { return error_; }
+  const teleop::StreetView& Street() const override { return street; }
+  teleop::StreetView street;  // scripted: what the frames carry
 
  private:
   sumo::EgoStatus Fail(sumo::EgoStatus s, const std::string& why) {

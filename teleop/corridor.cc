@@ -1,0 +1,43 @@
+#include "teleop/corridor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace teleopsim::teleop {
+
+std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego_cg_s, double cg_to_front_m,
+                                           const std::vector<RoadUser>& users, const CorridorConfig& config) {
+  std::optional<PathLeader> best;
+  const PathSample ego = path.At(ego_cg_s);
+  const double front_s = ego_cg_s + cg_to_front_m;
+  for (const RoadUser& u : users) {
+    const double d = std::hypot(u.x - ego.x, u.y - ego.y);
+    if (d > config.range_m + cg_to_front_m + u.length_m) continue;
+    const double hint = ego_cg_s + d;
+    const double window = std::max(15.0, 0.5 * d + u.length_m);
+    const PathProjection c = path.Project(Eigen::Vector2d(u.x, u.y), hint, window);
+    const double reach = 0.5 * std::hypot(u.length_m, u.width_m);
+    if (std::abs(c.lateral) - reach > config.half_width_m) continue;
+    if (c.s + reach < front_s - 0.5) continue;  // wholly behind the front bumper
+    const double ch = std::cos(u.yaw), sh = std::sin(u.yaw);
+    double lat_min = 1e300, lat_max = -1e300, s_min = 1e300;
+    for (int i = 0; i < 4; ++i) {
+      const double fx = (i & 1 ? 0.5 : -0.5) * u.length_m, fy = (i & 2 ? 0.5 : -0.5) * u.width_m;
+      const Eigen::Vector2d p(u.x + ch * fx - sh * fy, u.y + sh * fx + ch * fy);
+      const PathProjection q = path.Project(p, c.s, u.length_m + 5.0);
+      lat_min = std::min(lat_min, q.lateral);
+      lat_max = std::max(lat_max, q.lateral);
+      s_min = std::min(s_min, q.s);
+    }
+    if (lat_max < -config.half_width_m || lat_min > config.half_width_m) continue;
+    if (s_min < front_s - 0.5) continue;
+    const double gap = s_min - front_s;
+    if (gap > config.range_m) continue;
+    if (best && best->gap_m <= gap) continue;
+    const double heading = path.At(s_min).heading;
+    best = PathLeader{u.id, gap, u.speed_mps * std::cos(u.yaw - heading), s_min};
+  }
+  return best;
+}
+
+}  // namespace teleopsim::teleop

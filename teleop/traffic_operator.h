@@ -1,0 +1,104 @@
+#pragma once
+// LongitudinalOperator: the speed the operator commands, from what the station shows it
+// (docs/operators.md, "Driving in traffic"). Two laws, chosen by the scenario
+// (operator.longitudinal):
+//
+//   cruise   v_cmd = V_ref, always (the paper's operator; the paper track keeps it).
+//   traffic  the Intelligent Driver Model (Treiber, Hennecke & Helbing, Phys. Rev. E 62, 1805,
+//            2000) against the nearest of these obstacles, each a gap s ahead of the front
+//            bumper with a speed v_l along the path:
+//              - the leader in the path corridor (teleop/corridor.h), jam distance s0;
+//              - the stop line of a red signal (state r or u) at distance d >= 0, v_l = 0,
+//                jam distance s0_stop;
+//              - the stop line of an amber signal if the car can stop comfortably,
+//                v^2 / (2 b) <= d; the decision is taken when the amber first shows and
+//                kept while it lasts;
+//              - the stop line of a minor link (no priority: YieldAhead) while a foe
+//                conflicts: it is in the junction, within foe_near_m of it, or reaches it
+//                within the critical gap t_c (distance / speed < t_c).
+//            a_free = a [1 - (v / v0)^delta],
+//            a_k    = a [1 - (v / v0)^delta - (s*_k / s_k)^2],
+//            s*_k   = s0_k + max(0, v T + v (v - v_l) / (2 sqrt(a b))),
+//            a_IDM  = min(a_free, min_k a_k), clamped to [-max_decel, a];
+//            hold: seen at rest (v < hold_speed) within s0_k + hold_gap of an obstacle that
+//            stands (v_l < hold_speed), a_k = -max_decel (the IDM alone creeps up to it);
+//            v the ego speed as the station sees it (the frame's, or the Smith prediction's).
+//            Reaction time T_r: the acceleration decided at t is applied from t + T_r on
+//            (a FIFO of decisions); v_cmd integrates it over the command period,
+//            v_cmd <- clamp(v_cmd + a_IDM(t - T_r) dt, 0, v0), v_cmd(0) = the start speed.
+// Parameters (TrafficOperatorParams) and their sources are in docs/operators.md.
+#include <deque>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "common/choices.h"
+#include "common/sim_time.h"
+#include "teleop/corridor.h"
+#include "teleop/path.h"
+#include "teleop/street.h"
+
+namespace teleopsim::teleop {
+
+struct TrafficOperatorParams {
+  Longitudinal law = Longitudinal::kCruise;
+  // IDM, Treiber, Hennecke & Helbing 2000, Table 1 (v0 is the scenario's V_ref).
+  double time_headway_s = 1.6;       // T
+  double jam_distance_m = 2.0;       // s0 (to a leader)
+  double max_accel_mps2 = 0.73;      // a
+  double comfort_decel_mps2 = 1.67;  // b
+  double delta = 4.0;
+  double stop_line_jam_m = 1.0;  // s0 to a stop line: the car stops about 1 m before it
+  double max_decel_mps2 = 8.0;   // the operator's emergency braking (full pedal)
+  // Hold at rest: seen at rest (v < hold_speed) within s0 + hold_gap of a standing obstacle
+  // (a stopped leader, a stop line it stops for), the operator commands -max_decel.
+  double hold_speed_mps = 0.3, hold_gap_m = 3.0;
+  double reaction_s = 0.7;       // T_r (Green 2000: expected-event brake reaction)
+  // Gap acceptance at minor links: HCM 2010 base critical headway, minor-street through
+  // movement across a two-lane major street.
+  double critical_gap_s = 6.5;
+  double foe_near_m = 10.0;
+  double corridor_margin_m = 0.3;  // corridor half width = ego half width + this
+  CorridorConfig corridor;         // half_width_m set by the mode factory from the ego's width
+  void Validate() const;           // throws InputError("operator", field, ...)
+};
+
+// Why the operator commands what it commands (diagnostics and tests).
+enum class LongitudinalReason { kCruise, kFree, kLeader, kRed, kAmber, kYield };
+const char* ReasonName(LongitudinalReason r);
+
+class LongitudinalOperator {
+ public:
+  LongitudinalOperator(const ReferencePath* path, TrafficOperatorParams params, double v0_mps,
+                       double cg_to_front_m, double command_period_s);
+
+  // The commanded speed at a command instant, from the station's estimate of the ego (CG
+  // position, speed) and the street in the same instant.
+  double Command(SimTime now, double x, double y, double speed_mps, const StreetView& street);
+
+  double v_cmd() const { return v_cmd_; }
+  LongitudinalReason reason() const { return reason_; }
+  const std::optional<PathLeader>& leader() const { return leader_; }
+  // IDM acceleration for gap s to an obstacle at speed v_l, jam distance s0 (exposed for tests).
+  double IdmAccel(double v, double s, double v_l, double s0) const;
+
+ private:
+  const ReferencePath* path_;
+  TrafficOperatorParams p_;
+  double v0_, cg_to_front_, dt_;
+  double v_cmd_;
+  double s_hint_ = std::numeric_limits<double>::quiet_NaN();
+  struct Decision {
+    SimTime t;
+    double accel;
+    LongitudinalReason reason;
+  };
+  std::deque<Decision> decisions_;
+  double applied_accel_ = 0;
+  LongitudinalReason reason_ = LongitudinalReason::kCruise;
+  std::optional<PathLeader> leader_;
+  std::string amber_tls_;  // the amber being decided on
+  bool amber_stop_ = false;
+};
+
+}  // namespace teleopsim::teleop
