@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Traffic of the unsignalised crossing (docs/networks.md, section 4), hand-written,
+     deterministic (fixed-period flows, sigma 0, speedFactor 1). The ego is NOT in this file:
+     the bridge adds it (src/sumo/bridge.h) on the minor road, route SC CN.
+     Major road, straight through C, at 50 km/h:
+       major_eb (WC CE, eastbound, the lane nearer the ego's stop line): 500 veh/h, period 7.2 s;
+       major_wb (EC CW, westbound, the far lane): 450 veh/h, period 8 s.
+     The two periods differ, so the gaps at the crossing change from one vehicle to the next
+     (the pattern repeats every 72 s): some gaps are too short to cross, some long.
+     Nothing on the minor road but the ego. -->
+<routes>
+    <vType id="bg_car" vClass="passenger" length="4.5" width="1.8" minGap="2.5"
+           maxSpeed="13.89" speedFactor="1" accel="2.6" decel="4.5" sigma="0"
+           color="0.2,0.4,0.9"/>
+
+    <route id="eastbound" edges="WC CE"/>
+    <route id="westbound" edges="EC CW"/>
+
+    <flow id="major_eb" type="bg_car" route="eastbound" begin="0" end="3600" period="7.2"
+          departLane="0" departPos="base" departSpeed="max"/>
+    <flow id="major_wb" type="bg_car" route="westbound" begin="0" end="3600" period="8"
+          departLane="0" departPos="base" departSpeed="max"/>
+</routes>
