@@ -12,6 +12,7 @@ teleopsim_library(teleopsim_sumo
     sumo/footprint.cc
     sumo/frames.cc
     sumo/network.cc
+    sumo/scripted_events.cc
     sumo/session.cc
     sumo/signal_preemption.cc
   DEPS teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)

@@ -1,5 +1,6 @@
 #include "src/sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -76,6 +77,44 @@ Maneuver ParseManeuver(const YamlReader& r) {
   }
   m.begin_m = r.InRange("begin_m", 0.0, 1e5, 0.0);
   return m;
+}
+
+// sumo.scripted_events: in at_s order; a vehicle id that no demand file defines is an error
+// here (a misspelt id would otherwise only warn when the event is due); a release needs an
+// earlier brake of the same vehicle.
+std::vector<sumo::ScriptedEvent> ParseScriptedEvents(const YamlReader& sumo_node,
+                                                     const std::vector<std::string>& demand_files) {
+  std::vector<sumo::ScriptedEvent> out;
+  for (const auto& r : sumo_node.List("scripted_events")) {
+    sumo::ScriptedEvent e;
+    e.vehicle = r.String("vehicle");
+    if (e.vehicle.empty()) r.Fail("vehicle", "must not be empty");
+    if (!sumo::DemandDefinesVehicle(demand_files, e.vehicle))
+      r.Fail("vehicle", "no <vehicle>, <trip> or <flow> in sumo.demand defines a vehicle '" + e.vehicle +
+                            "' (flow vehicles are FLOW.0, FLOW.1, ...)");
+    e.at_s = r.InRange("at_s", 0.0, 1e6);
+    if (!out.empty() && e.at_s < out.back().at_s)
+      r.Fail("at_s", "events must be in at_s order (the previous one is at " +
+                         std::to_string(out.back().at_s) + " s)");
+    if (!r.Has("action")) r.Fail("action", "missing required field");
+    const std::string action = r.Enum("action", {"brake", "release"}, "");
+    if (action == "brake") {
+      r.AllowOnly({"vehicle", "at_s", "action", "decel_mps2", "to_speed_mps"});
+      e.action = sumo::ScriptedEvent::Action::kBrake;
+      // Up to 12 m/s^2 (1.2 g): beyond what tyres on a dry road give, so any real brake fits.
+      e.decel_mps2 = r.InRange("decel_mps2", 0.0, 12.0, std::nullopt, /*lo_open=*/true);
+      e.to_speed_mps = r.InRange("to_speed_mps", 0.0, 70.0, 0.0);
+    } else {
+      r.AllowOnly({"vehicle", "at_s", "action"});
+      e.action = sumo::ScriptedEvent::Action::kRelease;
+      const bool braked = std::any_of(out.begin(), out.end(), [&](const sumo::ScriptedEvent& b) {
+        return b.vehicle == e.vehicle && b.action == sumo::ScriptedEvent::Action::kBrake;
+      });
+      if (!braked) r.Fail("action", "release of '" + e.vehicle + "' needs an earlier brake of that vehicle");
+    }
+    out.push_back(e);
+  }
+  return out;
 }
 
 std::vector<Eigen::Vector2d> ParsePolygon(const YamlReader& r, const std::string& key) {
@@ -167,7 +206,7 @@ Scenario LoadScenario(const std::string& path) {
   sc.seed = root.UInt64("seed", 1);
 
   const YamlReader sumo = root.Child("sumo");
-  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options"});
+  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options", "scripted_events"});
   sc.net_file = RequireFile(sumo, "net");
   if (sumo.Has("demand")) {
     const auto files = sumo.Strings("demand");
@@ -185,6 +224,7 @@ Scenario LoadScenario(const std::string& path) {
   if (std::abs(ticks - std::round(ticks)) > 1e-9) sumo.Fail("step_s", "must be a multiple of 0.001 s");
   sc.sumo_warmup_s = sumo.InRange("warmup_s", 0.0, 3600.0, 0.0);
   if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
+  if (sumo.Has("scripted_events")) sc.scripted_events = ParseScriptedEvents(sumo, sc.demand_files);
 
   const YamlReader ego = root.Child("ego");
   ego.AllowOnly({"vehicle", "controller_model", "route", "start_m", "end_m", "reference"});

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/choices.h"
+#include "src/sumo/scripted_events.h"
 #include "teleop/delay.h"
 #include "teleop/srpt_defaults.h"
 
@@ -80,6 +81,8 @@ struct Scenario {
   double sumo_step_s = 0.02;
   double sumo_warmup_s = 0.0;  // SUMO runs this long without the ego first (fills the network)
   std::vector<std::string> sumo_options;
+  // Actions on named background vehicles at run times (sumo/scripted_events.h), in at_s order.
+  std::vector<sumo::ScriptedEvent> scripted_events;
   // Ego
   std::string vehicle_file;
   // The single-track model of the station's Smith predictor and of the SRPT NMPC: a file

@@ -33,6 +33,7 @@ sumo::SumoBridge::Config SumoConfigFor(const World& world, double v_ref_mps, con
   bc.cg_to_front_bumper_m = vp.cg_to_front_bumper_m;
   bc.ego_max_speed_mps = std::max(30.0, 2 * v_ref_mps);
   bc.warmup_s = sc.sumo_warmup_s;
+  bc.scripted_events = sc.scripted_events;
   if (options.gui) {
     bc.use_traci = true;
     bc.traci_binary = "sumo-gui";

@@ -69,6 +69,15 @@ class Backend : public TrafficLightApi {
   virtual std::vector<std::string> VehicleRoute(const std::string& id) = 0;
   virtual std::string VehicleRoad(const std::string& id) = 0;
   virtual void SetVehicleRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
+  // Scripted events (sumo/scripted_events.h): a background vehicle's deceleration limits
+  // [m/s^2] (its vType's decel / emergencyDecel; setting one gives the vehicle its own type
+  // copy), and Vehicle::setSpeed: a speed SUMO drives towards within the decel / accel limits
+  // and then holds, or -1 to hand the speed back to SUMO's car following.
+  virtual double VehicleDecel(const std::string& id) = 0;
+  virtual double VehicleEmergencyDecel(const std::string& id) = 0;
+  virtual void SetVehicleDecel(const std::string& id, double decel_mps2) = 0;
+  virtual void SetVehicleEmergencyDecel(const std::string& id, double decel_mps2) = 0;
+  virtual void SetVehicleSpeed(const std::string& id, double speed_mps) = 0;
 };
 
 // libsumo in this process.

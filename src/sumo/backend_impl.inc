@@ -78,6 +78,12 @@ class BACKEND_CLASS final : public teleopsim::sumo::Backend {
   void SetVehicleRoute(const std::string& id, const std::vector<std::string>& edges) override {
     api::Vehicle::setRoute(id, edges);
   }
+  // Scripted events
+  double VehicleDecel(const std::string& id) override { return api::Vehicle::getDecel(id); }
+  double VehicleEmergencyDecel(const std::string& id) override { return api::Vehicle::getEmergencyDecel(id); }
+  void SetVehicleDecel(const std::string& id, double d) override { api::Vehicle::setDecel(id, d); }
+  void SetVehicleEmergencyDecel(const std::string& id, double d) override { api::Vehicle::setEmergencyDecel(id, d); }
+  void SetVehicleSpeed(const std::string& id, double v) override { api::Vehicle::setSpeed(id, v); }
   BACKEND_EXTRA
 };
 

@@ -200,6 +200,7 @@ EgoStatus SumoBridge::Step() {
     return status_;
   }
   try {
+    scripted_.Update(*api_, api_->Time());  // scripted traffic events due after this step
     if (ego_in_sumo_) {
       for (const std::string& id : api_->ArrivedIDs()) {
         if (id == config_.ego_id) {

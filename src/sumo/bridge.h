@@ -60,6 +60,7 @@
 #include "src/sumo/footprint.h"
 #include "src/sumo/frames.h"
 #include "src/sumo/network.h"
+#include "src/sumo/scripted_events.h"
 #include "src/sumo/signal_preemption.h"
 #include "src/sumo/traffic.h"
 
@@ -102,6 +103,9 @@ class SumoBridge final : public Traffic {
     // (started and closed automatically); "sumo" runs headless over TraCI. Default libsumo.
     bool use_traci = false;
     std::string traci_binary = "sumo-gui";
+    // Actions on named background vehicles at stated run times, applied once per Step()
+    // (sumo/scripted_events.h; scenario key sumo.scripted_events).
+    std::vector<ScriptedEvent> scripted_events;
     // Throws InputError(source_file or net_file, field, ...) on a bad value.
     void Validate() const;
   };
@@ -147,6 +151,10 @@ class SumoBridge final : public Traffic {
   };
 
   Config config_;
+  // Declared after config_, so it is built from it (sumo/scripted_events.h).
+  ScriptedEvents scripted_{config_.scripted_events,
+                           config_.source_file.empty() ? config_.net_file : config_.source_file,
+                           config_.step_s};
   std::unique_ptr<SumoSession> session_;
   Backend* api_ = nullptr;  // session_'s backend
   RouteCentreLine centre_line_;

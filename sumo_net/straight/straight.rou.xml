@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Traffic of the straight road (docs/networks.md, section 3), hand-written, deterministic
-     (sigma 0, speedFactor 1, fixed departures). The ego is NOT in this file: the bridge adds
+     (sigma 0, speedFactor 1 with speedDev 0, fixed departures). The ego is NOT in this file: the bridge adds
      it (src/sumo/bridge.h).
      - lead: the braking target of scenarios/lead_brake.yaml. It departs at t = 0 in the
        eastbound lane with its front bumper at 28.8 m, i.e. its rear 17.0 m ahead of the ego's
@@ -10,10 +10,10 @@
      - oncoming: a light westbound flow (200 veh/h) in the other lane, never in the ego's. -->
 <routes>
     <vType id="lead_car" vClass="passenger" length="4.5" width="1.8" minGap="2.5"
-           maxSpeed="8.333" speedFactor="1" accel="2.6" decel="4.5" emergencyDecel="9"
+           maxSpeed="8.333" speedFactor="1" speedDev="0" accel="2.6" decel="4.5" emergencyDecel="9"
            sigma="0" color="0.9,0.1,0.1"/>
     <vType id="bg_car" vClass="passenger" length="4.5" width="1.8" minGap="2.5"
-           maxSpeed="13.89" speedFactor="1" accel="2.6" decel="4.5" sigma="0"
+           maxSpeed="13.89" speedFactor="1" speedDev="0" accel="2.6" decel="4.5" sigma="0"
            color="0.2,0.4,0.9"/>
 
     <route id="eastbound" edges="s_east"/>

@@ -1,16 +1,22 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Traffic of the unsignalised crossing (docs/networks.md, section 4), hand-written,
-     deterministic (fixed-period flows, sigma 0, speedFactor 1). The ego is NOT in this file:
+     deterministic (fixed-period flows, sigma 0, speedFactor 1 with speedDev 0). The ego is NOT in this file:
      the bridge adds it (src/sumo/bridge.h) on the minor road, route SC CN.
      Major road, straight through C, at 50 km/h:
        major_eb (WC CE, eastbound, the lane nearer the ego's stop line): 500 veh/h, period 7.2 s;
        major_wb (EC CW, westbound, the far lane): 450 veh/h, period 8 s.
      The two periods differ, so the gaps at the crossing change from one vehicle to the next
      (the pattern repeats every 72 s): some gaps are too short to cross, some long.
-     Nothing on the minor road but the ego. -->
+     Nothing on the minor road but the ego.
+     jmIgnoreJunctionFoeProb = 1: the major-road drivers do not brake for a vehicle that has
+     already entered the junction from the minor road. Without it SUMO's major vehicles
+     emergency-brake (9 m/s^2) for an ego that crosses without yielding and stop short of it,
+     so the ego's failure to yield would not show as a collision (measured: major_eb.8 stopped
+     3.5 m short of an ego that ignored it). With it, not yielding is a collision, as not
+     braking is in scenarios/lead_brake.yaml. -->
 <routes>
     <vType id="bg_car" vClass="passenger" length="4.5" width="1.8" minGap="2.5"
-           maxSpeed="13.89" speedFactor="1" accel="2.6" decel="4.5" sigma="0"
+           maxSpeed="13.89" speedFactor="1" speedDev="0" accel="2.6" decel="4.5" sigma="0" jmIgnoreJunctionFoeProb="1"
            color="0.2,0.4,0.9"/>
 
     <route id="eastbound" edges="WC CE"/>
