@@ -137,5 +137,85 @@ TEST(Scenario, StepMustBeWholeTicks) {
   ExpectError(y, "sumo.step_s: must be a multiple of 0.001 s");
 }
 
+// sumo.scripted_events (src/sumo/scripted_events.h): the shipped lead_brake scenario, and a
+// base on the straight net whose demand defines `lead` and the flow `oncoming`.
+TEST(Scenario, ShippedLeadBrakeHasItsScriptedBrake) {
+  const Scenario sc = LoadScenario(kSrc + "/scenarios/lead_brake.yaml");
+  ASSERT_EQ(sc.scripted_events.size(), 2u);
+  const sumo::ScriptedEvent& b = sc.scripted_events[0];
+  EXPECT_EQ(b.vehicle, "lead");
+  EXPECT_EQ(b.action, sumo::ScriptedEvent::Action::kBrake);
+  EXPECT_DOUBLE_EQ(b.at_s, 20.0);
+  EXPECT_DOUBLE_EQ(b.decel_mps2, 6.0);  // CCRb's harder lead deceleration
+  EXPECT_DOUBLE_EQ(b.to_speed_mps, 0.0);
+  EXPECT_EQ(sc.scripted_events[1].action, sumo::ScriptedEvent::Action::kRelease);
+  EXPECT_DOUBLE_EQ(sc.scripted_events[1].at_s, 25.0);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kNoDelay), 30.0);
+  EXPECT_FALSE(sc.stop_on_collision);
+  // No scripted events unless the scenario lists them.
+  EXPECT_TRUE(LoadScenario(kSrc + "/scenarios/yield.yaml").scripted_events.empty());
+}
+
+std::string StraightWith(const std::string& events) {
+  return "name: t\n"
+         "sumo:\n  net: " +
+         kSrc + "/sumo_net/straight/straight.net.xml\n  demand: [" + kSrc +
+         "/sumo_net/straight/straight.rou.xml]\n  scripted_events:\n" + events + "ego:\n  vehicle: " + kSrc +
+         "/vehicle/params/small_fwd_car.yaml\n"
+         "  route: {edges: [s_east], lane: 0}\n";
+}
+
+TEST(Scenario, ScriptedEventsParse) {
+  const Scenario sc = LoadScenario(Write(
+      StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel_mps2: 2}\n"  // to_speed_mps: 0
+                   "    - {vehicle: oncoming.4, at_s: 3, action: brake, decel_mps2: 2.5, to_speed_mps: 4}\n"
+                   "    - {vehicle: lead, at_s: 9.5, action: release}\n")));
+  ASSERT_EQ(sc.scripted_events.size(), 3u);
+  EXPECT_DOUBLE_EQ(sc.scripted_events[0].to_speed_mps, 0.0);
+  EXPECT_EQ(sc.scripted_events[1].vehicle, "oncoming.4");  // flow vehicle FLOW.N
+  EXPECT_DOUBLE_EQ(sc.scripted_events[1].to_speed_mps, 4.0);
+  EXPECT_EQ(sc.scripted_events[2].action, sumo::ScriptedEvent::Action::kRelease);
+}
+
+TEST(Scenario, ScriptedEventsRejectBadInputNamingTheField) {
+  const std::string f = "sumo.scripted_events[0].";
+  // A vehicle no demand file defines fails at load (not a warning at t = at_s).
+  ExpectError(StraightWith("    - {vehicle: leed, at_s: 3, action: brake, decel_mps2: 2}\n"),
+              f + "vehicle: no <vehicle>, <trip> or <flow> in sumo.demand defines a vehicle 'leed'");
+  ExpectError(StraightWith("    - {vehicle: oncoming, at_s: 3, action: brake, decel_mps2: 2}\n"),
+              f + "vehicle");  // the flow id itself is no vehicle id
+  ExpectError(StraightWith("    - {vehicle: oncoming.x, at_s: 3, action: brake, decel_mps2: 2}\n"),
+              f + "vehicle");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: -1, action: brake, decel_mps2: 2}\n"),
+              f + "at_s: must be in");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, decel_mps2: 2}\n"),
+              f + "action: missing required field");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: swerve}\n"),
+              f + "action: 'swerve' is not one of: brake, release");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: brake}\n"),
+              f + "decel_mps2: missing required field");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel_mps2: 0}\n"),
+              f + "decel_mps2: must be in (0, 12]");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel_mps2: 20}\n"),
+              f + "decel_mps2: must be in (0, 12]");
+  ExpectError(
+      StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel_mps2: 2, to_speed_mps: -1}\n"),
+      f + "to_speed_mps: must be in");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel: 2}\n"),
+              f + "decel: unknown field");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: release}\n"),
+              f + "action: release of 'lead' needs an earlier brake");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 3, action: brake, decel_mps2: 2}\n"
+                           "    - {vehicle: lead, at_s: 5, action: release, decel_mps2: 2}\n"),
+              "sumo.scripted_events[1].decel_mps2: unknown field");
+  ExpectError(StraightWith("    - {vehicle: lead, at_s: 5, action: brake, decel_mps2: 2}\n"
+                           "    - {vehicle: lead, at_s: 4, action: release}\n"),
+              "sumo.scripted_events[1].at_s: events must be in at_s order");
+  // Without demand files no vehicle is defined.
+  ExpectError(Base().replace(Base().find("ego:"), 0,
+                             "  scripted_events: [{vehicle: lead, at_s: 1, action: brake, decel_mps2: 2}]\n"),
+              f + "vehicle");
+}
+
 }  // namespace
 }  // namespace teleopsim::sim
