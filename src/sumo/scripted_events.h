@@ -13,7 +13,7 @@
 // the warm-up + step_s), the second is the traffic step of the run's t = 0. So
 // t = SUMO time - (time of the first call + step_s), and an event fires right after the
 // first SUMO step with t >= at_s; SUMO shows its effect from the next step on.
-
+//
 // Actions (what SUMO does, measured in tests/regression/scripted_brake_test.cc):
 //  - brake: Vehicle::setDecel(decel_mps2) (and setEmergencyDecel(decel_mps2) if that is
 //    higher than the vehicle's emergency decel), then Vehicle::setSpeed(to_speed_mps). Under
