@@ -35,6 +35,7 @@ sumo::SumoBridge::Config SumoConfigFor(const World& world, double v_ref_mps, con
   bc.warmup_s = sc.sumo_warmup_s;
   bc.ego_signal_priority = sc.signal_priority;
   bc.perception.range_m = sc.perception_range_m;
+  bc.scripted_events = sc.scripted_events;
   if (options.gui) {
     bc.use_traci = true;
     bc.traci_binary = "sumo-gui";

@@ -84,6 +84,15 @@ class Backend : public TrafficLightApi {
   virtual double PersonSpeed(const std::string& id) = 0;
   virtual double PersonLength(const std::string& id) = 0;
   virtual double PersonWidth(const std::string& id) = 0;
+  // Scripted events (sumo/scripted_events.h): a background vehicle's deceleration limits
+  // [m/s^2] (its vType's decel / emergencyDecel; setting one gives the vehicle its own type
+  // copy), and Vehicle::setSpeed: a speed SUMO drives towards within the decel / accel limits
+  // and then holds, or -1 to hand the speed back to SUMO's car following.
+  virtual double VehicleDecel(const std::string& id) = 0;
+  virtual double VehicleEmergencyDecel(const std::string& id) = 0;
+  virtual void SetVehicleDecel(const std::string& id, double decel_mps2) = 0;
+  virtual void SetVehicleEmergencyDecel(const std::string& id, double decel_mps2) = 0;
+  virtual void SetVehicleSpeed(const std::string& id, double speed_mps) = 0;
 };
 
 // libsumo in this process.
