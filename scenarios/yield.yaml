@@ -7,9 +7,10 @@
 # nothing else on the minor road. The ego has to wait for a gap in both lanes. The major-road
 # drivers keep their right of way even against an ego already in the junction (their vType's
 # jmIgnoreJunctionFoeProb = 1, sumo_net/yield/yield.rou.xml), so not yielding is a collision.
-# Timing: with the 44 s warm-up an ego that drives on at 30 km/h without yielding meets
-# major_eb.8 in the eastbound lane (measured: collision at t = 34.92 s, ego CG at s = 296.0 m;
-# a 43 s or 45 s warm-up misses it). An ego that yields waits there for a gap.
+# Major-road arrivals are Poisson (sumo_net/yield/yield.rou.xml), so the gaps differ from
+# seed to seed; an ego that yields waits at the stop line for a gap of the critical headway
+# (operator.critical_gap_s, 6.5 s) in both directions. The same run with the cruise operator
+# (operator.longitudinal: cruise: no yielding) is the control (docs/operators.md).
 # Along the ego's lane-0 centre line: the stop line (end of SC) at s = 288.8 m, the junction
 # internal lane 288.8 - 311.2 m, the major road's carriageway 296.8 - 303.2 m (the eastbound
 # lane's centre at 298.4 m, the westbound lane's at 301.6 m), CN from 311.2 m to 600.0 m.
@@ -21,7 +22,7 @@ sumo:
   net: ../sumo_net/yield/yield.net.xml
   demand: [../sumo_net/yield/yield.rou.xml]
   step_s: 0.02
-  warmup_s: 44.0                # the 600 m major routes are full after 600 / 13.89 = 43 s; timing above
+  warmup_s: 60.0                # the 600 m major routes are full after 600 / 13.89 = 43 s
   options: ["--no-warnings"]
 
 ego:

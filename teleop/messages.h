@@ -25,6 +25,9 @@ struct SteerCommand {
   SimTime send_time = 0;
   double steer_rad = 0;      // road-wheel angle target
   double speed_ref_mps = 0;  // cruise speed reference
+  // The operator's acceleration (the pedal): the cruise PI's feed-forward around the speed
+  // reference; 0 with the cruise operator (teleop/traffic_operator.h).
+  double accel_mps2 = 0;
 };
 
 // Uplink, station -> vehicle, 30 Hz: reference pose (srpt mode, paper Section II-C).

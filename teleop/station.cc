@@ -33,7 +33,7 @@ std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   const StateFrame& f = *latest_;
   const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
-  return SteerCommand{now, stanley_.Steer(f), v_cmd};
+  return SteerCommand{now, stanley_.Steer(f), v_cmd, longitudinal_.accel_cmd()};
 }
 
 SmithStation::SmithStation(const ReferencePath* reference, const StanleyParams& stanley,
@@ -68,7 +68,7 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
   } else {
     v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street);
   }
-  return SteerCommand{now, steer, v_cmd};
+  return SteerCommand{now, steer, v_cmd, longitudinal_.accel_cmd()};
 }
 
 double MuConsTable::At(double s) const {

@@ -78,8 +78,7 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
       consider(IdmAccel(v, gap, v_l, s0), r);
   };
   leader_ = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, p_.corridor);
-  if (leader_)
-    obstacle(leader_->gap_m, leader_->speed_mps, p_.jam_distance_m, LongitudinalReason::kLeader);
+  if (leader_) obstacle(leader_->gap_m, leader_->speed_mps, p_.jam_distance_m, LongitudinalReason::kLeader);
 
   if (street.signal && street.signal->distance_m >= 0) {
     const SignalAhead& sig = *street.signal;
@@ -88,12 +87,10 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
         amber_tls_ = sig.tls_id;
         amber_stop_ = v * v / (2.0 * p_.comfort_decel_mps2) <= sig.distance_m;
       }
-      if (amber_stop_)
-        obstacle(sig.distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kAmber);
+      if (amber_stop_) obstacle(sig.distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kAmber);
     } else {
       amber_tls_.clear();
-      if (sig.IsRed())
-        obstacle(sig.distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kRed);
+      if (sig.IsRed()) obstacle(sig.distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kRed);
     }
   } else {
     amber_tls_.clear();
@@ -108,8 +105,7 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
         break;
       }
     }
-    if (conflict)
-      obstacle(street.yield->distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kYield);
+    if (conflict) obstacle(street.yield->distance_m, 0.0, p_.stop_line_jam_m, LongitudinalReason::kYield);
   }
 
   a = std::clamp(a, -p_.max_decel_mps2, p_.max_accel_mps2);
@@ -121,7 +117,7 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
     reason_ = decisions_.front().reason;
     decisions_.pop_front();
   }
-  v_cmd_ = std::clamp(v_cmd_ + applied_accel_ * dt_, 0.0, v0_);
+  v_cmd_ = std::clamp(v_cmd_ + applied_accel_ * dt_, 0.0, std::min(v0_, v + p_.command_band_mps));
   return v_cmd_;
 }
 

@@ -25,7 +25,12 @@
 //            v the ego speed as the station sees it (the frame's, or the Smith prediction's).
 //            Reaction time T_r: the acceleration decided at t is applied from t + T_r on
 //            (a FIFO of decisions); v_cmd integrates it over the command period,
-//            v_cmd <- clamp(v_cmd + a_IDM(t - T_r) dt, 0, v0), v_cmd(0) = the start speed.
+//            v_cmd <- clamp(v_cmd + a_IDM(t - T_r) dt, 0, min(v0, v + dv)),
+//            v_cmd(0) = the start speed, sent with a_IDM(t - T_r) as the acceleration
+//            feed-forward of the car's cruise PI (the pedal; SteerCommand::accel_mps2). The
+//            command stays at most dv (command_band_mps) above the speed the operator sees
+//            instead of winding up while the car lags (without the band, slow approaches to a
+//            red light crept over the stop line).
 // Parameters (TrafficOperatorParams) and their sources are in docs/operators.md.
 #include <deque>
 #include <limits>
@@ -52,8 +57,10 @@ struct TrafficOperatorParams {
   double max_decel_mps2 = 8.0;   // the operator's emergency braking (full pedal)
   // Hold at rest: seen at rest (v < hold_speed) within s0 + hold_gap of a standing obstacle
   // (a stopped leader, a stop line it stops for), the operator commands -max_decel.
-  double hold_speed_mps = 0.3, hold_gap_m = 3.0;
-  double reaction_s = 0.7;       // T_r (Green 2000: expected-event brake reaction)
+  double hold_speed_mps = 0.3, hold_gap_m = 5.0;
+  double reaction_s = 0.7;
+  double command_band_mps =
+      1.0;  // dv: |v_cmd - v_seen| <= dv       // T_r (Green 2000: expected-event brake reaction)
   // Gap acceptance at minor links: HCM 2010 base critical headway, minor-street through
   // movement across a two-lane major street.
   double critical_gap_s = 6.5;
@@ -77,6 +84,8 @@ class LongitudinalOperator {
   double Command(SimTime now, double x, double y, double speed_mps, const StreetView& street);
 
   double v_cmd() const { return v_cmd_; }
+  // The acceleration applied with v_cmd (the pedal, a_IDM(t - T_r)); 0 with cruise.
+  double accel_cmd() const { return applied_accel_; }
   LongitudinalReason reason() const { return reason_; }
   const std::optional<PathLeader>& leader() const { return leader_; }
   // IDM acceleration for gap s to an obstacle at speed v_l, jam distance s0 (exposed for tests).

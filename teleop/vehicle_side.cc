@@ -16,6 +16,7 @@ void SteerVehicleSide::OnMessage(SimTime, const UplinkMessage& message) {
   TELEOPSIM_CHECK(c != nullptr, "SteerVehicleSide received a pose: the mode factory paired the wrong blocks");
   command_.steer_angle_rad = c->steer_rad;
   command_.speed_ref_mps = c->speed_ref_mps;
+  command_.accel_ff_mps2 = c->accel_mps2;
 }
 
 SrptVehicleSide::SrptVehicleSide(std::unique_ptr<SrptController> controller, double initial_speed_ref_mps)
