@@ -1,8 +1,10 @@
 # Urban teleoperation: a 5 x 5 signalised grid (120 m blocks, two lanes per direction) with
 # 600 random background vehicles over 30 min (sumo_net/urban, docs/networks.md). The ego
-# route turns right four times (C1, C0, B0, B2) and crosses B1 twice. The ego gets signal
-# priority at the junctions it approaches (SumoBridge), as a teleoperated vehicle with an
-# emergency-style pre-emption would; collisions are detected by teleopsim from footprints.
+# route turns right four times (C1, C0, B0, B2) and crosses B1 twice. The operator drives in
+# the traffic (operator.longitudinal: traffic, the default): it follows leaders in its path,
+# stops for red and for amber when it can stop comfortably, and yields on permissive greens
+# (docs/operators.md). No signal pre-emption (sumo.signal_priority: false, the default);
+# collisions are detected by teleopsim from footprints.
 name: urban
 description: Four right turns and straight crossings in a signalised grid with random traffic.
 seed: 1

@@ -56,6 +56,7 @@ teleopsim_test_suite(vehicle_tests LABEL unit LIBS teleopsim_vehicle
 teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
   SOURCES
     teleop/channel_test.cc
+    teleop/corridor_test.cc
     teleop/cubic_spline_test.cc
     teleop/delay_test.cc
     teleop/gev_test.cc
@@ -71,6 +72,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/stage_kkt_map_test.cc
     teleop/stage_kkt_test.cc
     teleop/stanley_test.cc
+    teleop/traffic_operator_test.cc
 )
 
 teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo

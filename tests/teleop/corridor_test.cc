@@ -1,0 +1,71 @@
+// The leader in the path corridor (teleop/corridor.h) on hand-placed road users.
+#include "teleop/corridor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace teleopsim::teleop {
+namespace {
+
+// Straight paths resample exactly; projections of corners are exact to round-off. Gaps are
+// read off a 0.25 m sampled path with linear interpolation: exact on a straight line.
+constexpr double kTol = 1e-9;
+
+RoadUser Car(const char* id, double x, double y, double yaw, double v) {
+  return RoadUser{id, RoadUserKind::kVehicle, x, y, yaw, v, 4.0, 1.8};
+}
+
+TEST(Corridor, NearestUserInTheBandIsTheLeaderWithBumperGapAndPathSpeed) {
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {200, 0}});
+  CorridorConfig c;  // half width 1.15 m
+  // Ego CG at s = 10, front bumper 2.3 m ahead at 12.3. A car centred at x = 30 (rear at 28)
+  // and a nearer one at 20 (rear 18) but 3 m to the left (right edge at 2.1 > 1.15: outside).
+  const auto leader =
+      LeaderInCorridor(path, 10.0, 2.3, {Car("far", 30, 0.5, 0, 5), Car("aside", 20, 3.0, 0, 0)}, c);
+  ASSERT_TRUE(leader);
+  EXPECT_EQ(leader->id, "far");
+  EXPECT_NEAR(leader->gap_m, 28.0 - 12.3, kTol);
+  EXPECT_NEAR(leader->speed_mps, 5.0, kTol);
+}
+
+TEST(Corridor, AUserWhoseEdgeReachesTheBandCountsAndOneJustOutsideDoesNot) {
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {200, 0}});
+  CorridorConfig c;
+  c.half_width_m = 1.15;
+  // Centre 2.0 m left, half width 0.9: right edge at 1.1 < 1.15 -> in.
+  EXPECT_TRUE(LeaderInCorridor(path, 0.0, 2.3, {Car("in", 20, 2.0, 0, 0)}, c));
+  // Centre 2.1 m left: right edge at 1.2 > 1.15 -> out.
+  EXPECT_FALSE(LeaderInCorridor(path, 0.0, 2.3, {Car("out", 20, 2.1, 0, 0)}, c));
+}
+
+TEST(Corridor, ACarCrossingThePathIsALeaderWithNoSpeedAlongIt) {
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {200, 0}});
+  // Crossing at right angles at x = 40: its footprint spans x in [39.1, 40.9].
+  const auto leader =
+      LeaderInCorridor(path, 10.0, 2.3, {Car("cross", 40, 0, std::numbers::pi / 2, 10)}, CorridorConfig{});
+  ASSERT_TRUE(leader);
+  EXPECT_NEAR(leader->gap_m, 39.1 - 12.3, kTol);
+  EXPECT_NEAR(leader->speed_mps, 0.0, 1e-12);
+}
+
+TEST(Corridor, UsersBehindTheFrontBumperOrBeyondRangeAreIgnored) {
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {300, 0}});
+  CorridorConfig c;
+  c.range_m = 50.0;
+  // Behind: rear at 3 < front bumper 12.3 - 0.5. Beyond range: gap 70 m.
+  EXPECT_FALSE(LeaderInCorridor(path, 10.0, 2.3, {Car("behind", 5, 0, 0, 0), Car("far", 84.3, 0, 0, 0)}, c));
+}
+
+TEST(Corridor, TheReferenceSwervingAroundAParkedCarLeavesItOutside) {
+  // The path jogs 3.5 m left between x = 20 and 60 (a double lane change) around a car
+  // parked on the original centre line at x = 40: it is no leader there.
+  const ReferencePath path =
+      ReferencePath::FromPolyline({{0, 0}, {20, 0}, {30, 3.5}, {50, 3.5}, {60, 0}, {200, 0}});
+  const auto leader = LeaderInCorridor(path, 31.0, 2.3, {Car("parked", 40, 0, 0, 0)}, CorridorConfig{});
+  EXPECT_FALSE(leader);
+}
+
+}  // namespace
+}  // namespace teleopsim::teleop
