@@ -38,6 +38,7 @@ teleopsim_library(teleopsim_sim
     sim/modes.cc
     sim/render_results.cc
     sim/results.cc
+    sim/safety.cc
     sim/scenario.cc
     sim/simulation.cc
     sim/sweep.cc

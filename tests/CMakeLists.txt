@@ -98,6 +98,8 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
   SOURCES
     sim/loop_test.cc
     sim/metrics_test.cc
+    sim/results_test.cc
+    sim/safety_test.cc
     sim/scenario_test.cc
     sim/sweep_stats_test.cc
     sim/sweep_test.cc

@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/units.h"
 
 namespace teleopsim::sim {
 namespace fs = std::filesystem;
@@ -46,6 +49,111 @@ ordered_json SectionJson(const SectionResult& s) {
   return j;
 }
 
+// A number rounded for the JSON text, or null when it has no value (NaN: kNoValue).
+ordered_json OptionalNumber(double v, int decimals) {
+  return std::isfinite(v) ? ordered_json(Round(v, decimals)) : ordered_json(nullptr);
+}
+
+double NumberOrNoValue(const ordered_json& j) { return j.is_null() ? kNoValue : j.get<double>(); }
+
+ordered_json SafetyJson(const SafetyMetrics& m) {
+  ordered_json j;
+  j["min_ttc_s"] = OptionalNumber(m.min_ttc_s, 3);
+  j["time_ttc_below_1_5_s"] = Round(m.time_ttc_below_s, 3);
+  j["min_time_headway_s"] = OptionalNumber(m.min_time_headway_s, 3);
+  j["red_light_violations"] = m.red_light_violations;
+  j["stops"] = m.stops;
+  j["hard_brakes"] = m.hard_brakes;
+  j["aeb_activations"] = m.aeb_activations;
+  ordered_json c = ordered_json::array();
+  for (const auto& k : m.collisions)
+    c.push_back({{"t_s", Round(k.t_s, 3)}, {"other_id", k.other_id}, {"role", k.role}});
+  j["collisions"] = c;
+  j["trip_time_s"] = Round(m.trip_time_s, 3);
+  j["mean_speed_mps"] = Round(m.mean_speed_mps, 3);
+  return j;
+}
+
+SafetyMetrics ParseSafety(const ordered_json& j) {
+  SafetyMetrics m;
+  m.min_ttc_s = NumberOrNoValue(j.at("min_ttc_s"));
+  m.time_ttc_below_s = j.at("time_ttc_below_1_5_s").get<double>();
+  m.min_time_headway_s = NumberOrNoValue(j.at("min_time_headway_s"));
+  m.red_light_violations = j.at("red_light_violations").get<int>();
+  m.stops = j.at("stops").get<int>();
+  m.hard_brakes = j.at("hard_brakes").get<int>();
+  m.aeb_activations = j.at("aeb_activations").get<int>();
+  for (const auto& c : j.at("collisions"))
+    m.collisions.push_back(
+        {c.at("t_s").get<double>(), c.at("other_id").get<std::string>(), c.at("role").get<std::string>()});
+  m.trip_time_s = j.at("trip_time_s").get<double>();
+  m.mean_speed_mps = j.at("mean_speed_mps").get<double>();
+  return m;
+}
+
+// "1.234" or "" for no value (NaN), for the CSV.
+std::string CsvNumber(double v, const char* format) {
+  if (!std::isfinite(v)) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, format, v == 0.0 ? 0.0 : v);  // no "-0.0000"
+  return buf;
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// A CSV number field: "" is no value; false when the field is not a number.
+bool ParseCsvNumber(const std::string& f, double* v) {
+  if (f.empty()) {
+    *v = kNoValue;
+    return true;
+  }
+  char* end = nullptr;
+  *v = std::strtod(f.c_str(), &end);
+  return end != f.c_str() && *end == '\0';
+}
+
+// "-" for no value, else the number with `decimals`.
+std::string MdNumber(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The safety table (src/sim/safety.h definitions, docs/results.md "Safety").
+std::string SafetyMarkdown(const std::vector<RunResult>& runs) {
+  std::ostringstream md;
+  md << "\n## Safety\n\nLongitudinal record of the true street (src/sim/safety.h): TTC only while "
+        "closing on the leader, `-` never.\n\n"
+        "| mode | trip s | mean speed km/h | min TTC s | TTC < 1.5 s [s] | min headway s | stops | hard "
+        "brakes "
+        "| AEB | red lights | collisions |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : runs) {
+    const SafetyMetrics& m = r.safety;
+    std::map<std::string, int> roles;
+    for (const auto& c : m.collisions) ++roles[c.role.empty() ? "unknown" : c.role];
+    std::string coll = std::to_string(m.collisions.size());
+    if (!roles.empty()) {
+      std::string list;
+      for (const auto& [role, n] : roles) list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + role;
+      coll += " (" + list + ")";
+    }
+    md << "| " << ModeName(r.mode) << " | " << MdNumber(m.trip_time_s, 1) << " | "
+       << MdNumber(MpsToKmh(m.mean_speed_mps), 1) << " | " << MdNumber(m.min_ttc_s, 2) << " | "
+       << MdNumber(m.time_ttc_below_s, 2) << " | " << MdNumber(m.min_time_headway_s, 2) << " | " << m.stops
+       << " | " << m.hard_brakes << " | " << m.aeb_activations << " | " << m.red_light_violations << " | "
+       << coll << " |\n";
+  }
+  return md.str();
+}
+
 }  // namespace
 
 ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
@@ -72,8 +180,11 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                   {"x_m", Round(e.x_m, 2)},
                   {"y_m", Round(e.y_m, 2)},
                   {"detail", e.detail}});
+    if (!e.other_id.empty()) ev.back()["other_id"] = e.other_id;
+    if (!e.role.empty()) ev.back()["role"] = e.role;
   }
   j["events"] = ev;
+  j["safety"] = SafetyJson(r.safety);
   j["link"] = {{"frames_sent", r.frames_sent},
                {"frames_received", r.frames_received},
                {"commands_sent", r.commands_sent},
@@ -138,6 +249,7 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
     md << " " << buf << " | " << r.collisions << " |\n";
   }
   md << "\n`*` section not completed (RMS over the part driven).\n";
+  md << SafetyMarkdown(runs);
   const RunResult* smith = nullptr;
   const RunResult* srpt = nullptr;
   for (const auto& r : runs) {
@@ -179,12 +291,19 @@ void WriteReferenceCsv(const World& world, const std::string& path) {
 
 void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::string& path) {
   std::ostringstream os;
-  os << "t_s,s_m,x_m,y_m,yaw_rad,speed_mps,lateral_m,steer_rad,steer_rate_radps,ay_mps2,section\n";
+  // The first eleven columns as before the safety record; its columns follow (no value: "").
+  os << "t_s,s_m,x_m,y_m,yaw_rad,speed_mps,lateral_m,steer_rad,steer_rate_radps,ay_mps2,section,"
+        "ax_mps2,cmd_speed_mps,gap_m,leader_speed_mps,ttc_s,headway_s,signal_state,signal_distance_m\n";
   char buf[256];
   for (const auto& q : r.trajectory) {
     std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%.3f,%.5f,%.4f,%.4f,%.5f,%.5f,%.4f,", q.t_s, q.s_m, q.x_m,
                   q.y_m, q.yaw_rad, q.speed_mps, q.lateral_m, q.steer_rad, q.steer_rate_radps, q.ay_mps2);
-    os << buf << SectionId(world, q.section) << "\n";
+    os << buf << SectionId(world, q.section) << ',' << CsvNumber(q.ax_mps2, "%.4f") << ','
+       << CsvNumber(q.cmd_speed_mps, "%.4f") << ',' << CsvNumber(q.gap_m, "%.3f") << ','
+       << CsvNumber(q.leader_speed_mps, "%.4f") << ',' << CsvNumber(q.ttc_s, "%.3f") << ','
+       << CsvNumber(q.headway_s, "%.3f") << ','
+       << (q.signal_state == '-' ? std::string() : std::string(1, q.signal_state)) << ','
+       << CsvNumber(q.signal_distance_m, "%.3f") << "\n";
   }
   WriteText(path, os.str());
 }
@@ -220,7 +339,10 @@ std::optional<RunResult> ParseModeMetrics(const ordered_json& j, Mode mode) {
     for (const auto& e : j.at("events"))
       r.events.push_back(Event{e.at("t_s").get<double>(), e.at("s_m").get<double>(),
                                e.at("x_m").get<double>(), e.at("y_m").get<double>(),
-                               e.at("kind").get<std::string>(), e.at("detail").get<std::string>()});
+                               e.at("kind").get<std::string>(), e.at("detail").get<std::string>(),
+                               e.value("other_id", ""), e.value("role", "")});
+    // Written by an older teleopsim without safety metrics: none (defaults).
+    if (j.contains("safety")) r.safety = ParseSafety(j.at("safety"));
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
@@ -260,12 +382,25 @@ std::optional<RunResult> LoadRunResult(const World& world, const std::string& di
   std::string line;
   std::getline(tj, line);  // header
   while (std::getline(tj, line)) {
+    // Ten numbers and the section; the safety columns after it when present (files written
+    // before them have eleven columns: the safety record keeps its defaults).
+    const std::vector<std::string> f = SplitCsv(line);
+    if (f.size() < 10) return std::nullopt;
     TrajectorySample q;
-    char sec[32] = "";
-    const int n = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%31s", &q.t_s, &q.s_m,
-                              &q.x_m, &q.y_m, &q.yaw_rad, &q.speed_mps, &q.lateral_m, &q.steer_rad,
-                              &q.steer_rate_radps, &q.ay_mps2, sec);
-    if (n < 10) return std::nullopt;
+    double* const head[] = {&q.t_s,       &q.s_m,       &q.x_m,
+                            &q.y_m,       &q.yaw_rad,   &q.speed_mps,
+                            &q.lateral_m, &q.steer_rad, &q.steer_rate_radps,
+                            &q.ay_mps2};
+    for (std::size_t i = 0; i < 10; ++i)
+      if (f[i].empty() || !ParseCsvNumber(f[i], head[i])) return std::nullopt;
+    if (f.size() >= 19) {
+      double* const tail[] = {&q.ax_mps2,          &q.cmd_speed_mps, &q.gap_m,
+                              &q.leader_speed_mps, &q.ttc_s,         &q.headway_s};
+      for (std::size_t i = 0; i < 6; ++i)
+        if (!ParseCsvNumber(f[11 + i], tail[i])) return std::nullopt;
+      q.signal_state = f[17].empty() ? '-' : f[17][0];
+      if (!ParseCsvNumber(f[18], &q.signal_distance_m)) return std::nullopt;
+    }
     q.section = world.SectionAt(q.s_m);
     r.trajectory.push_back(q);
   }

@@ -99,7 +99,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   LoopOptions lo;
   lo.progress = options.progress;
   lo.label = ModeName(mode);
-  if (options.record_views) lo.view_period = 100'000;  // 10 Hz
+  lo.view_period = options.record_views ? kViewPeriod : 0;
   LoopRecord rec = RunLoop(blocks, diagram.schedule, limits, lo);
 
   res.outcome = rec.outcome;
@@ -119,6 +119,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   for (const auto& r : world.sections)
     res.sections.push_back({r, ComputeRangeMetrics(res.trajectory, r.start_m, r.end_m)});
   res.overall = ComputeRangeMetrics(res.trajectory, world.start_s, world.end_s);
+  res.safety = ComputeSafety(res.trajectory, res.events, world.start_s);
   if (const auto nmpc = diagram.vehicle_side->Nmpc()) {
     res.nmpc = nmpc->stats;
     res.nmpc_cost_scaling = sc.srpt_cost_scaling;

@@ -14,6 +14,7 @@
 #include "src/sim/environment_field.h"
 #include "src/sim/loop.h"
 #include "src/sim/metrics.h"
+#include "src/sim/safety.h"
 #include "src/sim/scenario.h"
 #include "teleop/path.h"
 #include "teleop/srpt_controller.h"
@@ -71,6 +72,7 @@ struct RunResult {
   std::vector<Event> events;
   std::vector<SectionResult> sections;
   RangeMetrics overall;
+  SafetyMetrics safety;  // from the trajectory and events (src/sim/safety.h)
   std::optional<teleop::NmpcStats> nmpc;
   CostScaling nmpc_cost_scaling = CostScaling::kSum;  // srpt: Scenario::srpt_cost_scaling
   std::string nmpc_kkt_solver;           // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
@@ -85,10 +87,13 @@ struct RunOptions {
   bool quiet = false;
   bool gui = false;              // show the run live in sumo-gui (libtraci)
   std::string nmpc_record_path;  // SRPT: write every NMPC problem here (JSON lines)
-  bool record_views = false;     // fill RunResult::views at 10 Hz (run --video)
+  bool record_views = false;     // fill RunResult::views every kViewPeriod (run --video)
   // Progress callback (mode, section name, percent of route, real-time factor).
   std::function<void(const std::string&)> progress;
 };
+
+// The period of RunResult::views with RunOptions::record_views: 0.1 s, the 10 fps of chase.mp4.
+inline constexpr SimTime kViewPeriod = 100'000;
 
 RunResult RunMode(const World& world, Mode mode, const RunOptions& options);
 
