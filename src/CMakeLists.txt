@@ -25,6 +25,7 @@ teleopsim_library(teleopsim_render
     render/label_placer.cc
     render/overlay.cc
     render/plot.cc
+    render/safety_plot.cc
     render/signals.cc
     render/style.cc
     render/world_to_pixel.cc

@@ -90,6 +90,7 @@ teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
     render/label_placer_test.cc
     render/overlay_test.cc
     render/plot_test.cc
+    render/safety_plot_test.cc
     render/signals_test.cc
     render/world_to_pixel_test.cc
 )

@@ -2,6 +2,7 @@
 // Axes for the 2-D plots (signals against distance, RMS bars): "nice" tick values
 // (1, 2, 5 x 10^k), a data -> pixel map for one rectangular panel, and the grid, ticks,
 // tick labels and axis labels drawn around it.
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -36,6 +37,13 @@ struct PlotFrame {
 void DrawAxes(cv::Mat& img, const PlotFrame& f, const Ticks& x, const Ticks& y, bool x_numbers);
 // Grid lines at the ticks over whatever was drawn in the panel (keeps shading light).
 void DrawGrid(cv::Mat& img, const PlotFrame& f, const Ticks* x, const Ticks* y);
+
+// Points of one series (x, y x scale) in the pixels of f, keeping the min and max sample of
+// each pixel column (in sample order), so that a 10,000-sample trace becomes at most 2 points
+// per column with its extremes intact (the segment between columns joins their extremes,
+// which is what a 2 px line shows anyway). Non-finite samples are skipped.
+std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const std::vector<double>& y,
+                                          double scale, const PlotFrame& f);
 
 // A legend of line (or box) swatches in a row, right-aligned to `right`, vertically centred at y.
 struct LegendEntry {

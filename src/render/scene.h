@@ -67,6 +67,9 @@ struct Event {
 struct ModeTrace {
   std::string mode;  // "nodelay", "delayed", "smith", "srpt" (colours in style.h)
   std::vector<double> t_s, s_m, x_m, y_m, lateral_m, steer_rad, steer_rate_radps, speed_mps, ay_mps2;
+  // The longitudinal (safety) record, NaN where it has no value (no leader, not closing):
+  // commanded speed [m/s], bumper gap to the leader [m], time to collision [s].
+  std::vector<double> cmd_speed_mps, gap_m, ttc_s;
 };
 
 // Everything one set of images shows.

@@ -33,45 +33,6 @@ const PanelSpec kPanels[] = {
 };
 constexpr int kNumPanels = sizeof(kPanels) / sizeof(kPanels[0]);
 
-// Points of one series in pixels, keeping the min and max sample of each pixel column (in
-// sample order), so that a 10,000-sample trace becomes at most 2 points per column with its
-// extremes intact (the segment between columns joins their extremes, which is what a
-// 2 px line shows anyway).
-std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const std::vector<double>& y,
-                                          double scale, const PlotFrame& f) {
-  std::vector<Eigen::Vector2d> out;
-  const std::size_t n = std::min(x.size(), y.size());
-  out.reserve(std::min<std::size_t>(n, 2 * static_cast<std::size_t>(f.rect.width) + 8));
-  long column = std::numeric_limits<long>::min();
-  std::size_t imin = 0, imax = 0;
-  bool open = false;
-  auto emit = [&] {
-    if (!open) return;
-    std::size_t idx[2] = {std::min(imin, imax), std::max(imin, imax)};
-    std::size_t prev = static_cast<std::size_t>(-1);
-    for (std::size_t i : idx) {
-      if (i == prev) continue;
-      out.emplace_back(f.U(x[i]), f.V(y[i] * scale));
-      prev = i;
-    }
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-    const long c = static_cast<long>(std::floor(f.U(x[i])));
-    if (!open || c != column) {
-      emit();
-      column = c;
-      imin = imax = i;
-      open = true;
-      continue;
-    }
-    if (y[i] < y[imin]) imin = i;
-    if (y[i] > y[imax]) imax = i;
-  }
-  emit();
-  return out;
-}
-
 }  // namespace
 
 int SignalsHeight(const SignalsOptions& o) {

@@ -7,6 +7,7 @@
 #include "common/units.h"
 #include "src/render/bars.h"
 #include "src/render/overlay.h"
+#include "src/render/safety_plot.h"
 #include "src/render/signals.h"
 #include "src/sim/results.h"
 
@@ -47,6 +48,7 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
       m.lateral_m.push_back(q.lateral_m), m.steer_rad.push_back(q.steer_rad);
       m.steer_rate_radps.push_back(q.steer_rate_radps), m.speed_mps.push_back(q.speed_mps);
       m.ay_mps2.push_back(q.ay_mps2);
+      m.cmd_speed_mps.push_back(q.cmd_speed_mps), m.gap_m.push_back(q.gap_m), m.ttc_s.push_back(q.ttc_s);
     }
     scene.modes.push_back(std::move(m));
     for (const auto& e : r.events)
@@ -68,6 +70,7 @@ double RenderResults(const World& world, const std::vector<RunResult>& runs, con
   for (const auto& s : scene.sections)
     render::RenderOverlaySection(scene, s, (d / render::OverlayFileName(s)).string());
   render::RenderSignals(scene, (d / "signals.png").string());
+  render::RenderSafetyPlot(scene, (d / "safety.png").string());
   std::vector<std::string> modes;
   for (const auto& r : runs) modes.push_back(ModeName(r.mode));
   std::vector<render::BarGroup> groups;
