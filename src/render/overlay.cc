@@ -141,6 +141,57 @@ cv::Size PaddedTextSize(const std::string& s, const TextStyle& st, int pad) {
   return {t.width + 2 * pad, t.height + 2 * pad};
 }
 
+// "collision" -> "collisions", "red_light_violation" -> "red-light violations" (n > 1).
+std::string EventNoun(const std::string& kind, int n) {
+  std::string noun;
+  if (kind == "aeb") {
+    noun = "AEB activation";
+  } else if (kind == "red_light_violation") {
+    noun = "red-light violation";
+  } else {
+    noun = kind;
+    std::replace(noun.begin(), noun.end(), '_', ' ');
+  }
+  return n == 1 ? noun : std::to_string(n) + " " + noun + "s";
+}
+
+}  // namespace
+
+std::string MergedEventLabel(const std::vector<const Event*>& events) {
+  std::vector<std::string> modes, plain;
+  std::map<std::string, std::vector<std::pair<std::string, int>>> kinds;  // mode -> (kind, count)
+  std::map<std::string, int> plain_count;
+  for (const Event* e : events) {
+    if (e->kind.empty()) {
+      if (plain_count[e->label]++ == 0) plain.push_back(e->label);
+      continue;
+    }
+    auto& list = kinds[e->mode];
+    if (list.empty()) modes.push_back(e->mode);
+    auto it = std::find_if(list.begin(), list.end(), [&](const auto& k) { return k.first == e->kind; });
+    if (it == list.end()) {
+      list.emplace_back(e->kind, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  std::string out;
+  const auto append = [&](const std::string& part) { out += (out.empty() ? "" : "; ") + part; };
+  for (const auto& m : modes) {
+    std::string part = m.empty() ? std::string() : m + ": ";
+    for (std::size_t i = 0; i < kinds[m].size(); ++i)
+      part += (i ? ", " : "") + EventNoun(kinds[m][i].first, kinds[m][i].second);
+    append(part);
+  }
+  for (const auto& l : plain) {
+    const int n = plain_count[l];
+    if (!l.empty()) append(n == 1 ? l : l + " x" + std::to_string(n));
+  }
+  return out;
+}
+
+namespace {
+
 class OverlayPainter {
  public:
   OverlayPainter(const Scene& scene, const OverlayOptions& o, cv::Mat& img, const WorldToPixel& w2p,
@@ -336,17 +387,83 @@ class OverlayPainter {
     FillPolygonsBlended(img_, polys, {palette::kWindFill}, 0.2);
   }
 
+  // Which footprints this view draws (overlay.h, "Traffic"): all of them without a traffic
+  // mode; else the snapshots nearest to traffic_instants instants at which that mode's ego was
+  // inside the view, spread evenly over its samples there.
+  void SelectTraffic() {
+    traffic_.clear();
+    instants_.clear();
+    if (scene_.traffic_mode.empty()) {
+      for (const auto& f : scene_.traffic) traffic_.push_back(&f);
+      return;
+    }
+    const auto m = std::find_if(scene_.modes.begin(), scene_.modes.end(),
+                                [&](const ModeTrace& t) { return t.mode == scene_.traffic_mode; });
+    if (m == scene_.modes.end()) return;
+    std::vector<double> inside;
+    const std::size_t n = std::min({m->t_s.size(), m->x_m.size(), m->y_m.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector2d p(m->x_m[i], m->y_m[i]);
+      if (p.x() >= view_.min.x() && p.x() <= view_.max.x() && p.y() >= view_.min.y() &&
+          p.y() <= view_.max.y())
+        inside.push_back(m->t_s[i]);
+    }
+    std::vector<double> snaps;
+    for (const auto& f : scene_.traffic) snaps.push_back(f.t_s);
+    std::sort(snaps.begin(), snaps.end());
+    snaps.erase(std::unique(snaps.begin(), snaps.end()), snaps.end());
+    if (inside.empty() || snaps.empty()) return;
+    const int k = std::max(1, o_.traffic_instants);
+    for (int j = 0; j < k; ++j) {
+      const std::size_t idx =
+          k == 1
+              ? inside.size() / 2
+              : static_cast<std::size_t>(std::lround(j * (inside.size() - 1) / static_cast<double>(k - 1)));
+      const double t = inside[idx];
+      const auto it = std::lower_bound(snaps.begin(), snaps.end(), t);
+      double best = it == snaps.end() ? snaps.back() : *it;
+      if (it != snaps.begin() && std::abs(*(it - 1) - t) <= std::abs(best - t)) best = *(it - 1);
+      if (std::abs(best - t) > o_.traffic_max_offset_s) continue;
+      if (std::find(instants_.begin(), instants_.end(), best) == instants_.end()) instants_.push_back(best);
+    }
+    for (const auto& f : scene_.traffic)
+      if (std::find(instants_.begin(), instants_.end(), f.t_s) != instants_.end()) traffic_.push_back(&f);
+  }
+
   void Traffic() {
-    if (scene_.traffic.empty()) return;
     // One blend per footprint: their boxes are tiny, and far-apart vehicles would otherwise
     // make one box as large as the map.
-    for (const auto& f : scene_.traffic) {
-      FillPolygonsBlended(img_, {ToPixels(w2p_, Corners(f))}, {f.ego ? ModeColor(f.mode) : palette::kTraffic},
-                          0.45);
+    for (const Footprint* f : traffic_) {
+      FillPolygonsBlended(img_, {ToPixels(w2p_, Corners(*f))},
+                          {f->ego ? ModeColor(f->mode) : palette::kTraffic}, 0.45);
     }
-    for (const auto& f : scene_.traffic) {
-      const cv::Scalar c = f.ego ? ModeColor(f.mode) : palette::kTraffic * 0.75;
-      DrawPolygonOutline(img_, ToPixels(w2p_, Corners(f)), c, 1);
+    for (const Footprint* f : traffic_) {
+      const cv::Scalar c = f->ego ? ModeColor(f->mode) : palette::kTraffic * 0.75;
+      DrawPolygonOutline(img_, ToPixels(w2p_, Corners(*f)), c, 1);
+    }
+  }
+
+  // "t = 42.5 s" beside the traffic mode's ego at each instant drawn, so footprints of one
+  // instant read together.
+  void TrafficLabels() {
+    if (scene_.traffic_mode.empty()) return;
+    TextStyle st = text::kSmall;
+    st.color = ModeColor(scene_.traffic_mode) * 0.8;
+    for (double t : instants_) {
+      for (const Footprint* f : traffic_) {
+        if (!f->ego || f->mode != scene_.traffic_mode || f->t_s != t) continue;
+        const Vector2d p = w2p_.ToPixel(Vector2d(f->x, f->y));
+        if (!InMap(p)) continue;
+        const std::string label = "t = " + FormatNumber(t, 1) + " s";
+        const cv::Size size = PaddedTextSize(label, st, 3);
+        const double r = 0.5 * f->length_m * w2p_.px_per_m + 6;
+        const double dx = r + 0.5 * size.width, dy = r + 0.5 * size.height;
+        BoxedText(img_, label,
+                  placer_.Place(size, {p - Vector2d(0, dy), p + Vector2d(0, dy), p + Vector2d(dx, 0),
+                                       p - Vector2d(dx, 0), p + Vector2d(dx, -dy), p - Vector2d(dx, dy)}),
+                  st, false);
+        break;
+      }
     }
   }
 
@@ -365,9 +482,27 @@ class OverlayPainter {
                        o_.reference_dash_off_px);
   }
 
-  void Events() {
+  // Events whose markers would overlap (centres closer than a marker's diameter) become one
+  // marker at the first one's place with one merged label.
+  void ClusterEvents() {
+    clusters_.clear();
+    constexpr double kMergePx = 20;
     for (const auto& e : scene_.events) {
       const Vector2d p = w2p_.ToPixel(Vector2d(e.x, e.y));
+      auto it = std::find_if(clusters_.begin(), clusters_.end(),
+                             [&](const EventCluster& c) { return (c.p - p).norm() < kMergePx; });
+      if (it == clusters_.end()) {
+        clusters_.push_back({p, {&e}});
+      } else {
+        it->members.push_back(&e);
+      }
+    }
+  }
+
+  void Events() {
+    ClusterEvents();
+    for (const auto& cl : clusters_) {
+      const Vector2d p = cl.p;
       const cv::Point c = ToFixed(p);
       constexpr int kR = 10;
       cv::circle(img_, c, kR << kShift, palette::kEvent, cv::FILLED, cv::LINE_AA, kShift);
@@ -381,15 +516,16 @@ class OverlayPainter {
 
   void EventLabels() {
     constexpr double kR = 10;
-    for (const auto& e : scene_.events) {
-      const Vector2d p = w2p_.ToPixel(Vector2d(e.x, e.y));
-      if (e.label.empty() || !InMap(p)) continue;
-      const cv::Size size = PaddedTextSize(e.label, text::kSmall, 4);
+    for (const auto& cl : clusters_) {
+      const Vector2d p = cl.p;
+      const std::string label = MergedEventLabel(cl.members);
+      if (label.empty() || !InMap(p)) continue;
+      const cv::Size size = PaddedTextSize(label, text::kSmall, 4);
       const double dx = kR + 8 + 0.5 * size.width, dy = kR + 6 + 0.5 * size.height;
       const cv::Rect r = placer_.Place(
           size, {p + Vector2d(dx, 0), p - Vector2d(dx, 0), p - Vector2d(0, dy), p + Vector2d(0, dy),
                  p + Vector2d(dx, -dy), p + Vector2d(-dx, -dy), p + Vector2d(dx, dy), p + Vector2d(-dx, dy)});
-      BoxedText(img_, e.label, r, text::kSmall, true);
+      BoxedText(img_, label, r, text::kSmall, true);
     }
   }
 
@@ -488,9 +624,11 @@ class OverlayPainter {
     if (!scene_.reference.Empty()) items.push_back({"reference", palette::kReference, Item::kDashed});
     for (const auto& m : scene_.modes) items.push_back({ModeLabel(m.mode), ModeColor(m.mode), Item::kLine});
     // Only what can be seen in this view.
-    if (std::any_of(scene_.traffic.begin(), scene_.traffic.end(),
-                    [&](const Footprint& f) { return !f.ego && InView(Corners(f)); })) {
-      items.push_back({"background vehicle", palette::kTraffic, Item::kBox});
+    if (std::any_of(traffic_.begin(), traffic_.end(),
+                    [&](const Footprint* f) { return !f->ego && InView(Corners(*f)); })) {
+      items.push_back({scene_.traffic_mode.empty() ? "background vehicle"
+                                                   : "vehicles as " + scene_.traffic_mode + " passed",
+                       palette::kTraffic, Item::kBox});
     }
     if (std::any_of(scene_.friction.begin(), scene_.friction.end(),
                     [&](const FrictionPatch& f) { return InView(f.polygon); })) {
@@ -568,6 +706,13 @@ class OverlayPainter {
   cv::Rect map_;
   Bounds view_;
   LabelPlacer placer_;
+  std::vector<const Footprint*> traffic_;  // SelectTraffic
+  std::vector<double> instants_;           // snapshot times drawn (traffic mode set)
+  struct EventCluster {
+    Vector2d p;
+    std::vector<const Event*> members;
+  };
+  std::vector<EventCluster> clusters_;
   std::vector<std::vector<Vector2d>> wind_anchors_;
   std::vector<int> wind_spacing_;
   struct Tick {
@@ -642,6 +787,7 @@ cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& t
   painter.WindWash();
   painter.WindArrows();
   painter.Friction();
+  painter.SelectTraffic();
   painter.Traffic();
   painter.Paths();
   painter.Reference();
@@ -654,6 +800,7 @@ cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& t
   painter.FrictionLabels();
   painter.WindLabels();
   painter.EventLabels();
+  painter.TrafficLabels();
 
   // Title band.
   cv::rectangle(img, cv::Rect(0, 0, size.width, o.title_band_px), palette::kWhite, cv::FILLED);

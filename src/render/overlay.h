@@ -11,8 +11,20 @@
 // RenderOverlaySection, the reference between start - section_margin_m and end +
 // section_margin_m plus the driven samples whose s_m falls in that range. Both are padded
 // by max(margin_min_m, margin_fraction x larger extent), then fitted at equal scale.
+//
+// Traffic: with Scene::traffic_mode empty every footprint in Scene::traffic is drawn. Else a
+// view draws the street as it was when that mode's ego passed: of the trace's samples inside
+// the view (times t_1 < ... < t_n), traffic_instants are taken evenly by index (first, middle,
+// last for 3), each replaced by the nearest snapshot time in Scene::traffic (dropped if more
+// than traffic_max_offset_s away), and only the footprints of those snapshot times are drawn,
+// each instant's ego labelled "t = ... s". An ego that never entered the view: no traffic.
+//
+// Events: markers closer than 20 px (their diameter) merge into one marker at the first one,
+// with one label counting them per mode and kind ("srpt: 17 collisions"), placed by the
+// LabelPlacer like every other label.
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "src/render/scene.h"
 #include "src/render/world_to_pixel.h"
@@ -31,6 +43,10 @@ struct OverlayOptions {
   // Lane markings (white, 0.15 m wide, dashes 3 m / gaps 6 m as on urban German roads) are
   // drawn once a lane is at least this wide on screen; below, only thin road edges.
   double markings_min_lane_px = 10.0;
+  // Traffic (Scene::traffic_mode set): instants drawn per view, and how far the nearest
+  // snapshot may be from an instant [s] (snapshots come every 0.5 s, src/sim/schedule.h).
+  int traffic_instants = 3;
+  double traffic_max_offset_s = 1.0;
 };
 
 struct OverlayResult {
@@ -56,6 +72,11 @@ cv::Mat DrawOverlay(const Scene& scene, const Bounds& view, const std::string& t
 // The views the two Render functions use (padded), for callers and tests.
 Bounds OverallView(const Scene& scene, const OverlayOptions& options = {});
 Bounds SectionView(const Scene& scene, const SectionMark& section, const OverlayOptions& options = {});
+
+// The label of events drawn as one marker: per mode in order of appearance, its kinds with
+// counts ("srpt: 17 collisions, AEB activation; smith: collision"); events without a kind keep
+// their label (" x3" when repeated).
+std::string MergedEventLabel(const std::vector<const Event*>& events);
 
 // "overlay_<id>.png", the id reduced to [A-Za-z0-9_-] (issue 3: DIR/overlay_<section>.png).
 std::string OverlayFileName(const SectionMark& section);

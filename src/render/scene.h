@@ -57,10 +57,13 @@ struct Footprint {
   std::string mode;  // for ego footprints: drawn in that mode's colour
 };
 
-// Something that happened at a place: collision, left road, stop, fallback...
+// Something that happened at a place: collision, left road, stop, fallback... Events whose
+// markers would overlap are drawn as one marker with one label (overlay.h, "Events"); with
+// mode and kind set, the label counts them ("srpt: 17 collisions"), else it is `label`.
 struct Event {
   double x = 0, y = 0;  // world frame [m]
   std::string label;
+  std::string mode, kind;  // e.g. "srpt", "collision"; empty: label only
 };
 
 // One control mode's recorded run (the columns of DIR/<mode>/trajectory.csv).
@@ -80,7 +83,10 @@ struct Scene {
   std::vector<FrictionPatch> friction;
   std::vector<WindZone> wind;
   std::vector<Footprint> traffic;  // background vehicles and ego snapshots
-  std::vector<ModeTrace> modes;    // drawn in this order: the last one ends up on top
+  // The mode whose passage selects which traffic instants an overlay draws (overlay.h,
+  // "Traffic"): its trace's times inside the view. Empty: every footprint is drawn.
+  std::string traffic_mode;
+  std::vector<ModeTrace> modes;  // drawn in this order: the last one ends up on top
   std::vector<Event> events;
   std::string title;  // e.g. "paper_track, seed 1"
   // Steer-rate limit of the actuator; when > 0 RenderSignals draws it as dashed lines

@@ -235,7 +235,8 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
         TrafficSnapshot snap;
         snap.t_s = ToSeconds(t);
         for (const auto& v : b.traffic->Vehicles())
-          snap.vehicles.push_back({v.id, v.pose.x, v.pose.y, v.pose.yaw, v.length_m, v.width_m});
+          if (std::hypot(v.pose.x - s.x, v.pose.y - s.y) <= kSnapshotRadiusM)
+            snap.vehicles.push_back({v.id, v.pose.x, v.pose.y, v.pose.yaw, v.length_m, v.width_m});
         rec.traffic.push_back(std::move(snap));
       }
     }

@@ -21,7 +21,8 @@
 // earlier phases only, Chrono's synchronise-then-advance):
 //   1. traffic  (traffic schedule)   MoveEgo(plant pose at t), Step(); ego status; ego
 //                                    footprint against the background vehicles (collision
-//                                    counted on its first step of overlap); snapshot due.
+//                                    counted on its first step of overlap); snapshot due
+//                                    (vehicles within kSnapshotRadiusM of the ego).
 //   2. frame    (frame schedule)     capture StateFrame(t, plant state) -> downlink.Send.
 //   3. station                       downlink.Receive(t) -> Station::OnFrame, each;
 //               (command schedule)   Station::Command(t) -> uplink.Send.
@@ -90,6 +91,10 @@ struct ViewSample {
   std::optional<teleop::StateFrame> station;
   double cmd_speed_mps = 0;  // the speed reference the car is applying at t
 };
+
+// A snapshot keeps the background vehicles whose footprint centre is within this distance of
+// the ego's CG (the overlays draw the street around the ego as it passed; src/render/overlay.h).
+inline constexpr double kSnapshotRadiusM = 100.0;
 
 struct TrafficSnapshot {
   double t_s = 0;

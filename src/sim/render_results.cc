@@ -32,13 +32,25 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
   for (const auto& f : world.environment->FrictionOutlines()) scene.friction.push_back({f.polygon, f.mu});
   for (const auto& z : world.environment->WindOutlines()) scene.wind.push_back({z.polygon, z.wind});
   // Background traffic from the first run that recorded it (runs read back from an earlier
-  // invocation carry none); the demand is the same in every mode. A few instants.
+  // invocation carry none), with that run's ego at each snapshot (its footprint centre from
+  // the nearest sample's CG): each overlay draws the snapshots of when this ego passed through
+  // its view (render/overlay.h, "Traffic"). The traffic reacts to the ego, so it is one mode's.
   const auto with_traffic =
       std::find_if(runs.begin(), runs.end(), [](const RunResult& r) { return !r.traffic.empty(); });
   if (with_traffic != runs.end()) {
-    for (const auto& snap : with_traffic->traffic)
+    scene.traffic_mode = ModeName(with_traffic->mode);
+    const auto& traj = with_traffic->trajectory;
+    const double cg_to_centre = world.vehicle.cg_to_front_bumper_m - 0.5 * world.vehicle.length_m;
+    for (const auto& snap : with_traffic->traffic) {
       for (const auto& v : snap.vehicles)
         scene.traffic.push_back(render::Footprint{v.x, v.y, v.yaw, v.length, v.width, snap.t_s, false, ""});
+      const auto q = std::lower_bound(traj.begin(), traj.end(), snap.t_s,
+                                      [](const TrajectorySample& a, double t) { return a.t_s < t; });
+      if (q == traj.end() || std::abs(q->t_s - snap.t_s) > 0.05) continue;  // 100 Hz samples
+      scene.traffic.push_back(render::Footprint{
+          q->x_m + cg_to_centre * std::cos(q->yaw_rad), q->y_m + cg_to_centre * std::sin(q->yaw_rad),
+          q->yaw_rad, world.vehicle.length_m, world.vehicle.width_m, snap.t_s, true, scene.traffic_mode});
+    }
   }
   for (const auto& r : runs) {
     render::ModeTrace m;
@@ -53,7 +65,8 @@ render::Scene MakeScene(const World& world, const std::vector<RunResult>& runs) 
     scene.modes.push_back(std::move(m));
     for (const auto& e : r.events)
       if (e.kind != "finished")
-        scene.events.push_back({e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind});
+        scene.events.push_back(
+            {e.x_m, e.y_m, std::string(ModeName(r.mode)) + ": " + e.kind, ModeName(r.mode), e.kind});
   }
   scene.title = world.scenario.name + ", seed " + std::to_string(world.scenario.seed);
   scene.steer_rate_limit_radps = DegToRad(world.vehicle.steer_rate_max_deg_s);

@@ -72,7 +72,10 @@ struct ScheduleTable {
   double command_rate_hz = 30.0;        // station commands on the uplink, paper: 30 Hz
   SimTime vehicle_update_period = 0;    // vehicle side's periodic update (SRPT NMPC 20 ms), 0 = none
   SimTime record_period = 10'000;       // trajectory samples and end conditions, 100 Hz
-  SimTime snapshot_period = 5'000'000;  // traffic footprints kept for the overlays
+  // Traffic footprints kept for the overlays, which draw the street as it was when the ego
+  // passed (nearest snapshot to an instant): 0.5 s puts a car at 50 km/h within 3.5 m of
+  // where it was at that instant. Only vehicles near the ego are kept (loop.h kSnapshotRadiusM).
+  SimTime snapshot_period = 500'000;
 
   // Programmer check (aborts): every period a whole number of plant ticks.
   void Check() const;

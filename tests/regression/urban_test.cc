@@ -19,8 +19,9 @@ TEST(UrbanNoDelay, CompletesWithBackgroundTrafficPresent) {
   EXPECT_EQ(d.outcome, "finished");
   EXPECT_TRUE(d.completed);
   EXPECT_EQ(d.collisions, 0);
-  // Traffic snapshots are taken every 5 s (simulation.cc kTrafficSnapshotPeriod) over a
-  // ~200 s run; the 120 s warm-up has filled the grid, so they see tens of vehicles.
+  // Traffic snapshots are taken every 0.5 s (schedule.h snapshot_period) over a ~200 s run,
+  // keeping the vehicles within 100 m of the ego (loop.h kSnapshotRadiusM); the 120 s warm-up
+  // has filled the grid, so they see tens of vehicles.
   EXPECT_GT(d.snapshots, 10);
   EXPECT_GT(d.max_vehicles_in_snapshot, 10);
 }

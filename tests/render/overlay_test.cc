@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/errors.h"
 #include "src/render/style.h"
@@ -161,6 +162,107 @@ TEST(Overlay, UnwritablePathIsAnInputErrorNamingIt) {
 TEST(Overlay, FileNamesAreSanitised) {
   EXPECT_EQ(OverlayFileName({"C/1 b", "", "", 0, 1}), "overlay_C_1_b.png");
   EXPECT_EQ(OverlayFileName({"", "", "", 0, 1}), "overlay_section.png");
+}
+
+// A 200 m road; srpt drives along y = 0 at 10 m/s (x = 10 t, t in 0.01 .. 20 s). Snapshots
+// every 0.5 s: one car 20 m ahead of the ego at y = 5 (x = 10 t + 20) and the ego itself.
+Scene PassingScene() {
+  Scene s;
+  s.reference = teleop::ReferencePath::FromPolyline({Vector2d(0, 0), Vector2d(200, 0)}, 0.5);
+  ModeTrace m;
+  m.mode = "srpt";
+  for (int i = 1; i <= 2000; ++i) {
+    const double t = 0.01 * i;
+    m.t_s.push_back(t), m.s_m.push_back(10 * t), m.x_m.push_back(10 * t), m.y_m.push_back(0);
+  }
+  s.modes.push_back(m);
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.5 * k;
+    s.traffic.push_back({10 * t + 20, 5, 0, 4.0, 1.8, t, false, ""});
+    s.traffic.push_back({10 * t, 0, 0, 4.0, 1.8, t, true, "srpt"});
+  }
+  return s;
+}
+
+// View x 30 .. 90 m, y -15 .. 15 m at 20 px/m (1200 x 600 map under the 64 px title band).
+cv::Mat DrawPassing(const Scene& scene, WorldToPixel* w2p) {
+  Bounds view;
+  view.Extend(Vector2d(30, -15));
+  view.Extend(Vector2d(90, 15));
+  OverlayOptions o;
+  o.width_px = 1200;
+  o.height_px = 664;
+  OverlayResult r;
+  cv::Mat img = DrawOverlay(scene, view, "passing", nullptr, o, &r);
+  *w2p = r.world_to_pixel;
+  return img;
+}
+
+TEST(Overlay, TrafficIsDrawnAsItWasWhenTheEgoPassed) {
+  Scene scene = PassingScene();
+  scene.traffic_mode = "srpt";
+  WorldToPixel t;
+  const cv::Mat img = DrawPassing(scene, &t);
+  EXPECT_NEAR(t.px_per_m, 20.0, 1e-9);
+  const auto at = [&](double x, double y) { return img.at<cv::Vec3b>(t.ToPixelIndex(Vector2d(x, y))); };
+  const cv::Scalar car = 0.45 * palette::kTraffic + 0.55 * palette::kBackground;
+  // The ego is inside the view from t = 3 to 9 s; the three instants are t = 3, 6, 9 s, when
+  // the car was at x = 50, 80 and 110 m (outside the view).
+  EXPECT_TRUE(Near(at(50, 5), car, 4)) << at(50, 5);
+  EXPECT_TRUE(Near(at(80, 5), car, 4)) << at(80, 5);
+  // Where the car was at other times (t = 2, 4, 5 s: x = 40, 60, 70 m) there is nothing.
+  for (double x : {40.0, 60.0, 70.0}) EXPECT_TRUE(Near(at(x, 5), palette::kBackground, 4)) << x;
+  // The ego's own footprints at the three instants (x = 30, 60, 90 m), 1.5 m off its path line.
+  const cv::Scalar ego = 0.45 * ModeColor("srpt") + 0.55 * palette::kBackground;
+  EXPECT_TRUE(Near(at(60, 0.7), ego, 4)) << at(60, 0.7);
+  EXPECT_TRUE(Near(at(45, 0.7), palette::kBackground, 4));
+}
+
+TEST(Overlay, WithoutATrafficModeEveryFootprintIsDrawn) {
+  WorldToPixel t;
+  const cv::Mat img = DrawPassing(PassingScene(), &t);
+  const cv::Scalar car = 0.45 * palette::kTraffic + 0.55 * palette::kBackground;
+  for (double x : {40.0, 60.0, 70.0})
+    EXPECT_TRUE(Near(img.at<cv::Vec3b>(t.ToPixelIndex(Vector2d(x, 5))), car, 4)) << x;
+}
+
+TEST(Overlay, TrafficOfAnEgoThatNeverEnteredTheViewIsNotDrawn) {
+  Scene scene = PassingScene();
+  scene.traffic_mode = "srpt";
+  for (auto& y : scene.modes[0].y_m) y = 100;  // the ego drives 100 m north of the view
+  WorldToPixel t;
+  const cv::Mat img = DrawPassing(scene, &t);
+  for (double x : {40.0, 50.0, 80.0})
+    EXPECT_TRUE(Near(img.at<cv::Vec3b>(t.ToPixelIndex(Vector2d(x, 5))), palette::kBackground, 4)) << x;
+}
+
+TEST(Overlay, EventsAtOnePlaceShareOneMarkerAndOneLabel) {
+  std::vector<Event> events;
+  for (int k = 0; k < 17; ++k) events.push_back({50 + 0.01 * k, 0, "srpt: collision", "srpt", "collision"});
+  events.push_back({50.2, 0, "smith: collision", "smith", "collision"});
+  events.push_back({50.1, 0.1, "srpt: aeb", "srpt", "aeb"});
+  events.push_back({80, 10, "delayed: left_road", "delayed", "left_road"});
+  std::vector<const Event*> here;
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) here.push_back(&events[i]);
+  EXPECT_EQ(MergedEventLabel(here), "srpt: 17 collisions, AEB activation; smith: collision");
+  EXPECT_EQ(MergedEventLabel({&events.back()}), "delayed: left road");
+  const Event plain{0, 0, "fallback", "", ""};
+  EXPECT_EQ(MergedEventLabel({&plain, &plain}), "fallback x2");
+
+  Scene scene = PassingScene();
+  scene.traffic.clear();
+  scene.events = events;
+  WorldToPixel t;
+  const cv::Mat img = DrawPassing(scene, &t);
+  // Markers (palette::kEvent, filled 10 px discs): 19 events 0.2 m = 4 px apart make one, the
+  // one at (80, 10) another; the legend's swatch is a third.
+  cv::Mat mask;
+  cv::inRange(img, palette::kEvent - cv::Scalar(10, 10, 10), palette::kEvent + cv::Scalar(10, 10, 10), mask);
+  // The marker's black cross cuts a disc into four; closing (7 x 7) makes it one blob again.
+  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
+  cv::Mat labels;
+  const int components = cv::connectedComponents(mask, labels) - 1;  // minus the background
+  EXPECT_EQ(components, 3);
 }
 
 }  // namespace
