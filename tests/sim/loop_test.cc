@@ -29,6 +29,7 @@ class ScriptedTraffic final : public sumo::Traffic {
   int end_of_route_at_step = -1;
   std::set<int> collide_at_steps;  // steps after which a vehicle overlaps the ego
   std::vector<sumo::PlanarPose> moves;
+  std::vector<sumo::BackgroundVehicle> parked;  // present at every step
 
   sumo::EgoStatus MoveEgo(const sumo::PlanarPose& ego) override {
     moves.push_back(ego);
@@ -39,7 +40,7 @@ class ScriptedTraffic final : public sumo::Traffic {
   }
   sumo::EgoStatus Step() override {
     ++steps;
-    vehicles_.clear();
+    vehicles_ = parked;
     if (collide_at_steps.count(steps))
       vehicles_.push_back({"car7", {last_ego_.x, last_ego_.y, last_ego_.yaw}, 4.0, 1.8, 0.0});
     return sumo::EgoStatus::kOk;
@@ -218,9 +219,25 @@ TEST(Loop, EveryScheduleFiresAtItsInstants) {
   EXPECT_DOUBLE_EQ(r.trajectory[0].t_s, 0.010);
   EXPECT_DOUBLE_EQ(r.trajectory[1].t_s, 0.020);
   EXPECT_EQ(r.trajectory.size(), static_cast<std::size_t>(end / 10'000));
-  // Snapshots every 5 s at traffic steps: t = 0 and 5 s for a 5.5 s run.
-  ASSERT_EQ(r.traffic.size(), 2u);
-  EXPECT_DOUBLE_EQ(r.traffic[1].t_s, 5.0);
+  // Snapshots every 0.5 s at traffic steps: t = 0, 0.5, ..., 5 s for a 5.5 s run (the run
+  // ends in the record phase at 5.5 s, before another traffic step).
+  ASSERT_EQ(r.traffic.size(), 11u);
+  EXPECT_DOUBLE_EQ(r.traffic[1].t_s, 0.5);
+  EXPECT_DOUBLE_EQ(r.traffic[10].t_s, 5.0);
+}
+
+TEST(Loop, SnapshotsKeepOnlyVehiclesNearTheEgo) {
+  Bench b(0.0, 0.0);
+  // The ego drives along y = 0 from x = 5 to 60 m: "near" is at most hypot(25, 40) = 47 m
+  // from it, "far" at least 150 m (kSnapshotRadiusM = 100 m).
+  b.traffic.parked.push_back({"near", {30, 40, 0}, 4.0, 1.8, 0.0});
+  b.traffic.parked.push_back({"far", {30, 150, 0}, 4.0, 1.8, 0.0});
+  const LoopRecord r = b.Run();
+  ASSERT_FALSE(r.traffic.empty());
+  for (const auto& snap : r.traffic) {
+    ASSERT_EQ(snap.vehicles.size(), 1u) << snap.t_s;
+    EXPECT_EQ(snap.vehicles[0].id, "near");
+  }
 }
 
 TEST(Loop, ZeroDelayLinkDeliversInTheSameTick) {
