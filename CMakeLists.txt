@@ -39,7 +39,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(SUMO REQUIRED HINTS /usr/share/sumo/cmake)
 # Does teleop/ipopt_abi.h match the linked libipopt? Decides the NMPC's KKT path (docs/nmpc.md).
 include(cmake/IpoptAbiProbe.cmake)

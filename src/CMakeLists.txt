@@ -22,6 +22,7 @@ teleopsim_library(teleopsim_render
   SOURCES
     render/bars.cc
     render/canvas.cc
+    render/chase_video.cc
     render/label_placer.cc
     render/overlay.cc
     render/plot.cc
@@ -29,7 +30,7 @@ teleopsim_library(teleopsim_render
     render/signals.cc
     render/style.cc
     render/world_to_pixel.cc
-  DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs)
+  DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 teleopsim_library(teleopsim_sim
   SOURCES

@@ -86,6 +86,7 @@ teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
 teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
   SOURCES
     render/bars_test.cc
+    render/chase_video_test.cc
     render/example_images_test.cc
     render/label_placer_test.cc
     render/overlay_test.cc

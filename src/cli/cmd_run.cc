@@ -30,6 +30,7 @@ struct RunArgs {
   std::string srpt_kkt_solver;    // empty: the scenario's
   double srpt_horizon_s = -1;     // < 0: the scenario's
   bool print_diagram = false;
+  bool video = false;
 };
 
 std::vector<sim::Mode> ParseModes(const std::string& list) {
@@ -92,6 +93,7 @@ void Run(const RunArgs& a) {
     if (a.speed_kmh > 0) opt.speed_kmh = a.speed_kmh;
     opt.quiet = a.quiet;
     opt.gui = a.gui;
+    opt.record_views = a.video;
     if (m == sim::Mode::kSrpt) opt.nmpc_record_path = a.record_nmpc;
     if (!a.quiet)
       opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
@@ -118,6 +120,14 @@ void Run(const RunArgs& a) {
     const double t = sim::RenderResults(world, runs, a.out);
     if (!a.quiet) std::fprintf(stderr, "  images rendered in %.2f s\n", t);
   }
+  if (a.video) {
+    for (const auto& r : runs)
+      if (r.views.empty() && std::find(modes.begin(), modes.end(), r.mode) != modes.end())
+        std::fprintf(stderr, "teleopsim: %s: the loop recorded no view samples, no chase.mp4\n",
+                     sim::ModeName(r.mode));
+    const double t = sim::WriteChaseVideos(world, runs, a.out);
+    if (!a.quiet) std::fprintf(stderr, "  videos written in %.2f s\n", t);
+  }
   if (!a.quiet) std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out << "/\n";
 }
 
@@ -130,7 +140,9 @@ void AddRunCommand(CLI::App& app) {
       "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
       "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, "
       "OUT/<mode>/{trajectory.csv,metrics.json},\n"
-      "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/rms_by_section.png.");
+      "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/safety.png, "
+      "OUT/rms_by_section.png;\n"
+      "with --video also OUT/<mode>/chase.mp4.");
   run->add_option("--scenario,-s", args->scenario, "scenario YAML file (see scenarios/README.md)")
       ->required();
   run->add_option("--mode,-m", args->modes,
@@ -142,6 +154,10 @@ void AddRunCommand(CLI::App& app) {
   run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
   run->add_flag("--print-diagram", args->print_diagram,
                 "print each mode's blocks, link directions and schedule table, and run nothing");
+  run->add_flag("--video", args->video,
+                "also write OUT/<mode>/chase.mp4 for each mode run now: the true street (chase camera behind "
+                "the ego) beside the operator's view from its latest frame, with the frame's age; 10 fps, "
+                "real time");
   run->add_flag("--gui", args->gui, "show the run live in sumo-gui (needs a display; SUMO over libtraci)");
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
                   "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "

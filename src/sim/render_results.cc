@@ -6,6 +6,7 @@
 
 #include "common/units.h"
 #include "src/render/bars.h"
+#include "src/render/chase_video.h"
 #include "src/render/overlay.h"
 #include "src/render/safety_plot.h"
 #include "src/render/signals.h"
@@ -97,6 +98,28 @@ double RenderResults(const World& world, const std::vector<RunResult>& runs, con
   }
   render::RenderRmsBars(modes, groups, (d / "rms_by_section.png").string(),
                         world.scenario.name + ": RMS lateral deviation by section (paper eq. 34)");
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double WriteChaseVideos(const World& world, const std::vector<RunResult>& runs, const std::string& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<render::LaneShape> lanes;
+  for (const auto& l : world.lanes) lanes.push_back({l.shape, l.width_m, l.internal, l.edge_id, l.index});
+  for (const auto& r : runs) {
+    if (r.views.empty()) continue;
+    render::ChaseOptions o;
+    o.fps = 1.0 / ToSeconds(kViewPeriod);
+    o.mode = ModeName(r.mode);
+    o.ego_length_m = world.vehicle.length_m;
+    o.ego_width_m = world.vehicle.width_m;
+    o.cg_to_centre_m = world.vehicle.cg_to_front_bumper_m - 0.5 * world.vehicle.length_m;
+    std::vector<render::ViewFrame> frames;
+    frames.reserve(r.views.size());
+    for (const auto& v : r.views) frames.push_back({v.t_s, v.truth, v.station, v.cmd_speed_mps});
+    const fs::path md = fs::path(dir) / ModeName(r.mode);
+    fs::create_directories(md);
+    render::WriteChaseVideo(lanes, frames, o, (md / "chase.mp4").string());
+  }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

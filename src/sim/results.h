@@ -26,6 +26,9 @@ void WriteTrajectoryCsv(const World& world, const RunResult& r, const std::strin
 void WriteResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
 // Renders the images for the runs; returns the wall time spent [s].
 double RenderResults(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
+// DIR/<mode>/chase.mp4 for every run with view samples (run --video; render/chase_video.h);
+// returns the wall time spent [s].
+double WriteChaseVideos(const World& world, const std::vector<RunResult>& runs, const std::string& dir);
 
 // The result readers. One parser, ParseModeMetrics, reads a mode's metrics object back,
 // wherever it is stored: DIR/<mode>/metrics.json (LoadRunResult) or under "modes" in
