@@ -66,12 +66,12 @@ class Schedule {
 // Every rate of the loop, in one place. The loop builds one Schedule per row and fires the
 // rows in the phase order of src/sim/loop.h; nothing else in the loop keeps time.
 struct ScheduleTable {
-  SimTime plant_tick = kPlantTick;      // 1 kHz plant integration (RK4)
-  SimTime traffic_period = 20'000;      // SUMO step (scenario sumo.step_s)
-  double frame_rate_hz = 30.0;          // downlink frames (camera), paper: 30 fps
-  double command_rate_hz = 30.0;        // station commands on the uplink, paper: 30 Hz
-  SimTime vehicle_update_period = 0;    // vehicle side's periodic update (SRPT NMPC 20 ms), 0 = none
-  SimTime record_period = 10'000;       // trajectory samples and end conditions, 100 Hz
+  SimTime plant_tick = kPlantTick;    // 1 kHz plant integration (RK4)
+  SimTime traffic_period = 20'000;    // SUMO step (scenario sumo.step_s)
+  double frame_rate_hz = 30.0;        // downlink frames (camera), paper: 30 fps
+  double command_rate_hz = 30.0;      // station commands on the uplink, paper: 30 Hz
+  SimTime vehicle_update_period = 0;  // vehicle side's periodic update (SRPT NMPC 20 ms), 0 = none
+  SimTime record_period = 10'000;     // trajectory samples and end conditions, 100 Hz
   // Traffic footprints kept for the overlays, which draw the street as it was when the ego
   // passed (nearest snapshot to an instant): 0.5 s puts a car at 50 km/h within 3.5 m of
   // where it was at that instant. Only vehicles near the ego are kept (loop.h kSnapshotRadiusM).
