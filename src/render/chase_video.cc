@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -90,6 +91,17 @@ std::vector<Vector2d> Offset(const std::vector<Vector2d>& p, double d) {
   return out;
 }
 
+double DistanceToPolyline(const std::vector<Vector2d>& p, const Vector2d& q) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Vector2d d = p[i + 1] - p[i];
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0 ? std::clamp((q - p[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p[i] + u * d - q).norm());
+  }
+  return best;
+}
+
 struct Box {
   double x, y, yaw, length, width, height;
   cv::Scalar color;
@@ -148,9 +160,7 @@ void DrawStreet(cv::Mat& img, const std::vector<LaneShape>& lanes, const teleop:
   const Vector2d eye = cam.Position();
   for (const auto& lane : lanes) {
     if (lane.shape.size() < 2) continue;
-    bool near = false;
-    for (const auto& p : lane.shape) near |= (p - eye).norm() < kDrawRangeM;
-    if (!near) continue;
+    if (DistanceToPolyline(lane.shape, eye) > kDrawRangeM) continue;  // segments: long lanes have few points
     std::vector<Vector2d> left = Offset(lane.shape, 0.5 * lane.width_m);
     const std::vector<Vector2d> right = Offset(lane.shape, -0.5 * lane.width_m);
     left.insert(left.end(), right.rbegin(), right.rend());

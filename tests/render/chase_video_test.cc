@@ -15,7 +15,8 @@ namespace {
 
 std::vector<LaneShape> Road() {
   LaneShape lane;
-  lane.shape = {Eigen::Vector2d(-50, 0), Eigen::Vector2d(300, 0)};
+  // Two points 1 km apart (SUMO's straight edges): drawn though no vertex is near the camera.
+  lane.shape = {Eigen::Vector2d(-500, 0), Eigen::Vector2d(500, 0)};
   lane.width_m = 3.5;
   lane.edge_id = "e0";
   return {lane};
@@ -85,6 +86,7 @@ TEST(ChaseVideo, TruthAndStationHalvesShowWhatTheirFramesHold) {
   // Before the first station frame: the right half is the dark "no frame yet" panel.
   const cv::Mat first = DrawChaseFrame(Road(), frames[0], o);
   const cv::Mat left = first(cv::Rect(0, 0, 640, 480)), right = first(cv::Rect(640, 0, 640, 480));
+  EXPECT_GT(CountNear(left, palette::kAsphalt, 0), 1000);
   // The ego box (mode colour; its top face unshaded) and the car 25 m ahead (violet; its top
   // face is about 20 x 5 px there) in the left half.
   EXPECT_GT(CountNear(left, ModeColor("srpt"), 3), 200);
