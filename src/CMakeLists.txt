@@ -22,13 +22,15 @@ teleopsim_library(teleopsim_render
   SOURCES
     render/bars.cc
     render/canvas.cc
+    render/chase_video.cc
     render/label_placer.cc
     render/overlay.cc
     render/plot.cc
+    render/safety_plot.cc
     render/signals.cc
     render/style.cc
     render/world_to_pixel.cc
-  DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs)
+  DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 teleopsim_library(teleopsim_sim
   SOURCES
@@ -38,6 +40,7 @@ teleopsim_library(teleopsim_sim
     sim/modes.cc
     sim/render_results.cc
     sim/results.cc
+    sim/safety.cc
     sim/scenario.cc
     sim/simulation.cc
     sim/sweep.cc

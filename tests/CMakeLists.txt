@@ -88,10 +88,12 @@ teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
 teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
   SOURCES
     render/bars_test.cc
+    render/chase_video_test.cc
     render/example_images_test.cc
     render/label_placer_test.cc
     render/overlay_test.cc
     render/plot_test.cc
+    render/safety_plot_test.cc
     render/signals_test.cc
     render/world_to_pixel_test.cc
 )
@@ -100,6 +102,8 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
   SOURCES
     sim/loop_test.cc
     sim/metrics_test.cc
+    sim/results_test.cc
+    sim/safety_test.cc
     sim/scenario_test.cc
     sim/sweep_stats_test.cc
     sim/sweep_test.cc
