@@ -41,4 +41,4 @@ network:
   uplink: {model: constant, ms: 60}
   downlink: {model: gev, xi: 0.29, mu_ms: 200, sigma_ms: 9}
 
-end: {left_road_m: 4.0, stop_on_collision: false}   # record collisions, keep driving
+end: {left_road_m: 4.0, stop_on_collision: false, max_time_s: 1500}   # record collisions, keep driving; time for signals and queues

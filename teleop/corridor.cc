@@ -13,12 +13,16 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
   for (const RoadUser& u : users) {
     const double d = std::hypot(u.x - ego.x, u.y - ego.y);
     if (d > config.range_m + cg_to_front_m + u.length_m) continue;
-    const double hint = ego_cg_s + d;
+    const double reach = 0.5 * std::hypot(u.length_m, u.width_m);
+    // Behind the front bumper along the path's heading at the ego: not ahead (and a windowed
+    // projection searched ahead of the ego would put it there).
+    const double ahead = (u.x - ego.x) * std::cos(ego.heading) + (u.y - ego.y) * std::sin(ego.heading);
+    if (ahead + reach < cg_to_front_m) continue;
+    const double hint = ego_cg_s + std::max(0.0, ahead);
     const double window = std::max(15.0, 0.5 * d + u.length_m);
     const PathProjection c = path.Project(Eigen::Vector2d(u.x, u.y), hint, window);
-    const double reach = 0.5 * std::hypot(u.length_m, u.width_m);
     if (std::abs(c.lateral) - reach > config.half_width_m) continue;
-    if (c.s + reach < front_s - 0.5) continue;  // wholly behind the front bumper
+    if (c.s + reach < front_s) continue;  // wholly behind the front bumper
     const double ch = std::cos(u.yaw), sh = std::sin(u.yaw);
     double lat_min = 1e300, lat_max = -1e300, s_min = 1e300;
     for (int i = 0; i < 4; ++i) {
@@ -30,7 +34,7 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
       s_min = std::min(s_min, q.s);
     }
     if (lat_max < -config.half_width_m || lat_min > config.half_width_m) continue;
-    if (s_min < front_s - 0.5) continue;
+    if (s_min < front_s) continue;  // beside the ego (or a collision), not ahead
     const double gap = s_min - front_s;
     if (gap > config.range_m) continue;
     if (best && best->gap_m <= gap) continue;

@@ -4,12 +4,14 @@
 // reference path (the path the operator steers the car along, not its SUMO lane). A parked
 // car the reference swerves around is therefore no leader; a car crossing the path is one.
 //
-//   For each user within range: its four footprint corners are projected onto the path (a
-//   windowed search around the ego's arc length plus the straight-line distance). It is in
+//   For each user within range and not behind the front bumper along the path's heading at
+//   the ego: its four footprint corners are projected onto the path (a windowed search around
+//   the ego's arc length plus the user's distance ahead along that heading). It is in
 //   the corridor if the interval [min, max] of the corners' lateral offsets meets
 //   [-half_width, half_width], and ahead if its rearmost corner's arc length is beyond the
-//   ego's front bumper less 0.5 m (a user overlapping the front bumper is a collision, not a
-//   leader). gap = s_rear - s_front_ego; speed along the path = v cos(yaw - heading(s_rear)).
+//   ego's front bumper (a user beside the front bumper is beside the ego, or a collision, not
+//   a leader: a car waiting at a side road's stop line with its nose in the corridor stopped
+//   the ego for good when it counted). gap = s_rear - s_front_ego; speed along the path = v cos(yaw - heading(s_rear)).
 #include <optional>
 #include <string>
 #include <vector>

@@ -23,6 +23,10 @@ StreetView PredictStreet(const StreetView& captured, double dt, double ds) {
   return v;
 }
 
+bool HoldsWheel(double seen_speed_mps, double v_cmd_mps) {
+  return std::abs(seen_speed_mps) < kWheelHoldSpeedMps && v_cmd_mps < kWheelHoldSpeedMps;
+}
+
 StanleyStation::StanleyStation(const ReferencePath* reference, const StanleyParams& stanley,
                                LongitudinalOperator longitudinal)
     : stanley_(reference, stanley), longitudinal_(std::move(longitudinal)) {}
@@ -33,7 +37,8 @@ std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   const StateFrame& f = *latest_;
   const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
-  return SteerCommand{now, stanley_.Steer(f), v_cmd, longitudinal_.accel_cmd()};
+  if (!HoldsWheel(f.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(f);
+  return SteerCommand{now, *last_steer_, v_cmd, longitudinal_.accel_cmd()};
 }
 
 SmithStation::SmithStation(const ReferencePath* reference, const StanleyParams& stanley,
@@ -53,8 +58,6 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
   smith_.Advance(now);
   const auto p = smith_.Predict(now);
   const StateFrame& shown = p ? *p : *latest_;
-  const double steer = stanley_.Steer(shown);
-  smith_.OnCommand(now, steer);
   double v_cmd = 0;
   if (p) {
     // The predicted street: others moved to the prediction's instant, stop lines closer by
@@ -68,7 +71,9 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
   } else {
     v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street);
   }
-  return SteerCommand{now, steer, v_cmd, longitudinal_.accel_cmd()};
+  if (!HoldsWheel(shown.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(shown);
+  smith_.OnCommand(now, *last_steer_);
+  return SteerCommand{now, *last_steer_, v_cmd, longitudinal_.accel_cmd()};
 }
 
 double MuConsTable::At(double s) const {

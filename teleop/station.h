@@ -42,6 +42,14 @@ namespace teleopsim::teleop {
 // shown as captured (the station cannot know the next phase).
 StreetView PredictStreet(const StreetView& captured, double dt_s, double ds_m);
 
+// The Stanley operators hold the wheel while the car stands: when the speed they see and the
+// speed they command are both below kWheelHoldSpeedMps, the last steer command is sent again
+// (Stanley's atan(k e / V_floor) would otherwise swing the wheel from lock to lock at rest on a
+// small error, and the car would start off with the wheel at a lock). Never at the paper's
+// constant V_ref.
+inline constexpr double kWheelHoldSpeedMps = 0.5;
+bool HoldsWheel(double seen_speed_mps, double v_cmd_mps);
+
 class Station {
  public:
   virtual ~Station() = default;
@@ -69,6 +77,7 @@ class StanleyStation final : public Station {
   StanleyOperator stanley_;
   LongitudinalOperator longitudinal_;
   std::optional<StateFrame> latest_;
+  std::optional<double> last_steer_;
 };
 
 // Stanley on the Smith-predicted state (smith mode, paper Section II-B).
@@ -94,6 +103,7 @@ class SmithStation final : public Station {
   SmithPredictor smith_;
   LongitudinalOperator longitudinal_;
   std::optional<StateFrame> latest_;
+  std::optional<double> last_steer_;
   double s_frame_hint_ = std::numeric_limits<double>::quiet_NaN();
   double s_pred_hint_ = std::numeric_limits<double>::quiet_NaN();
 };

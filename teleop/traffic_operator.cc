@@ -73,7 +73,7 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
   // with the reaction time overshoot its jam distance).
   const auto obstacle = [&](double gap, double v_l, double s0, LongitudinalReason r) {
     if (v < p_.hold_speed_mps && v_l < p_.hold_speed_mps && gap < s0 + p_.hold_gap_m)
-      consider(-p_.max_decel_mps2, r);
+      consider(-p_.comfort_decel_mps2, r);
     else
       consider(IdmAccel(v, gap, v_l, s0), r);
   };

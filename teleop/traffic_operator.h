@@ -21,7 +21,7 @@
 //            s*_k   = s0_k + max(0, v T + v (v - v_l) / (2 sqrt(a b))),
 //            a_IDM  = min(a_free, min_k a_k), clamped to [-max_decel, a];
 //            hold: seen at rest (v < hold_speed) within s0_k + hold_gap of an obstacle that
-//            stands (v_l < hold_speed), a_k = -max_decel (the IDM alone creeps up to it);
+//            stands (v_l < hold_speed), a_k = -b (the IDM alone creeps up to it);
 //            v the ego speed as the station sees it (the frame's, or the Smith prediction's).
 //            Reaction time T_r: the acceleration decided at t is applied from t + T_r on
 //            (a FIFO of decisions); v_cmd integrates it over the command period,
@@ -56,7 +56,8 @@ struct TrafficOperatorParams {
   double stop_line_jam_m = 1.0;  // s0 to a stop line: the car stops about 1 m before it
   double max_decel_mps2 = 8.0;   // the operator's emergency braking (full pedal)
   // Hold at rest: seen at rest (v < hold_speed) within s0 + hold_gap of a standing obstacle
-  // (a stopped leader, a stop line it stops for), the operator commands -max_decel.
+  // (a stopped leader, a stop line it stops for), the operator commands -b (it brakes
+  // gently to rest and stays there).
   double hold_speed_mps = 0.3, hold_gap_m = 5.0;
   double reaction_s = 0.7;
   double command_band_mps =

@@ -81,6 +81,7 @@ teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
     sumo/footprint_test.cc
     sumo/frames_test.cc
     sumo/network_test.cc
+    sumo/perception_test.cc
     sumo/scripted_events_test.cc
     sumo/signal_preemption_test.cc
 )
@@ -115,6 +116,8 @@ teleopsim_test_suite(regression_tests LABEL regression LIBS teleopsim_sim
     regression/determinism_test.cc
     regression/paper_track_test.cc
     regression/scripted_brake_test.cc
+    regression/stopped_ego_test.cc
+    regression/traffic_test.cc
     regression/urban_test.cc
 )
 

@@ -28,6 +28,7 @@ struct RunArgs {
   std::string record_nmpc;
   std::string srpt_cost_scaling;  // empty: the scenario's
   std::string srpt_kkt_solver;    // empty: the scenario's
+  std::string longitudinal;       // empty: the scenario's operator.longitudinal
   double srpt_horizon_s = -1;     // < 0: the scenario's
   bool print_diagram = false;
   bool video = false;
@@ -68,6 +69,7 @@ void Run(const RunArgs& a) {
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
   OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
+  OverrideEnum(a.longitudinal, kLongitudinalNames, "--operator-longitudinal", &sc.longitudinal.law);
   if (a.srpt_horizon_s != -1) {
     if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
       throw InputError("", "--srpt-horizon-s", why);
@@ -159,6 +161,10 @@ void AddRunCommand(CLI::App& app) {
                 "the ego) beside the operator's view from its latest frame, with the frame's age; 10 fps, "
                 "real time");
   run->add_flag("--gui", args->gui, "show the run live in sumo-gui (needs a display; SUMO over libtraci)");
+  run->add_option("--operator-longitudinal", args->longitudinal,
+                  "how the operator chooses its speed: traffic (the IDM on the street it sees: leaders, red "
+                  "lights, yielding) or cruise (constant V_ref, the paper's); overrides the scenario's "
+                  "operator.longitudinal (docs/operators.md)");
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
                   "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "
                   "overrides the scenario's srpt.cost_scaling (docs/nmpc.md)");

@@ -168,6 +168,7 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   // The true street's longitudinal picture, refreshed every traffic step (safety record).
   std::optional<teleop::PathLeader> leader;
   std::optional<teleop::SignalAhead> prev_signal;
+  bool aeb_active = false;
 
   const auto event = [&](const char* kind, const std::string& detail, const vehicle::CarState& s,
                          double s_ref) {
@@ -274,11 +275,32 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       rec.time.nmpc_s += Seconds(Clock::now() - c2);
     }
 
+    // 4b. Vehicle-side emergency braking on the local view.
+    vehicle::CarCommand actuation = b.vehicle_side->Actuation();
+    if (b.aeb.enabled) {
+      const double v = state.speed();
+      const double closing = leader ? v - leader->speed_mps : 0.0;
+      const double ttc = leader && closing > 1e-3 ? std::max(0.0, leader->gap_m) / closing : 1e9;
+      if (!aeb_active && ttc < b.aeb.ttc_trigger_s) {
+        aeb_active = true;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s, TTC %.2f s, gap %.2f m", leader->id.c_str(), ttc, leader->gap_m);
+        event("aeb", buf, state, s_recorded);
+      } else if (aeb_active && v < kStandstillMps && ttc > b.aeb.release_ttc_s) {
+        aeb_active = false;
+      }
+      if (aeb_active) {
+        actuation.brake_to_stop = false;
+        actuation.longitudinal_mode = vehicle::CarCommand::LongitudinalMode::kCruise;
+        actuation.speed_ref_mps = 0.0;
+        actuation.accel_ff_mps2 = -b.aeb.decel_mps2;
+      }
+    }
+
     // 5. Plant.
     if (obs) obs->OnPhase(Phase::kPlant, t);
     const auto c3 = Clock::now();
-    const bool finite =
-        b.plant->Step(ToSeconds(table.plant_tick), b.vehicle_side->Actuation(), *b.environment);
+    const bool finite = b.plant->Step(ToSeconds(table.plant_tick), actuation, *b.environment);
     rec.time.plant_s += Seconds(Clock::now() - c3);
     t += table.plant_tick;
     if (!finite) {
@@ -303,13 +325,13 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       q.steer_rate_radps = s.steer_rate;
       q.ay_mps2 = s.ay;
       q.ax_mps2 = s.ax;
-      q.cmd_speed_mps = b.vehicle_side->Actuation().speed_ref_mps;
+      q.cmd_speed_mps = actuation.speed_ref_mps;
       if (leader) {
         const double v = s.speed();
         q.gap_m = leader->gap_m;
         q.leader_speed_mps = leader->speed_mps;
-        if (v > leader->speed_mps + 1e-3) q.ttc_s = leader->gap_m / (v - leader->speed_mps);
-        if (v > 0.1) q.headway_s = leader->gap_m / v;
+        if (v > leader->speed_mps + 1e-3) q.ttc_s = std::max(0.0, leader->gap_m) / (v - leader->speed_mps);
+        if (v > 0.1) q.headway_s = std::max(0.0, leader->gap_m) / v;
       }
       if (const auto& sig = b.traffic->Street().signal) {
         q.signal_state = sig->state;

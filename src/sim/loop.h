@@ -28,6 +28,7 @@
 //               (command schedule)   Station::Command(t) -> uplink.Send.
 //   4. vehicle                       uplink.Receive(t) -> VehicleSide::OnMessage, each;
 //               (update schedule)    VehicleSide::Update(t, plant state at t).
+//   4b. aeb (optional)               override Actuation() by full braking on a short TTC.
 //   5. plant                         Car::Step(1 ms, VehicleSide::Actuation()); t += 1 ms.
 //   6. record   (record schedule,    project the CG on the reference, trajectory sample,
 //                at the new t)       end conditions (finished, left road, timeout).
@@ -125,6 +126,16 @@ struct LoopBlocks {
   // The path corridor in which the safety record looks for the leader (teleop/corridor.h):
   // the same as the operator's.
   teleop::CorridorConfig corridor;
+  // Vehicle-side automatic emergency braking on local, undelayed sensing (optional; the
+  // scenario's vehicle_side.aeb): between phases 4 and 5, when the time to collision with the
+  // leader in the path corridor (the true street of the last traffic step) falls below
+  // ttc_trigger_s while closing, the vehicle side's command is overridden by full braking
+  // (speed reference 0, feed-forward -decel_mps2) until the car stands and the TTC is above
+  // release_ttc_s or the leader is gone; each activation is an "aeb" event.
+  struct Aeb {
+    bool enabled = false;
+    double ttc_trigger_s = 1.0, release_ttc_s = 2.0, decel_mps2 = 8.0;
+  } aeb;
 };
 
 struct LoopLimits {

@@ -201,7 +201,8 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                  {"mean_iterations", Round(n.MeanIterations(), 3)},
                  {"failures", n.failures},
                  {"fallbacks", n.fallbacks},
-                 {"safe_stops", n.safe_stops}};
+                 {"safe_stops", n.safe_stops},
+                 {"low_speed_updates", n.low_speed_updates}};
   }
   j["time_breakdown_s"] = {{"plant", Round(r.time.plant_s, 3)},
                            {"sumo", Round(r.time.sumo_s, 3)},

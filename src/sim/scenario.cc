@@ -199,7 +199,7 @@ std::string SrptHorizonProblem(double horizon_s) {
 Scenario LoadScenario(const std::string& path) {
   const YamlReader root = YamlReader::FromFile(path);
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections",
-                  "road", "friction", "wind", "network", "operator", "srpt", "end"});
+                  "road", "friction", "wind", "network", "operator", "vehicle_side", "srpt", "end"});
   Scenario sc;
   sc.file = path;
   sc.name = root.String("name");
@@ -357,6 +357,12 @@ Scenario LoadScenario(const std::string& path) {
     sc.perception_range_m = op.InRange("perception_range_m", 10.0, 500.0, 80.0);
     sc.longitudinal.corridor.range_m = sc.perception_range_m;
     sc.longitudinal.corridor_margin_m = margin;
+  }
+  if (root.Has("vehicle_side")) {
+    const YamlReader vs = root.Child("vehicle_side");
+    vs.AllowOnly({"aeb", "aeb_ttc_s"});
+    sc.aeb = vs.Bool("aeb", false);
+    sc.aeb_ttc_s = vs.InRange("aeb_ttc_s", 0.1, 5.0, 1.0);
   }
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");

@@ -111,6 +111,9 @@ struct Scenario {
   teleop::TrafficOperatorParams longitudinal{.law = Longitudinal::kTraffic};
   double perception_range_m = 80.0;  // the camera's range: road users, signal, yield junction
   bool signal_priority = false;      // sumo.signal_priority: pre-empt signals for the ego
+  // vehicle_side.aeb: automatic emergency braking on local sensing (src/sim/loop.h LoopBlocks::Aeb).
+  bool aeb = false;
+  double aeb_ttc_s = 1.0;
   double srpt_horizon_s = 1.0;
   double srpt_pose_timeout_s = 1.0;
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as

@@ -228,7 +228,8 @@ EgoStatus SumoBridge::Step() {
       }
     }
     ReadVehicles();
-    if (ego_in_sumo_) street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);
+    if (ego_in_sumo_ && config_.perception.enabled)
+      street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);
   } catch (const std::exception& e) {
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO call failed after a step: ") + e.what());
   }

@@ -37,6 +37,7 @@ class StreetPerception {
   struct Config {
     double range_m = 80.0;       // users, signal and yield junction within this of the ego
     double foe_range_m = 100.0;  // foe vehicles within this of the junction
+    bool enabled = true;         // false: no view (the co-simulation benchmark's baseline)
   };
   // One junction crossing of the route: approach lane, first via lane, exit lane.
   struct Crossing {

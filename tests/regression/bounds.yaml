@@ -134,8 +134,219 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 3: the urban scenario completes in nodelay with background traffic present.
+      issue 3, 12: the urban scenario completes in nodelay with background traffic present, seed 1.
     outcome: finished
     measured_rms_m: {T1: 0.2843, T2: 0.2889, T3: 0.2855, X1: 0.0, T4: 0.2849, overall: 0.1229}
     max_rms_m: {T1: 0.366, T2: 0.372, T3: 0.367, X1: 0.01, T4: 0.367, overall: 0.164}
     min_speed_ratio: {T1: 0.9814, T2: 0.9815, T3: 0.9812, X1: 1.0, T4: 0.9813}
+  - key: urban_delayed
+    scenario: scenarios/urban.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+  - key: urban_smith
+    scenario: scenarios/urban.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+  - key: urban_srpt
+    scenario: scenarios/urban.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+  - key: urban_nodelay_s2
+    scenario: scenarios/urban.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+  - key: urban_delayed_s2
+    scenario: scenarios/urban.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+  - key: urban_smith_s2
+    scenario: scenarios/urban.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+  - key: urban_srpt_s2
+    scenario: scenarios/urban.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+  - key: urban_nodelay_s3
+    scenario: scenarios/urban.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+  - key: urban_delayed_s3
+    scenario: scenarios/urban.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+  - key: urban_smith_s3
+    scenario: scenarios/urban.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+  - key: urban_srpt_s3
+    scenario: scenarios/urban.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+  - key: urban_nodelay_s4
+    scenario: scenarios/urban.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 4
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+  - key: urban_delayed_s4
+    scenario: scenarios/urban.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 4
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+  - key: urban_smith_s4
+    scenario: scenarios/urban.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 4
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+  - key: urban_srpt_s4
+    scenario: scenarios/urban.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 4
+    check_rms: true
+    reason: >
+      issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+  - key: lead_brake_nodelay
+    scenario: scenarios/lead_brake.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+  - key: lead_brake_delayed
+    scenario: scenarios/lead_brake.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+  - key: lead_brake_smith
+    scenario: scenarios/lead_brake.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+  - key: lead_brake_srpt
+    scenario: scenarios/lead_brake.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+  - key: yield_nodelay
+    scenario: scenarios/yield.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: straight across a priority road from the minor road; the operator yields.
+  - key: yield_delayed
+    scenario: scenarios/yield.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: straight across a priority road from the minor road; the operator yields.
+  - key: yield_smith
+    scenario: scenarios/yield.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: straight across a priority road from the minor road; the operator yields.
+  - key: yield_srpt
+    scenario: scenarios/yield.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 12: straight across a priority road from the minor road; the operator yields.
+  - key: yield_cruise_nodelay
+    scenario: scenarios/yield.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    longitudinal: cruise
+    check_rms: true
+    reason: >
+      issue 12: the control of the yield runs: the cruise operator does not yield.
+  - key: paper_traffic_nodelay
+    scenario: scenarios/paper_track.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    longitudinal: traffic
+    check_rms: true
+    reason: >
+      issue 12: the paper track with the traffic operator: the parked car in C is no leader.
+  - key: paper_traffic_srpt
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    longitudinal: traffic
+    check_rms: true
+    reason: >
+      issue 12: the paper track with the traffic operator: the parked car in C is no leader.

@@ -52,6 +52,7 @@ struct RunSpec {
   std::uint64_t seed = 1;
   std::optional<std::string> srpt_cost_scaling;  // overrides the scenario's srpt.cost_scaling
   std::optional<double> srpt_horizon_s;          // overrides the scenario's srpt.horizon_s
+  std::optional<std::string> longitudinal;       // overrides the scenario's operator.longitudinal
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -72,6 +73,12 @@ struct RunDigest {
   int max_vehicles_in_snapshot = 0;  // background traffic seen (TrafficSnapshot)
   int snapshots = 0;
   int nmpc_solves = 0, nmpc_failures = 0, nmpc_fallbacks = 0, nmpc_safe_stops = 0;
+  int nmpc_low_speed_updates = 0;
+  // Safety (src/sim/safety.h): NaN min_ttc_s when never closing on a leader.
+  int red_light_violations = 0, stops = 0, hard_brakes = 0;
+  int collisions_ego_ran_into_other = 0, collisions_other_ran_into_ego = 0, collisions_side = 0;
+  double min_ttc_s = std::numeric_limits<double>::quiet_NaN();
+  double min_time_headway_s = std::numeric_limits<double>::quiet_NaN();
   std::vector<SectionDigest> sections;
 
   const SectionDigest& Section(const std::string& id) const {
@@ -99,6 +106,20 @@ inline RunDigest Digest(const sim::World& world, const sim::RunResult& r) {
     d.nmpc_failures = static_cast<int>(r.nmpc->failures);
     d.nmpc_fallbacks = static_cast<int>(r.nmpc->fallbacks);
     d.nmpc_safe_stops = static_cast<int>(r.nmpc->safe_stops);
+    d.nmpc_low_speed_updates = r.nmpc->low_speed_updates;
+  }
+  d.red_light_violations = r.safety.red_light_violations;
+  d.stops = r.safety.stops;
+  d.hard_brakes = r.safety.hard_brakes;
+  d.min_ttc_s = r.safety.min_ttc_s;
+  d.min_time_headway_s = r.safety.min_time_headway_s;
+  for (const auto& c : r.safety.collisions) {
+    if (c.role == "ego_ran_into_other")
+      ++d.collisions_ego_ran_into_other;
+    else if (c.role == "other_ran_into_ego")
+      ++d.collisions_other_ran_into_ego;
+    else
+      ++d.collisions_side;
   }
   for (std::size_t i = 0; i < r.sections.size(); ++i) {
     const auto& sr = r.sections[i];
@@ -124,20 +145,31 @@ inline RunDigest Digest(const sim::World& world, const sim::RunResult& r) {
 }
 
 inline nlohmann::json ToJson(const RunDigest& d) {
-  nlohmann::json j = {{"outcome", d.outcome},
-                      {"completed", d.completed},
-                      {"collisions", d.collisions},
-                      {"speed_kmh", d.speed_kmh},
-                      {"sim_s", d.sim_s},
-                      {"wall_s", d.wall_s},
-                      {"overall_rms_m", d.overall_rms_m},
-                      {"overall_max_abs_m", d.overall_max_abs_m},
-                      {"max_vehicles_in_snapshot", d.max_vehicles_in_snapshot},
-                      {"snapshots", d.snapshots},
-                      {"nmpc_solves", d.nmpc_solves},
-                      {"nmpc_failures", d.nmpc_failures},
-                      {"nmpc_fallbacks", d.nmpc_fallbacks},
-                      {"nmpc_safe_stops", d.nmpc_safe_stops}};
+  nlohmann::json j = {
+      {"outcome", d.outcome},
+      {"completed", d.completed},
+      {"collisions", d.collisions},
+      {"speed_kmh", d.speed_kmh},
+      {"sim_s", d.sim_s},
+      {"wall_s", d.wall_s},
+      {"overall_rms_m", d.overall_rms_m},
+      {"overall_max_abs_m", d.overall_max_abs_m},
+      {"max_vehicles_in_snapshot", d.max_vehicles_in_snapshot},
+      {"snapshots", d.snapshots},
+      {"nmpc_solves", d.nmpc_solves},
+      {"nmpc_failures", d.nmpc_failures},
+      {"nmpc_fallbacks", d.nmpc_fallbacks},
+      {"nmpc_safe_stops", d.nmpc_safe_stops},
+      {"nmpc_low_speed_updates", d.nmpc_low_speed_updates},
+      {"red_light_violations", d.red_light_violations},
+      {"stops", d.stops},
+      {"hard_brakes", d.hard_brakes},
+      {"collisions_ego_ran_into_other", d.collisions_ego_ran_into_other},
+      {"collisions_other_ran_into_ego", d.collisions_other_ran_into_ego},
+      {"collisions_side", d.collisions_side},
+      {"min_ttc_s", std::isfinite(d.min_ttc_s) ? nlohmann::json(d.min_ttc_s) : nlohmann::json()},
+      {"min_time_headway_s",
+       std::isfinite(d.min_time_headway_s) ? nlohmann::json(d.min_time_headway_s) : nlohmann::json()}};
   j["sections"] = nlohmann::json::array();
   for (const auto& s : d.sections)
     j["sections"].push_back({{"id", s.id},
@@ -165,6 +197,15 @@ inline RunDigest FromJson(const nlohmann::json& j) {
   d.nmpc_failures = j.at("nmpc_failures");
   d.nmpc_fallbacks = j.at("nmpc_fallbacks");
   d.nmpc_safe_stops = j.at("nmpc_safe_stops");
+  d.nmpc_low_speed_updates = j.at("nmpc_low_speed_updates");
+  d.red_light_violations = j.at("red_light_violations");
+  d.stops = j.at("stops");
+  d.hard_brakes = j.at("hard_brakes");
+  d.collisions_ego_ran_into_other = j.at("collisions_ego_ran_into_other");
+  d.collisions_other_ran_into_ego = j.at("collisions_other_ran_into_ego");
+  d.collisions_side = j.at("collisions_side");
+  if (!j.at("min_ttc_s").is_null()) d.min_ttc_s = j.at("min_ttc_s");
+  if (!j.at("min_time_headway_s").is_null()) d.min_time_headway_s = j.at("min_time_headway_s");
   for (const auto& s : j.at("sections"))
     d.sections.push_back({s.at("id"), s.at("rms_m"), s.at("max_abs_m"), s.at("min_speed_mps"),
                           s.at("mean_speed_mps"), s.at("complete")});
@@ -189,6 +230,7 @@ inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   sc.seed = spec.seed;
   if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *ParseChoice(kCostScalingNames, *spec.srpt_cost_scaling);
   if (spec.srpt_horizon_s) sc.srpt_horizon_s = *spec.srpt_horizon_s;
+  if (spec.longitudinal) sc.longitudinal.law = *ParseChoice(kLongitudinalNames, *spec.longitudinal);
   return sc;
 }
 
@@ -203,7 +245,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
   material += "|" + spec.key + "|" + spec.scenario + "|" + sim::ModeName(spec.mode) + "|" +
               (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" +
               std::to_string(spec.seed) + "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
-              (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario");
+              (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario") + "|" +
+              spec.longitudinal.value_or("scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -284,6 +327,7 @@ inline Bounds LoadBounds() {
     rb.spec.seed = n["seed"].as<std::uint64_t>();
     if (n["srpt_cost_scaling"]) rb.spec.srpt_cost_scaling = n["srpt_cost_scaling"].as<std::string>();
     if (n["srpt_horizon_s"]) rb.spec.srpt_horizon_s = n["srpt_horizon_s"].as<double>();
+    if (n["longitudinal"]) rb.spec.longitudinal = n["longitudinal"].as<std::string>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");

@@ -223,7 +223,8 @@ TEST(BridgeTest, WarmUpFillsTheUrbanGridBeforeTheEgoStarts) {
 }
 
 TEST(BridgeTest, SignalPriorityTurnsTheEgosApproachGreen) {
-  const SumoBridge::Config c = UrbanConfig();
+  SumoBridge::Config c = UrbanConfig();
+  c.ego_signal_priority = true;  // a scenario option (sumo.signal_priority), off by default
   SumoBridge bridge(c);
   bridge.Start(StartPose(c, 5.0));
   // Junction A1 is close to the start (stop line at s = 41.6): pre-empted at once. After

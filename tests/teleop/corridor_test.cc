@@ -54,8 +54,15 @@ TEST(Corridor, UsersBehindTheFrontBumperOrBeyondRangeAreIgnored) {
   const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {300, 0}});
   CorridorConfig c;
   c.range_m = 50.0;
-  // Behind: rear at 3 < front bumper 12.3 - 0.5. Beyond range: gap 70 m.
+  // Behind: rear at 3 < front bumper 12.3. Beyond range: gap 70 m.
   EXPECT_FALSE(LeaderInCorridor(path, 10.0, 2.3, {Car("behind", 5, 0, 0, 0), Car("far", 84.3, 0, 0, 0)}, c));
+}
+
+TEST(Corridor, ACarAlreadyPassedIsNotProjectedAhead) {
+  // The paper track's case: the parked car 33 m behind the ego, on the same line. A search
+  // window placed ahead of the ego must not find it there.
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {300, 0}});
+  EXPECT_FALSE(LeaderInCorridor(path, 100.0, 2.3, {Car("passed", 67, 0, 0, 0)}, CorridorConfig{}));
 }
 
 TEST(Corridor, TheReferenceSwervingAroundAParkedCarLeavesItOutside) {

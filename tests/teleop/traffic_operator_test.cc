@@ -51,13 +51,14 @@ TEST(TrafficOperator, ARedLightChangesTheCommandOnlyAfterTheReactionTime) {
   StreetView street;
   street.signal = SignalAhead{"J", 'r', 30.0};
   // At v = v0 with no obstacle the IDM is 0; the red at 30 m asks for braking from t = 0, but
-  // the reaction time (0.7 s = 21 command ticks) keeps the applied acceleration at 0 till then.
+  // the reaction time (0.7 s) keeps the applied acceleration at 0 till then: the command ticks
+  // at 0, 33.333 ms, ..., 699.993 ms (22 of them) are all before 0.7 s.
   SimTime t = 0;
-  for (int k = 0; k < 21; ++k, t += kCmdTick) {
+  for (int k = 0; k < 22; ++k, t += kCmdTick) {
     EXPECT_EQ(op.Command(t, 0, 0, 10.0, street), 10.0) << "tick " << k;
     EXPECT_EQ(op.accel_cmd(), 0.0);
   }
-  op.Command(t, 0, 0, 10.0, street);  // 0.7 s: the decision of t = 0 is applied now
+  op.Command(t, 0, 0, 10.0, street);  // 733.326 ms: the decision of t = 0 is applied now
   EXPECT_LT(op.accel_cmd(), -1.0);
   EXPECT_EQ(op.reason(), LongitudinalReason::kRed);
   EXPECT_LT(op.v_cmd(), 10.0);
