@@ -286,8 +286,9 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
         char buf[96];
         std::snprintf(buf, sizeof buf, "%s, TTC %.2f s, gap %.2f m", leader->id.c_str(), ttc, leader->gap_m);
         event("aeb", buf, state, s_recorded);
-      } else if (aeb_active && v < kStandstillMps && ttc > b.aeb.release_ttc_s) {
-        aeb_active = false;
+      } else if (aeb_active && v < kStandstillMps &&
+                 (!leader || leader->gap_m > b.aeb.release_gap_m || leader->speed_mps > 0.5)) {
+        aeb_active = false;  // standing, and the path ahead is clear or the leader drives off
       }
       if (aeb_active) {
         actuation.brake_to_stop = false;

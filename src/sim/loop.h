@@ -130,11 +130,12 @@ struct LoopBlocks {
   // scenario's vehicle_side.aeb): between phases 4 and 5, when the time to collision with the
   // leader in the path corridor (the true street of the last traffic step) falls below
   // ttc_trigger_s while closing, the vehicle side's command is overridden by full braking
-  // (speed reference 0, feed-forward -decel_mps2) until the car stands and the TTC is above
-  // release_ttc_s or the leader is gone; each activation is an "aeb" event.
+  // (speed reference 0, feed-forward -decel_mps2) until the car stands and the path ahead is
+  // clear (no leader within release_gap_m, or the leader drives off at > 0.5 m/s); each
+  // activation is an "aeb" event.
   struct Aeb {
     bool enabled = false;
-    double ttc_trigger_s = 1.0, release_ttc_s = 2.0, decel_mps2 = 8.0;
+    double ttc_trigger_s = 1.0, release_gap_m = 5.0, decel_mps2 = 8.0;
   } aeb;
 };
 

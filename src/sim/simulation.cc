@@ -89,7 +89,6 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   blocks.corridor.half_width_m = 0.5 * vp.width_m + sc.longitudinal.corridor_margin_m;
   blocks.aeb.enabled = sc.aeb;
   blocks.aeb.ttc_trigger_s = sc.aeb_ttc_s;
-  blocks.aeb.release_ttc_s = std::max(2.0, 2.0 * sc.aeb_ttc_s);
 
   LoopLimits limits;
   limits.start_s = world.start_s;

@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-16 15:14 UTC at commit 42d6103.
+# Last re-baselined 2026-12-17 15:56 UTC at commit 98c1875.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -134,11 +134,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 3, 12: the urban scenario completes in nodelay with background traffic present, seed 1.
+      issue 3, 12: the urban scenario completes in nodelay with background traffic present,
+      seed 1.
     outcome: finished
-    measured_rms_m: {T1: 0.2843, T2: 0.2889, T3: 0.2855, X1: 0.0, T4: 0.2849, overall: 0.1229}
-    max_rms_m: {T1: 0.366, T2: 0.372, T3: 0.367, X1: 0.01, T4: 0.367, overall: 0.164}
-    min_speed_ratio: {T1: 0.9814, T2: 0.9815, T3: 0.9812, X1: 1.0, T4: 0.9813}
+    measured_rms_m: {T1: 0.2085, T2: 0.2097, T3: 0.2032, X1: 0.0, T4: 0.288, overall: 0.0984}
+    max_rms_m: {T1: 0.271, T2: 0.273, T3: 0.264, X1: 0.01, T4: 0.37, overall: 0.133}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9752}
   - key: urban_delayed
     scenario: scenarios/urban.yaml
     mode: delayed
@@ -147,6 +148,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+    outcome: finished
+    measured_rms_m: {T1: 0.1403, T2: 0.1363, T3: 0.137, X1: 0.0, T4: 0.135, overall: 0.0581}
+    max_rms_m: {T1: 0.186, T2: 0.181, T3: 0.182, X1: 0.01, T4: 0.179, overall: 0.083}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9883}
   - key: urban_smith
     scenario: scenarios/urban.yaml
     mode: smith
@@ -155,6 +160,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+    outcome: finished
+    measured_rms_m: {T1: 0.2264, T2: 0.2289, T3: 0.2193, X1: 0.0, T4: 0.2774, overall: 0.1023}
+    max_rms_m: {T1: 0.293, T2: 0.297, T3: 0.285, X1: 0.01, T4: 0.357, overall: 0.138}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.972}
   - key: urban_srpt
     scenario: scenarios/urban.yaml
     mode: srpt
@@ -163,6 +172,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
+    outcome: finished
+    measured_rms_m: {T1: 0.0412, T2: 0.0415, T3: 0.0413, X1: 0.0, T4: 0.0825, overall: 0.0231}
+    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9788}
   - key: urban_nodelay_s2
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -171,6 +184,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+    outcome: finished
+    measured_rms_m: {T1: 0.2085, T2: 0.2097, T3: 0.2032, X1: 0.0, T4: 0.288, overall: 0.0984}
+    max_rms_m: {T1: 0.271, T2: 0.273, T3: 0.264, X1: 0.01, T4: 0.37, overall: 0.133}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9752}
   - key: urban_delayed_s2
     scenario: scenarios/urban.yaml
     mode: delayed
@@ -179,6 +196,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+    outcome: finished
+    measured_rms_m: {T1: 0.1387, T2: 0.1464, T3: 0.1353, X1: 0.0, T4: 0.1512, overall: 0.0606}
+    max_rms_m: {T1: 0.184, T2: 0.193, T3: 0.18, X1: 0.01, T4: 0.199, overall: 0.086}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9857}
   - key: urban_smith_s2
     scenario: scenarios/urban.yaml
     mode: smith
@@ -187,6 +208,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+    outcome: finished
+    measured_rms_m: {T1: 0.2377, T2: 0.2314, T3: 0.222, X1: 0.0, T4: 0.276, overall: 0.1038}
+    max_rms_m: {T1: 0.308, T2: 0.3, T3: 0.288, X1: 0.01, T4: 0.355, overall: 0.14}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9719}
   - key: urban_srpt_s2
     scenario: scenarios/urban.yaml
     mode: srpt
@@ -195,6 +220,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
+    outcome: finished
+    measured_rms_m: {T1: 0.0412, T2: 0.0413, T3: 0.0413, X1: 0.0, T4: 0.0825, overall: 0.0231}
+    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9789}
   - key: urban_nodelay_s3
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -203,6 +232,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+    outcome: finished
+    measured_rms_m: {T1: 0.2085, T2: 0.2097, T3: 0.2032, X1: 0.0, T4: 0.288, overall: 0.0984}
+    max_rms_m: {T1: 0.271, T2: 0.273, T3: 0.264, X1: 0.01, T4: 0.37, overall: 0.133}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9752}
   - key: urban_delayed_s3
     scenario: scenarios/urban.yaml
     mode: delayed
@@ -211,6 +244,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+    outcome: finished
+    measured_rms_m: {T1: 0.1425, T2: 0.1357, T3: 0.1372, X1: 0.0, T4: 0.1407, overall: 0.0589}
+    max_rms_m: {T1: 0.189, T2: 0.18, T3: 0.182, X1: 0.01, T4: 0.186, overall: 0.084}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9896}
   - key: urban_smith_s3
     scenario: scenarios/urban.yaml
     mode: smith
@@ -219,6 +256,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+    outcome: finished
+    measured_rms_m: {T1: 0.2289, T2: 0.231, T3: 0.2288, X1: 0.0, T4: 0.2743, overall: 0.1033}
+    max_rms_m: {T1: 0.297, T2: 0.299, T3: 0.296, X1: 0.01, T4: 0.353, overall: 0.14}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9722}
   - key: urban_srpt_s3
     scenario: scenarios/urban.yaml
     mode: srpt
@@ -227,6 +268,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
+    outcome: finished
+    measured_rms_m: {T1: 0.0408, T2: 0.0413, T3: 0.041, X1: 0.0, T4: 0.0825, overall: 0.0231}
+    max_rms_m: {T1: 0.061, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9784}
   - key: urban_nodelay_s4
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -235,6 +280,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+    outcome: finished
+    measured_rms_m: {T1: 0.2085, T2: 0.2097, T3: 0.2032, X1: 0.0, T4: 0.288, overall: 0.0984}
+    max_rms_m: {T1: 0.271, T2: 0.273, T3: 0.264, X1: 0.01, T4: 0.37, overall: 0.133}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9752}
   - key: urban_delayed_s4
     scenario: scenarios/urban.yaml
     mode: delayed
@@ -243,6 +292,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+    outcome: finished
+    measured_rms_m: {T1: 0.1439, T2: 0.1375, T3: 0.1398, X1: 0.0, T4: 0.1392, overall: 0.0594}
+    max_rms_m: {T1: 0.19, T2: 0.182, T3: 0.185, X1: 0.01, T4: 0.184, overall: 0.085}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9902}
   - key: urban_smith_s4
     scenario: scenarios/urban.yaml
     mode: smith
@@ -251,6 +304,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+    outcome: finished
+    measured_rms_m: {T1: 0.2394, T2: 0.2329, T3: 0.2189, X1: 0.0, T4: 0.2797, overall: 0.1043}
+    max_rms_m: {T1: 0.31, T2: 0.302, T3: 0.284, X1: 0.01, T4: 0.36, overall: 0.141}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9721}
   - key: urban_srpt_s4
     scenario: scenarios/urban.yaml
     mode: srpt
@@ -259,6 +316,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
+    outcome: finished
+    measured_rms_m: {T1: 0.0409, T2: 0.0411, T3: 0.0412, X1: 0.0, T4: 0.0825, overall: 0.0231}
+    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9785}
   - key: lead_brake_nodelay
     scenario: scenarios/lead_brake.yaml
     mode: nodelay
@@ -266,7 +327,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30
+      km/h).
+    outcome: finished
+    measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
+    max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
+    min_speed_ratio: {follow: 0.8932, brake: 0.1924, resume: 0.8372}
   - key: lead_brake_delayed
     scenario: scenarios/lead_brake.yaml
     mode: delayed
@@ -274,7 +340,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30
+      km/h).
+    outcome: finished
+    measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
+    max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
+    min_speed_ratio: {follow: 0.8771, brake: 0.226, resume: 0.8508}
   - key: lead_brake_smith
     scenario: scenarios/lead_brake.yaml
     mode: smith
@@ -282,7 +353,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30
+      km/h).
+    outcome: finished
+    measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
+    max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
+    min_speed_ratio: {follow: 0.878, brake: 0.1881, resume: 0.867}
   - key: lead_brake_srpt
     scenario: scenarios/lead_brake.yaml
     mode: srpt
@@ -290,7 +366,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30 km/h).
+      issue 12: a lead vehicle brakes at 6 m/s^2 to a stop (Euro NCAP CCRb scaled to 30
+      km/h).
+    outcome: finished
+    measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
+    max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
+    min_speed_ratio: {follow: 0.8603, brake: 0.0304, resume: 0.8759}
   - key: yield_nodelay
     scenario: scenarios/yield.yaml
     mode: nodelay
@@ -299,6 +380,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: straight across a priority road from the minor road; the operator yields.
+    outcome: finished
+    measured_rms_m: {approach: 0.0, junction: 0.0, overall: 0.0}
+    max_rms_m: {approach: 0.01, junction: 0.01, overall: 0.01}
+    min_speed_ratio: {approach: 0.0496, junction: 0.0}
   - key: yield_delayed
     scenario: scenarios/yield.yaml
     mode: delayed
@@ -307,6 +392,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: straight across a priority road from the minor road; the operator yields.
+    outcome: finished
+    measured_rms_m: {approach: 0.0, junction: 0.0, overall: 0.0}
+    max_rms_m: {approach: 0.01, junction: 0.01, overall: 0.01}
+    min_speed_ratio: {approach: 0.0717, junction: 0.0}
   - key: yield_smith
     scenario: scenarios/yield.yaml
     mode: smith
@@ -315,6 +404,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: straight across a priority road from the minor road; the operator yields.
+    outcome: finished
+    measured_rms_m: {approach: 0.0, junction: 0.0, overall: 0.0}
+    max_rms_m: {approach: 0.01, junction: 0.01, overall: 0.01}
+    min_speed_ratio: {approach: 0.074, junction: 0.0}
   - key: yield_srpt
     scenario: scenarios/yield.yaml
     mode: srpt
@@ -323,6 +416,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: straight across a priority road from the minor road; the operator yields.
+    outcome: finished
+    measured_rms_m: {approach: 0.0, junction: 0.0, overall: 0.0}
+    max_rms_m: {approach: 0.01, junction: 0.01, overall: 0.01}
+    min_speed_ratio: {approach: 0.0, junction: 0.08}
   - key: yield_cruise_nodelay
     scenario: scenarios/yield.yaml
     mode: nodelay
@@ -332,6 +429,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the control of the yield runs: the cruise operator does not yield.
+    outcome: finished
+    measured_rms_m: {approach: 0.0, junction: 0.0, overall: 0.0}
+    max_rms_m: {approach: 0.01, junction: 0.01, overall: 0.01}
+    min_speed_ratio: {approach: 1.0, junction: 1.0}
   - key: paper_traffic_nodelay
     scenario: scenarios/paper_track.yaml
     mode: nodelay
@@ -341,6 +442,10 @@ runs:
     check_rms: true
     reason: >
       issue 12: the paper track with the traffic operator: the parked car in C is no leader.
+    outcome: finished
+    measured_rms_m: {A: 0.0454, B: 0.0564, C: 0.2117, D: 0.0382, E: 0.1363, F: 0.0411, overall: 0.0914}
+    max_rms_m: {A: 0.067, B: 0.081, C: 0.275, D: 0.058, E: 0.181, F: 0.062, overall: 0.125}
+    min_speed_ratio: {A: 0.9987, B: 0.9969, C: 0.9948, D: 0.9989, E: 0.9725, F: 0.9931}
   - key: paper_traffic_srpt
     scenario: scenarios/paper_track.yaml
     mode: srpt
@@ -350,3 +455,7 @@ runs:
     check_rms: true
     reason: >
       issue 12: the paper track with the traffic operator: the parked car in C is no leader.
+    outcome: finished
+    measured_rms_m: {A: 0.0399, B: 0.0559, C: 0.0769, D: 0.0325, E: 0.094, F: 0.0917, overall: 0.0594}
+    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
+    min_speed_ratio: {A: 0.9993, B: 0.9987, C: 0.9989, D: 0.9995, E: 0.9884, F: 0.9989}

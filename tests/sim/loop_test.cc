@@ -143,8 +143,10 @@ struct Bench {
     limits.end_s = 60.0;
     limits.max_time = 30 * kMicrosPerSecond;
   }
+  LoopBlocks::Aeb aeb;  // off unless a test turns it on
   LoopRecord Run() {
     LoopBlocks b;
+    b.aeb = aeb;
     b.reference = &reference;
     b.sections = &sections;
     b.plant = &car;
@@ -355,6 +357,40 @@ TEST(Schedule, RateInstantsDoNotDrift) {
   const Schedule p = Schedule::FromPeriod(10'000, 10'000);
   EXPECT_EQ(p.Instant(0), 10'000);
   EXPECT_EQ(p.Instant(4), 50'000);
+}
+
+// Vehicle-side AEB (LoopBlocks::Aeb) on the true street: a car standing in the path 40 m
+// ahead of an ego the operator keeps at 10 m/s. The AEB fires once when the TTC drops under
+// 1 s (gap ~10 m at 10 m/s), brakes at up to 8 m/s^2 (10 m/s stops in ~6.3 m plus the servo
+// lag) and the ego stops short of the car: no collision; the event names the car.
+TEST(Loop, AebBrakesBeforeAStandingCarTheOperatorIgnores) {
+  Bench b(0.0, 0.0);
+  b.aeb.enabled = true;
+  b.limits.end_s = 100.0;
+  b.limits.max_time = 12 * kMicrosPerSecond;
+  // Standing car, centre at x = 49.3 (rear at 47.3): 40 m ahead of the front bumper at 7.3.
+  b.traffic.street.users.push_back(
+      {"stopped", teleop::RoadUserKind::kVehicle, 49.3, 0.0, 0.0, 0.0, 4.0, 1.8});
+  const LoopRecord r = b.Run();
+  int aeb = 0;
+  std::string detail;
+  for (const auto& e : r.events)
+    if (e.kind == "aeb") ++aeb, detail = e.detail;
+  EXPECT_EQ(aeb, 1);
+  EXPECT_NE(detail.find("stopped"), std::string::npos) << detail;
+  // Stopped behind it: front bumper (CG + 2.3 m, vehicle params default) short of 47.3 m.
+  ASSERT_FALSE(r.trajectory.empty());
+  const auto& last = r.trajectory.back();
+  EXPECT_LT(last.speed_mps, 0.05);
+  EXPECT_LT(last.x_m + b.params.cg_to_front_bumper_m, 47.3);
+  EXPECT_GT(last.x_m + b.params.cg_to_front_bumper_m, 47.3 - 10.0);
+  // Without the AEB the probe operator drives on through it (the gap goes to zero).
+  Bench c(0.0, 0.0);
+  c.limits.end_s = 100.0;
+  c.limits.max_time = 12 * kMicrosPerSecond;
+  c.traffic.street.users = b.traffic.street.users;
+  const LoopRecord q = c.Run();
+  EXPECT_GT(q.trajectory.back().x_m, 60.0);
 }
 
 }  // namespace
