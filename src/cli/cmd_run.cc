@@ -30,6 +30,7 @@ struct RunArgs {
   std::string srpt_kkt_solver;    // empty: the scenario's
   std::string longitudinal;       // empty: the scenario's operator.longitudinal
   double srpt_horizon_s = -1;     // < 0: the scenario's
+  double srpt_decel = -1;         // < 0: the scenario's srpt.decel_max_per_mu
   bool print_diagram = false;
   bool video = false;
 };
@@ -70,6 +71,11 @@ void Run(const RunArgs& a) {
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
   OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
   OverrideEnum(a.longitudinal, kLongitudinalNames, "--operator-longitudinal", &sc.longitudinal.law);
+  if (a.srpt_decel != -1) {
+    if (!(a.srpt_decel >= 0.5 && a.srpt_decel <= 12.0))
+      throw InputError("", "--srpt-decel-max-per-mu", "must be in [0.5, 12]");
+    sc.srpt_decel_max_per_mu = a.srpt_decel;
+  }
   if (a.srpt_horizon_s != -1) {
     if (const std::string why = sim::SrptHorizonProblem(a.srpt_horizon_s); !why.empty())
       throw InputError("", "--srpt-horizon-s", why);
@@ -175,6 +181,10 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--srpt-horizon-s", args->srpt_horizon_s,
                   "srpt: NMPC horizon [s], a multiple of 0.02 s; overrides the scenario's srpt.horizon_s "
                   "(the pose selector looks ahead by the same horizon)");
+  run->add_option(
+      "--srpt-decel-max-per-mu", args->srpt_decel,
+      "srpt: the NMPC's deceleration bound a_min = -value x mu_cons [m/s^2] (paper: 4); overrides "
+      "the scenario's srpt.decel_max_per_mu");
   run->add_option("--record-nmpc", args->record_nmpc,
                   "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
   run->callback([args] { Run(*args); });

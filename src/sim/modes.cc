@@ -64,6 +64,7 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   nc.kkt = sc.srpt_kkt_solver;
   nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
   nc.steer_max_deg = vp.steer_max_deg;
+  nc.decel_max_per_mu = sc.srpt_decel_max_per_mu;
   // Reproducibility: a wall-clock deadline would make the applied plan depend on the
   // machine's load, and the metrics with it. In simulation each solve is bounded by
   // Ipopt's iteration limit instead; its wall time is measured and reported (nmpc block),

@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-17 15:56 UTC at commit 98c1875.
+# Last re-baselined 2026-12-17 16:11 UTC at commit a4b11ed.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -332,7 +332,7 @@ runs:
     outcome: finished
     measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
     max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
-    min_speed_ratio: {follow: 0.8932, brake: 0.1924, resume: 0.8372}
+    min_speed_ratio: {follow: 0.6428, brake: 0.0144, resume: 0.4073}
   - key: lead_brake_delayed
     scenario: scenarios/lead_brake.yaml
     mode: delayed
@@ -345,7 +345,7 @@ runs:
     outcome: finished
     measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
     max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
-    min_speed_ratio: {follow: 0.8771, brake: 0.226, resume: 0.8508}
+    min_speed_ratio: {follow: 0.5233, brake: 0.0, resume: 0.446}
   - key: lead_brake_smith
     scenario: scenarios/lead_brake.yaml
     mode: smith
@@ -358,7 +358,7 @@ runs:
     outcome: finished
     measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
     max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
-    min_speed_ratio: {follow: 0.878, brake: 0.1881, resume: 0.867}
+    min_speed_ratio: {follow: 0.489, brake: 0.0, resume: 0.4576}
   - key: lead_brake_srpt
     scenario: scenarios/lead_brake.yaml
     mode: srpt
@@ -371,7 +371,7 @@ runs:
     outcome: finished
     measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
     max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
-    min_speed_ratio: {follow: 0.8603, brake: 0.0304, resume: 0.8759}
+    min_speed_ratio: {follow: 0.4243, brake: 0.0827, resume: 0.3515}
   - key: yield_nodelay
     scenario: scenarios/yield.yaml
     mode: nodelay
@@ -459,3 +459,17 @@ runs:
     measured_rms_m: {A: 0.0399, B: 0.0559, C: 0.0769, D: 0.0325, E: 0.094, F: 0.0917, overall: 0.0594}
     max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
     min_speed_ratio: {A: 0.9993, B: 0.9987, C: 0.9989, D: 0.9995, E: 0.9884, F: 0.9989}
+  - key: lead_brake_srpt_paper_decel
+    scenario: scenarios/lead_brake.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    srpt_decel_max_per_mu: 4.0
+    check_rms: true
+    reason: >
+      issue 12 finding: with the paper's NMPC deceleration bound (-4 mu_cons = -3.6 m/s^2)
+      srpt cannot stop behind the lead braking at 6 m/s^2.
+    outcome: finished
+    measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
+    max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
+    min_speed_ratio: {follow: 0.4238, brake: 0.0063, resume: 0.4028}

@@ -125,12 +125,15 @@ TEST(ConnectionLoss, SrptStopsOnTheRoadAndResumes) {
     //    later (GEV downlink; 0.6 s covers its tail, the 60 ms uplink and one NMPC period),
     //    then the NMPC accelerates at most at a_max = accel_max_per_mu * mu_cons
     //    (0.9 m/s^2 off the snowy section), so 90 % V_ref takes 0.9 V_ref / a_max = 5.6 s;
-    //    x 1.15 because in the curve the friction ellipse shares the tyres with cornering.
-    //    Measured: 5.91 s after the straight outage, 6.29 s after the one in curve A.
+    //    x 1.3: below 1 m/s the low-speed law starts the car (docs/nmpc.md, "Stopping and
+    //    starting") and the NMPC, taking over cold at 1 m/s, accelerates at about 0.6 m/s^2 on
+    //    the straight (its V_ref term against R_a; in the curve the friction ellipse shares the
+    //    tyres with cornering). Measured: 7.06 s after the straight outage, 6.82 s after the one
+    //    in curve A (5.91 s and 6.29 s when the NMPC restarted from standstill itself).
     const double a_max =
         teleop::NmpcConfig{}.accel_max_per_mu * Section{}.mu_cons;  // A and off-section: default
     EXPECT_GT(t_resume, o.to_s);
-    EXPECT_LT(t_resume, o.to_s + 0.6 + 1.15 * 0.9 * v_ref / a_max);
+    EXPECT_LT(t_resume, o.to_s + 0.6 + 1.3 * 0.9 * v_ref / a_max);
   }
 }
 

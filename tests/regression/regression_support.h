@@ -53,6 +53,7 @@ struct RunSpec {
   std::optional<std::string> srpt_cost_scaling;  // overrides the scenario's srpt.cost_scaling
   std::optional<double> srpt_horizon_s;          // overrides the scenario's srpt.horizon_s
   std::optional<std::string> longitudinal;       // overrides the scenario's operator.longitudinal
+  std::optional<double> srpt_decel_max_per_mu;   // overrides the scenario's srpt.decel_max_per_mu
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -231,6 +232,7 @@ inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   if (spec.srpt_cost_scaling) sc.srpt_cost_scaling = *ParseChoice(kCostScalingNames, *spec.srpt_cost_scaling);
   if (spec.srpt_horizon_s) sc.srpt_horizon_s = *spec.srpt_horizon_s;
   if (spec.longitudinal) sc.longitudinal.law = *ParseChoice(kLongitudinalNames, *spec.longitudinal);
+  if (spec.srpt_decel_max_per_mu) sc.srpt_decel_max_per_mu = *spec.srpt_decel_max_per_mu;
   return sc;
 }
 
@@ -246,7 +248,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
               (spec.speed_kmh ? std::to_string(*spec.speed_kmh) : "default") + "|" +
               std::to_string(spec.seed) + "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
               (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario") + "|" +
-              spec.longitudinal.value_or("scenario");
+              spec.longitudinal.value_or("scenario") + "|" +
+              (spec.srpt_decel_max_per_mu ? std::to_string(*spec.srpt_decel_max_per_mu) : "scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -328,6 +331,7 @@ inline Bounds LoadBounds() {
     if (n["srpt_cost_scaling"]) rb.spec.srpt_cost_scaling = n["srpt_cost_scaling"].as<std::string>();
     if (n["srpt_horizon_s"]) rb.spec.srpt_horizon_s = n["srpt_horizon_s"].as<double>();
     if (n["longitudinal"]) rb.spec.longitudinal = n["longitudinal"].as<std::string>();
+    if (n["srpt_decel_max_per_mu"]) rb.spec.srpt_decel_max_per_mu = n["srpt_decel_max_per_mu"].as<double>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");

@@ -1,11 +1,14 @@
-// Traffic that sees the ego (issue 12, item 3): an ego standing still in a lane of the urban
-// grid, with the background traffic arriving behind it, gets a queue behind it and no
-// rear-end collision. The ego is moved onto its own pose every step (moveToXY, keepRoute 3:
-// exact position, mapped onto its route's lane, docs/networks.md), so SUMO's car-following of
-// the vehicles behind has it as their leader.
+// Traffic that sees the ego (issue 12, item 3): an ego standing still in a lane, with the
+// background traffic arriving behind it, gets a queue behind it and no rear-end collision.
+// On the major road of sumo_net/yield: one lane each way, 500 veh/h eastbound (Poisson), so
+// the vehicles behind cannot pass and must queue (on the urban grid's two-lane edges they
+// change lanes and pass, and A1B1 carries only a few vehicles in 3 min). The ego is moved onto its own pose
+// every step (moveToXY, keepRoute 3: exact position, mapped onto its route's lane, docs/networks.md), so
+// SUMO's car-following of the vehicles behind has it as their leader.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <string>
 
@@ -18,22 +21,22 @@ const std::string kDir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/";
 
 TEST(StoppedEgo, TrafficBehindQueuesAndNeverRunsIntoIt) {
   SumoBridge::Config c;
-  c.source_file = "urban.yaml";
-  c.net_file = kDir + "urban/urban.net.xml";
-  c.demand_files = {kDir + "urban/urban.rou.xml"};
-  c.route_edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
-                   "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
+  c.source_file = "yield.yaml";
+  c.net_file = kDir + "yield/yield.net.xml";
+  c.demand_files = {kDir + "yield/yield.rou.xml"};
+  c.route_edges = {"WC", "CE"};
   c.extra_options = {"--no-warnings", "true"};
-  c.warmup_s = 120.0;
-  // CG at s = 150 on A1B1 lane 0 (the edge runs 78-198 m along the centre line): mid-block,
-  // 48 m before B1's stop line, so the vehicles behind it meet it on a straight.
+  c.warmup_s = 60.0;
+  // CG at s = 200 on WC (the major road eastbound, 288.8 m to junction C): mid-road, so the
+  // vehicles behind it meet it on a straight at 50 km/h.
   const PlanarPose ego =
-      PoseAt(LoadRouteCentreLine(c.net_file, c.route_edges, c.route_lane, c.source_file), 150.0);
+      PoseAt(LoadRouteCentreLine(c.net_file, c.route_edges, c.route_lane, c.source_file), 200.0);
   SumoBridge bridge(c);
   bridge.Start(ego);
   const OrientedBox box = FootprintFromPose(ego, c.ego_length_m, c.ego_width_m, c.cg_to_front_bumper_m);
   int collisions = 0;
-  std::set<std::string> queued;  // vehicles that stood within 15 m behind the ego in its lane
+  std::set<std::string> approached;  // vehicles that came within 30 m behind it in its lane
+  std::set<std::string> queued;      // ... and stood there
   const double c_yaw = std::cos(ego.yaw), s_yaw = std::sin(ego.yaw);
   for (int k = 0; k < static_cast<int>(180.0 / c.step_s); ++k) {  // 3 min standing
     ASSERT_EQ(bridge.MoveEgo(ego), EgoStatus::kOk);
@@ -42,13 +45,17 @@ TEST(StoppedEgo, TrafficBehindQueuesAndNeverRunsIntoIt) {
     for (const auto& v : bridge.Vehicles()) {
       const double dx = v.pose.x - box.centre.x(), dy = v.pose.y - box.centre.y();
       const double along = c_yaw * dx + s_yaw * dy, across = -s_yaw * dx + c_yaw * dy;
-      if (along < 0 && along > -15.0 && std::abs(across) < 1.0 && v.speed_mps < 0.1) queued.insert(v.id);
+      if (along < 0 && along > -30.0 && std::abs(across) < 1.0) {
+        approached.insert(v.id);
+        if (v.speed_mps < 0.1) queued.insert(v.id);
+      }
     }
   }
   EXPECT_EQ(collisions, 0);
-  // The test means something only if traffic came: the grid's demand sends several vehicles
-  // down A1B1 lane 0 in 3 min (measured: see docs/networks.md).
-  EXPECT_GE(queued.size(), 1u);
+  // Traffic came up behind it and stood: a queue (measured: see the printed line).
+  std::printf("stopped ego: %zu vehicles came up behind it in its lane, %zu of them stood behind it\n",
+              approached.size(), queued.size());
+  EXPECT_GE(queued.size(), 3u);
 }
 
 }  // namespace
