@@ -11,7 +11,8 @@
 //   [-half_width, half_width], and ahead if its rearmost corner's arc length is beyond the
 //   ego's front bumper (a user beside the front bumper is beside the ego, or a collision, not
 //   a leader: a car waiting at a side road's stop line with its nose in the corridor stopped
-//   the ego for good when it counted). gap = s_rear - s_front_ego; speed along the path = v cos(yaw - heading(s_rear)).
+//   the ego for good when it counted). gap = s_rear - s_front_ego; speed along the path = v cos(yaw -
+//   heading(s_rear)).
 #include <optional>
 #include <string>
 #include <vector>

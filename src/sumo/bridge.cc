@@ -3,6 +3,7 @@
 #include <libsumo/TraCIDefs.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -228,8 +229,11 @@ EgoStatus SumoBridge::Step() {
       }
     }
     ReadVehicles();
-    if (ego_in_sumo_ && config_.perception.enabled)
+    if (ego_in_sumo_ && config_.perception.enabled) {
+      const auto t0 = std::chrono::steady_clock::now();
       street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);
+      perception_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
   } catch (const std::exception& e) {
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO call failed after a step: ") + e.what());
   }

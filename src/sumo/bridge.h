@@ -142,6 +142,9 @@ class SumoBridge final : public Traffic {
   std::vector<std::string> CollidingVehicles(const OrientedBox& ego) const override;
   const teleop::StreetView& Street() const override { return street_; }
   const StreetPerception* Perception() const { return perception_ ? &*perception_ : nullptr; }
+  // Wall time spent in StreetPerception::Perceive so far [s] (its share of Step; the
+  // co-simulation benchmark reports it per step).
+  double PerceptionSeconds() const { return perception_s_; }
   // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
   double EgoFrontS() const { return ego_front_s_; }
   const RouteCentreLine& CentreLine() const { return centre_line_; }
@@ -167,6 +170,7 @@ class SumoBridge final : public Traffic {
   std::optional<SignalPreemption> signals_;     // from Start on; uses session_'s backend
   std::optional<StreetPerception> perception_;  // from Start on; uses session_'s backend
   teleop::StreetView street_;
+  double perception_s_ = 0;
   PlanarPose ego_cg_;  // the last pose given to MoveEgo
   std::vector<BackgroundVehicle> vehicles_;
   std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once

@@ -42,6 +42,7 @@ void RunCosim(benchmark::State& state, const std::string& net, const std::string
     bridge.MoveEgo(start);
     bridge.Step();
   }
+  const double perception0 = bridge.PerceptionSeconds();
   double s = s0;
   std::size_t vehicles = 0, users = 0;
   for (auto _ : state) {
@@ -57,6 +58,8 @@ void RunCosim(benchmark::State& state, const std::string& net, const std::string
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["vehicles"] =
       static_cast<double>(vehicles) / static_cast<double>(std::max<int64_t>(1, state.iterations()));
+  state.counters["perception_us_per_step"] = 1e6 * (bridge.PerceptionSeconds() - perception0) /
+                                             static_cast<double>(std::max<int64_t>(1, state.iterations()));
   state.counters["users_in_view"] =
       static_cast<double>(users) / static_cast<double>(std::max<int64_t>(1, state.iterations()));
 }
