@@ -172,7 +172,7 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
 
   const auto event = [&](const char* kind, const std::string& detail, const vehicle::CarState& s,
                          double s_ref) {
-    rec.events.push_back(Event{ToSeconds(t), s_ref, s.x, s.y, kind, detail});
+    rec.events.push_back(Event{ToSeconds(t), s_ref, s.x, s.y, kind, detail, "", ""});
   };
 
   while (!outcome) {
@@ -366,7 +366,7 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   rec.end_time = t;
   if (rec.outcome == Outcome::kFinished && !rec.trajectory.empty()) {
     const auto& q = rec.trajectory.back();
-    rec.events.push_back(Event{q.t_s, q.s_m, q.x_m, q.y_m, "finished", ""});
+    rec.events.push_back(Event{q.t_s, q.s_m, q.x_m, q.y_m, "finished", "", "", ""});
   }
   return rec;
 }

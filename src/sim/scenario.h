@@ -72,6 +72,13 @@ struct LinkConfig {
   std::vector<Outage> outages;
 };
 
+// The operator parameters a scenario starts from: the traffic law with its stated defaults.
+inline teleop::TrafficOperatorParams TrafficOperatorDefaults() {
+  teleop::TrafficOperatorParams p;
+  p.law = Longitudinal::kTraffic;
+  return p;
+}
+
 struct Scenario {
   std::string file;  // the YAML it came from
   std::string name;
@@ -108,7 +115,7 @@ struct Scenario {
   double stanley_k = 0.7;
   // The operator's longitudinal law and its parameters (operator.*; teleop/traffic_operator.h).
   // Default: traffic; the paper track sets cruise so that its conditions stay the paper's.
-  teleop::TrafficOperatorParams longitudinal{.law = Longitudinal::kTraffic};
+  teleop::TrafficOperatorParams longitudinal = TrafficOperatorDefaults();
   double perception_range_m = 80.0;  // the camera's range: road users, signal, yield junction
   bool signal_priority = false;      // sumo.signal_priority: pre-empt signals for the ego
   // vehicle_side.aeb: automatic emergency braking on local sensing (src/sim/loop.h LoopBlocks::Aeb).

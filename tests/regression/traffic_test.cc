@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tests/regression/regression_support.h"
 
@@ -70,9 +71,9 @@ TEST(TrafficUrban, NoVehicleRunsIntoTheEgo) {
 // Stop-and-go in srpt: every NMPC solve usable, the low-speed law covers standstill, and the
 // car starts again after every stop (it finishes).
 TEST(TrafficSrpt, StopAndGoWithoutFailedSolvesOrStalls) {
-  for (const std::string key :
-       {UrbanKey("srpt", 1), UrbanKey("srpt", 2), UrbanKey("srpt", 3), UrbanKey("srpt", 4),
-        std::string("lead_brake_srpt"), std::string("yield_srpt")}) {
+  for (const std::string& key : std::vector<std::string>{
+           UrbanKey("srpt", 1), UrbanKey("srpt", 2), UrbanKey("srpt", 3), UrbanKey("srpt", 4),
+           std::string("lead_brake_srpt"), std::string("yield_srpt")}) {
     const RunDigest& d = GetRun(B(), key);
     EXPECT_EQ(d.outcome, "finished") << key;
     EXPECT_GT(d.nmpc_solves, 1000) << key;
@@ -143,7 +144,9 @@ TEST(TrafficPaperTrack, TrafficOperatorDoesNotStopForTheParkedCar) {
     for (const SectionDigest& s : d.sections) {
       EXPECT_TRUE(s.complete) << key << " " << s.id;
       // At most 5 % under V_ref anywhere in C: no braking for the parked car.
-      if (s.id == "C") EXPECT_GT(s.min_speed_mps, 0.95 * d.speed_kmh / 3.6) << key;
+      if (s.id == "C") {
+        EXPECT_GT(s.min_speed_mps, 0.95 * d.speed_kmh / 3.6) << key;
+      }
     }
     ExpectSectionsUnderBounds(key);
   }

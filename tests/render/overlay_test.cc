@@ -83,7 +83,9 @@ TEST(Overlay, ModesLanesAndFootprintsLandToScale) {
   Scene scene = StraightScene();
   // A 4 m lane along the reference, two modes 3 m either side, a parked car at x = 50.
   scene.lanes.push_back({{Vector2d(-10, 0), Vector2d(110, 0)}, 4.0, false, "e0", 0});
-  ModeTrace a{"smith", {}, {}, {}, {}, {}, {}, {}, {}, {}}, b{"srpt", {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  ModeTrace a, b;
+  a.mode = "smith";
+  b.mode = "srpt";
   for (int i = 0; i <= 100; ++i) {
     a.x_m.push_back(i);
     a.y_m.push_back(3.0);

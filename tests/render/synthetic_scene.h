@@ -246,7 +246,7 @@ inline Scene MakeSyntheticScene(std::size_t samples_per_mode = 2000, int num_mod
     }
     char label[96];
     std::snprintf(label, sizeof label, "delayed: max deviation %.2f m", std::abs(delayed.lateral_m[worst]));
-    scene.events.push_back({delayed.x_m[worst], delayed.y_m[worst], label});
+    scene.events.push_back({delayed.x_m[worst], delayed.y_m[worst], label, "", ""});
   }
   scene.steer_rate_limit_radps = 10.0 * pi / 180.0;
   scene.title = "synthetic track";

@@ -145,12 +145,12 @@ TEST(Scenario, ShippedLeadBrakeHasItsScriptedBrake) {
   const sumo::ScriptedEvent& b = sc.scripted_events[0];
   EXPECT_EQ(b.vehicle, "lead");
   EXPECT_EQ(b.action, sumo::ScriptedEvent::Action::kBrake);
-  EXPECT_DOUBLE_EQ(b.at_s, 20.0);
+  EXPECT_DOUBLE_EQ(b.at_s, 25.0);
   EXPECT_DOUBLE_EQ(b.decel_mps2, 6.0);  // CCRb's harder lead deceleration
   EXPECT_DOUBLE_EQ(b.to_speed_mps, 0.0);
   EXPECT_EQ(sc.scripted_events[1].action, sumo::ScriptedEvent::Action::kRelease);
-  EXPECT_DOUBLE_EQ(sc.scripted_events[1].at_s, 25.0);
-  EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kNoDelay), 30.0);
+  EXPECT_DOUBLE_EQ(sc.scripted_events[1].at_s, 30.0);
+  EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kNoDelay), 40.0);  // V_ref above the lead's 30 km/h: it closes up
   EXPECT_FALSE(sc.stop_on_collision);
   // No scripted events unless the scenario lists them.
   EXPECT_TRUE(LoadScenario(kSrc + "/scenarios/yield.yaml").scripted_events.empty());

@@ -90,7 +90,8 @@ TEST(ScenarioNets, YieldEgoLinkHasNoPriorityMajorRoadHas) {
   EXPECT_EQ(sc.at("CN_0").second, "m");
   ASSERT_TRUE(sc.count("CW_0"));
   EXPECT_FALSE(sc.at("CW_0").first);  // left turn: yields too
-  for (const std::string& major : {"WC_0", "EC_0"}) {
+  for (const char* major_lane : {"WC_0", "EC_0"}) {
+    const std::string major = major_lane;
     const auto m = links(major);
     const std::string straight = major == "WC_0" ? "CE_0" : "CW_0";
     ASSERT_TRUE(m.count(straight)) << major;
