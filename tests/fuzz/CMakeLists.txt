@@ -18,6 +18,7 @@ teleopsim_fuzzer(scenario_fuzz
   scenario_fuzz.cc
   ${PROJECT_SOURCE_DIR}/src/sim/scenario.cc
   ${PROJECT_SOURCE_DIR}/src/sim/yaml_reader.cc
+  ${PROJECT_SOURCE_DIR}/src/sumo/scripted_events.cc
   ${PROJECT_SOURCE_DIR}/teleop/delay.cc
   ${PROJECT_SOURCE_DIR}/teleop/gev.cc
 )
