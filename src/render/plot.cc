@@ -135,4 +135,13 @@ std::vector<Eigen::Vector2d> ColumnMinMax(const std::vector<double>& x, const st
   return out;
 }
 
+void DrawTitleAndModeLegend(cv::Mat& img, const std::string& title, const std::vector<std::string>& modes,
+                            int legend_right, int title_band_px, int legend_band_px) {
+  DrawText(img, title, {20, title_band_px / 2 + 4}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
+  std::vector<LegendEntry> legend;
+  for (const auto& m : modes) legend.push_back({ModeLabel(m), ModeColor(m)});
+  if (legend.empty()) legend.push_back({"no modes recorded", palette::kGrid});
+  DrawLegendRow(img, legend, legend_right, title_band_px + legend_band_px / 2);
+}
+
 }  // namespace teleopsim::render

@@ -53,4 +53,10 @@ struct LegendEntry {
 };
 void DrawLegendRow(cv::Mat& img, const std::vector<LegendEntry>& entries, int right, int y);
 
+// The header of a plot against time or distance: `title` left in the title band (height
+// title_band_px), and below it one legend line per mode (ModeLabel, ModeColor; "no modes
+// recorded" if none), right-aligned to legend_right in the legend band.
+void DrawTitleAndModeLegend(cv::Mat& img, const std::string& title, const std::vector<std::string>& modes,
+                            int legend_right, int title_band_px, int legend_band_px);
+
 }  // namespace teleopsim::render

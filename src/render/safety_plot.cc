@@ -147,11 +147,9 @@ cv::Mat DrawSafetyPlot(const Scene& scene, const SafetyPlotOptions& o) {
            VAlign::kBottom, nullptr, 0);
   const std::string title =
       scene.title.empty() ? std::string("Safety against time") : scene.title + " - safety against time";
-  DrawText(img, title, {20, kTitleBandPx / 2 + 4}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
-  std::vector<LegendEntry> legend;
-  for (const auto& m : scene.modes) legend.push_back({ModeLabel(m.mode), ModeColor(m.mode)});
-  if (legend.empty()) legend.push_back({"no modes recorded", palette::kGrid});
-  DrawLegendRow(img, legend, width - kRightPx, kTitleBandPx + kLegendBandPx / 2);
+  std::vector<std::string> modes;
+  for (const auto& m : scene.modes) modes.push_back(m.mode);
+  DrawTitleAndModeLegend(img, title, modes, width - kRightPx, kTitleBandPx, kLegendBandPx);
   return img;
 }
 

@@ -159,11 +159,9 @@ cv::Mat DrawSignals(const Scene& scene, const SignalsOptions& o) {
   // Title and legend.
   const std::string title = scene.title.empty() ? std::string("Signals against distance")
                                                 : scene.title + " - signals against distance";
-  DrawText(img, title, {20, kTitleBandPx / 2 + 4}, text::kTitle, HAlign::kLeft, VAlign::kMiddle, nullptr, 0);
-  std::vector<LegendEntry> legend;
-  for (const auto& m : scene.modes) legend.push_back({ModeLabel(m.mode), ModeColor(m.mode)});
-  if (legend.empty()) legend.push_back({"no modes recorded", palette::kGrid});
-  DrawLegendRow(img, legend, width - kRightPx, kTitleBandPx + kLegendBandPx / 2);
+  std::vector<std::string> modes;
+  for (const auto& m : scene.modes) modes.push_back(m.mode);
+  DrawTitleAndModeLegend(img, title, modes, width - kRightPx, kTitleBandPx, kLegendBandPx);
   return img;
 }
 

@@ -14,11 +14,11 @@
 
 #include "src/sumo/bridge.h"
 #include "src/sumo/network.h"
+#include "tests/sumo/shipped_nets.h"
 
 namespace teleopsim::sumo {
 namespace {
 
-const std::string kDir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/straight/";
 constexpr double kStep = 0.02;        // [s]
 constexpr double kLeadV = 8.333;      // the lead's vType maxSpeed, 30 km/h [m/s]
 constexpr double kLeadDecel = 4.5;    // its vType decel [m/s^2]
@@ -33,12 +33,7 @@ struct Sample {
 // Start's, the run's t = 0 is the next one; scripted_events.h).
 std::vector<Sample> RunLead(const std::vector<ScriptedEvent>& events, double duration_s,
                             double* decel_after = nullptr, double* emergency_after = nullptr) {
-  SumoBridge::Config c;
-  c.source_file = "scripted_brake_test";
-  c.net_file = kDir + "straight.net.xml";
-  c.demand_files = {kDir + "straight.rou.xml"};
-  c.route_edges = {"s_east"};
-  c.extra_options = {"--no-warnings", "true"};
+  SumoBridge::Config c = testing::StraightNet();
   c.scripted_events = events;
   const PlanarPose ego = PoseAt(LoadRouteCentreLine(c.net_file, c.route_edges, 0, c.source_file), 5.0);
   SumoBridge bridge(c);

@@ -13,19 +13,13 @@
 #include <string>
 
 #include "src/sumo/bridge.h"
+#include "tests/sumo/shipped_nets.h"
 
 namespace teleopsim::sumo {
 namespace {
 
-const std::string kDir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/";
-
 TEST(StoppedEgo, TrafficBehindQueuesAndNeverRunsIntoIt) {
-  SumoBridge::Config c;
-  c.source_file = "yield.yaml";
-  c.net_file = kDir + "yield/yield.net.xml";
-  c.demand_files = {kDir + "yield/yield.rou.xml"};
-  c.route_edges = {"WC", "CE"};
-  c.extra_options = {"--no-warnings", "true"};
+  SumoBridge::Config c = testing::YieldNet({"WC", "CE"});
   c.warmup_s = 60.0;
   // CG at s = 200 on WC (the major road eastbound, 288.8 m to junction C): mid-road, so the
   // vehicles behind it meet it on a straight at 50 km/h.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "tests/sumo/shipped_nets.h"
 
 namespace teleopsim::sumo {
 namespace {
@@ -18,26 +19,8 @@ using ::testing::HasSubstr;
 const std::string kDir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/";
 constexpr double kV = 20.0 / 3.6;  // 20 km/h, the paper's reference speed [m/s]
 
-SumoBridge::Config PaperConfig() {
-  SumoBridge::Config c;
-  c.source_file = "paper_track.yaml";
-  c.net_file = kDir + "paper_track/paper_track.net.xml";
-  c.demand_files = {kDir + "paper_track/paper_track.rou.xml"};
-  c.route_edges = {"t_start", "t_AB", "t_C", "t_DE", "t_F"};
-  c.extra_options = {"--no-warnings", "true"};
-  return c;
-}
-
-SumoBridge::Config UrbanConfig() {
-  SumoBridge::Config c;
-  c.source_file = "urban.yaml";
-  c.net_file = kDir + "urban/urban.net.xml";
-  c.demand_files = {kDir + "urban/urban.rou.xml"};
-  c.route_edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
-                   "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
-  c.extra_options = {"--no-warnings", "true"};
-  return c;
-}
+SumoBridge::Config PaperConfig() { return testing::PaperTrackNet(); }
+SumoBridge::Config UrbanConfig() { return testing::UrbanNet(); }
 
 // CG pose on the centre line at arc length s (the lane is the reference; a real run takes
 // the pose from the plant).

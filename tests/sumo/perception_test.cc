@@ -11,39 +11,20 @@
 #include <string>
 
 #include "src/sumo/bridge.h"
+#include "tests/sumo/shipped_nets.h"
 
 namespace teleopsim::sumo {
 namespace {
 
-const std::string kDir = std::string(TELEOPSIM_SOURCE_DIR) + "/sumo_net/";
-
-SumoBridge::Config Urban() {
-  SumoBridge::Config c;
-  c.source_file = "urban.yaml";
-  c.net_file = kDir + "urban/urban.net.xml";
-  c.demand_files = {kDir + "urban/urban.rou.xml"};
-  c.route_edges = {"left1A1", "A1B1", "B1C1", "C1C0", "C0B0",    "B0B1",
-                   "B1B2",    "B2C2", "C2D2", "D2E2", "E2right2"};
-  c.extra_options = {"--no-warnings", "true"};
-  return c;
-}
-
-SumoBridge::Config Yield() {
-  SumoBridge::Config c;
-  c.source_file = "yield.yaml";
-  c.net_file = kDir + "yield/yield.net.xml";
-  c.demand_files = {kDir + "yield/yield.rou.xml"};
-  c.route_edges = {"SC", "CN"};
-  c.extra_options = {"--no-warnings", "true"};
-  return c;
-}
+using testing::UrbanNet;
+using testing::YieldNet;
 
 PlanarPose Start(const SumoBridge::Config& c, double s_cg) {
   return PoseAt(LoadRouteCentreLine(c.net_file, c.route_edges, c.route_lane, c.source_file), s_cg);
 }
 
 TEST(Perception, NextSignalAndUsersInRangeMatchSumo) {
-  SumoBridge::Config c = Urban();
+  SumoBridge::Config c = UrbanNet();
   c.warmup_s = 120.0;
   const PlanarPose start = Start(c, 5.0);
   SumoBridge bridge(c);
@@ -68,7 +49,7 @@ TEST(Perception, NextSignalAndUsersInRangeMatchSumo) {
 }
 
 TEST(Perception, MinorLinkListsTheFoesApproachingOnThePriorityRoad) {
-  SumoBridge::Config c = Yield();
+  SumoBridge::Config c = YieldNet();
   c.warmup_s = 60.0;
   // Front bumper at 250 m: the stop line of SC (s = 288.8) is 38.8 m ahead, within 80 m.
   const PlanarPose start = Start(c, 250.0 - c.cg_to_front_bumper_m);
@@ -95,8 +76,7 @@ TEST(Perception, MinorLinkListsTheFoesApproachingOnThePriorityRoad) {
 }
 
 TEST(Perception, PriorityLinksAndUnsignalisedRoutesHaveNoYieldAndNoSignal) {
-  SumoBridge::Config c = Yield();
-  c.route_edges = {"WC", "CE"};  // the major road: priority through C
+  SumoBridge::Config c = YieldNet({"WC", "CE"});  // the major road: priority through C
   const PlanarPose start = Start(c, 250.0);
   SumoBridge bridge(c);
   bridge.Start(start);

@@ -17,6 +17,7 @@
 #include "src/sumo/bridge.h"
 #include "src/sumo/network.h"
 #include "src/sumo/session.h"
+#include "tests/sumo/shipped_nets.h"
 
 namespace teleopsim::sumo {
 namespace {
@@ -104,12 +105,8 @@ TEST(ScenarioNets, YieldEgoLinkHasNoPriorityMajorRoadHas) {
 // 900 s) is skipped with one warning naming the scenario field; the bridge goes on, and the
 // lead's later brake is still applied.
 TEST(ScriptedEvents, AbsentVehicleWarnsOnceAndTheRunGoesOn) {
-  SumoBridge::Config c;
-  c.source_file = "lead_brake.yaml";
-  c.net_file = kDir + "straight/straight.net.xml";
-  c.demand_files = {kDir + "straight/straight.rou.xml"};
-  c.route_edges = {"s_east"};
-  c.extra_options = {"--no-warnings", "true"};
+  SumoBridge::Config c = testing::StraightNet();
+  c.source_file = "lead_brake.yaml";  // the scenario that drives this net, named in the warning
   ScriptedEvent absent;
   absent.vehicle = "oncoming.50";
   absent.at_s = 0.5;
