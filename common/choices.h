@@ -67,6 +67,13 @@ enum class Longitudinal { kCruise, kTraffic };
 inline constexpr std::array<Choice<Longitudinal>, 2> kLongitudinalNames{
     {{Longitudinal::kCruise, "cruise"}, {Longitudinal::kTraffic, "traffic"}}};
 
+// How the reference is built from the route's lane shapes (ego.reference.method): a moving
+// average over smoothing_m (the hand-built shipped nets), or smoothed inside a tube around the
+// lane centre with its curvature bounded by the car's turning circle (real, OSM-imported nets).
+enum class ReferenceMethod { kMovingAverage, kTube };
+inline constexpr std::array<Choice<ReferenceMethod>, 2> kReferenceMethodNames{
+    {{ReferenceMethod::kMovingAverage, "moving_average"}, {ReferenceMethod::kTube, "tube"}}};
+
 enum class LinkDirection { kUplink, kDownlink, kBoth };
 inline constexpr std::array<Choice<LinkDirection>, 3> kLinkDirectionNames{
     {{LinkDirection::kUplink, "uplink"},

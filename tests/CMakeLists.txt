@@ -80,6 +80,7 @@ teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
     sumo/bridge_test.cc
     sumo/footprint_test.cc
     sumo/frames_test.cc
+    sumo/lane_plan_test.cc
     sumo/network_test.cc
     sumo/perception_test.cc
     sumo/scripted_events_test.cc

@@ -46,8 +46,15 @@ class Backend : public TrafficLightApi {
   virtual std::vector<std::pair<double, double>> LaneShape(const std::string& lane) = 0;
   virtual double LaneWidth(const std::string& lane) = 0;
   virtual std::vector<libsumo::TraCIConnection> LaneLinks(const std::string& lane) = 0;
+  virtual std::vector<std::string> LaneAllowed(const std::string& lane) = 0;     // vClasses; empty = all
+  virtual std::vector<std::string> LaneDisallowed(const std::string& lane) = 0;  // vClasses
   virtual std::vector<std::string> EdgeIDs() = 0;
   virtual int EdgeLaneNumber(const std::string& edge) = 0;
+  virtual std::string EdgeStreetName(const std::string& edge) = 0;  // OSM name; "" if none
+  // SUMO's own router (Simulation::findRoute) for a vehicle type: the edges from `from` to
+  // `to`, empty if `to` cannot be reached.
+  virtual std::vector<std::string> FindRoute(const std::string& from, const std::string& to,
+                                             const std::string& vtype) = 0;
   virtual std::vector<std::string> JunctionIDs() = 0;
   virtual std::vector<std::pair<double, double>> JunctionShape(const std::string& junction) = 0;
   // Traffic lights: TrafficLightApi.

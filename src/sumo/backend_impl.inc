@@ -28,7 +28,16 @@ class BACKEND_CLASS final : public teleopsim::sumo::Backend {
   std::vector<libsumo::TraCIConnection> LaneLinks(const std::string& lane) override {
     return api::Lane::getLinks(lane);
   }
+  std::vector<std::string> LaneAllowed(const std::string& lane) override { return api::Lane::getAllowed(lane); }
+  std::vector<std::string> LaneDisallowed(const std::string& lane) override {
+    return api::Lane::getDisallowed(lane);
+  }
   std::vector<std::string> EdgeIDs() override { return api::Edge::getIDList(); }
+  std::string EdgeStreetName(const std::string& edge) override { return api::Edge::getStreetName(edge); }
+  std::vector<std::string> FindRoute(const std::string& from, const std::string& to,
+                                     const std::string& vtype) override {
+    return api::Simulation::findRoute(from, to, vtype).edges;
+  }
   int EdgeLaneNumber(const std::string& edge) override { return api::Edge::getLaneNumber(edge); }
   std::vector<std::string> JunctionIDs() override { return api::Junction::getIDList(); }
   std::vector<std::pair<double, double>> JunctionShape(const std::string& j) override {

@@ -35,7 +35,6 @@ void SumoBridge::Config::Validate() const {
   require(!net_file.empty(), "net", "no SUMO network given");
   require(step_s > 0 && step_s <= 1.0, "step_s", "SUMO step must be in (0, 1] s");
   require(!route_edges.empty(), "route.edges", "the route has no edges");
-  require(route_lane >= 0, "route.lane", "lane index must be >= 0");
   require(!ego_id.empty(), "ego_id", "must not be empty");
   require(ego_length_m > 0 && ego_width_m > 0, "ego size", "length and width must be > 0");
   require(cg_to_front_bumper_m > 0 && cg_to_front_bumper_m <= ego_length_m, "cg_to_front_bumper_m",
@@ -115,7 +114,7 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     }
     const double first_lane_len = centre_line_.pieces.front().s1;
     const double depart_pos = std::clamp(pr.s, 0.0, std::max(0.0, first_lane_len - 0.1));
-    api.AddControlledVehicle(config_.ego_id, route, type, config_.route_lane, depart_pos);
+    api.AddControlledVehicle(config_.ego_id, route, type, centre_line_.lanes.entry.front(), depart_pos);
     ego_in_sumo_ = true;
     ego_front_s_ = pr.s;
   } catch (const InputError&) {

@@ -88,7 +88,7 @@ class SumoBridge final : public Traffic {
     double ego_max_speed_mps = 30.0;  // SUMO keeps the old speed above the vType max
     double cg_to_front_bumper_m = 2.3;
     std::vector<std::string> route_edges;
-    int route_lane = 0;
+    LaneChoice route_lane;  // ego.route.lane (sumo/network.h): an index, one per edge, or a class
     int keep_route_mode = 3;              // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
     double end_of_route_margin_m = 10.0;  // front bumper this close to the route end -> kEgoEndOfRoute
     double off_route_distance_m = 15.0;   // front bumper farther from the centre line -> kEgoOffNetwork
