@@ -16,6 +16,8 @@ teleopsim_library(teleopsim_sumo
     sumo/session.cc
     sumo/signal_preemption.cc
     sumo/perception.cc
+    sumo/sumo_inputs.cc
+    sumo/xml_scan.cc
   DEPS teleopsim_teleop SUMO::libsumocpp SUMO::libtracicpp)
 
 teleopsim_library(teleopsim_render

@@ -16,6 +16,10 @@ if(TELEOPSIM_SANITIZE)
   set(timeout_factor 5)
 endif()
 
+# SUMO's own files ($SUMO_HOME/tools/game/...) for the tests of real SUMO scenarios: the SUMO
+# the build found (SUMO_DIR is its cmake/ folder). A test sets SUMO_HOME to it if unset.
+get_filename_component(TELEOPSIM_SUMO_HOME "${SUMO_DIR}/.." ABSOLUTE)
+
 # teleopsim_test_suite(NAME LABEL unit|regression LIBS lib ... SOURCES a_test.cc ...)
 function(teleopsim_test_suite name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LIBS;SOURCES")
@@ -33,7 +37,8 @@ function(teleopsim_test_suite name)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
                         teleopsim_warnings)
   target_compile_definitions(${name} PRIVATE TELEOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             TELEOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             TELEOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             TELEOPSIM_SUMO_HOME="${TELEOPSIM_SUMO_HOME}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${timeout}
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -83,7 +88,10 @@ teleopsim_test_suite(sumo_tests LABEL unit LIBS teleopsim_sumo
     sumo/network_test.cc
     sumo/perception_test.cc
     sumo/scripted_events_test.cc
+    sumo/session_log_test.cc
     sumo/signal_preemption_test.cc
+    sumo/sumo_inputs_test.cc
+    sumo/xml_scan_test.cc
 )
 
 teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render

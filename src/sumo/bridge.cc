@@ -70,7 +70,8 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   SumoLaunch launch;
   launch.use_traci = config_.use_traci;
   launch.binary = config_.traci_binary;
-  session_ = std::make_unique<SumoSession>(config_.net_file, config_.demand_files, options, launch);
+  session_ = std::make_unique<SumoSession>(
+      SumoFiles{config_.net_file, config_.demand_files, config_.additional_files}, options, launch);
   api_ = &session_->Api();
   Backend& api = *api_;
   try {
@@ -139,6 +140,17 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
     session_.reset();
     throw InputError(file, "start", "the ego could not be placed at its start pose: " + why);
   }
+}
+
+int SumoBridge::Close() {
+  if (closed_warnings_) return *closed_warnings_;
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge closed before Start");
+  perception_.reset();
+  signals_.reset();
+  api_ = nullptr;
+  closed_warnings_ = session_->Close();
+  session_.reset();
+  return *closed_warnings_;
 }
 
 double SumoBridge::Time() const {

@@ -77,10 +77,15 @@ class SumoBridge final : public Traffic {
     std::string source_file;
     std::string net_file;
     std::vector<std::string> demand_files;
+    // SUMO additional files (vehicle types, signal programs, detectors, stops, polygons),
+    // loaded with --additional-files (scenario keys sumo.additional and a .sumocfg's).
+    std::vector<std::string> additional_files;
     double step_s = 0.02;    // SUMO step length [s]
     std::uint64_t seed = 1;  // SUMO's --seed
-    // Appended to the SUMO command line, e.g. {"--no-warnings", "true"}. The bridge already
-    // passes --collision.action warn, --step-length, --seed, --begin 0.
+    // Appended to the SUMO command line, e.g. {"--time-to-teleport", "-1"} (a .sumocfg's
+    // <processing> and <routing> options, then sumo.options). The bridge already passes
+    // --collision.action warn, --step-length, --seed, --begin 0, and the session its log
+    // options (sumo/session.h).
     std::vector<std::string> extra_options;
     // Ego, passed in as numbers (vehicle/params.h owns them).
     std::string ego_id = "ego";
@@ -115,7 +120,8 @@ class SumoBridge final : public Traffic {
   };
 
   explicit SumoBridge(Config config);
-  ~SumoBridge();  // closes the simulation, so another bridge can follow in this process
+  ~SumoBridge();  // closes the simulation (if Close() has not), so another bridge can follow
+
   SumoBridge(const SumoBridge&) = delete;
   SumoBridge& operator=(const SumoBridge&) = delete;
 
@@ -130,6 +136,11 @@ class SumoBridge final : public Traffic {
   EgoStatus MoveEgo(const PlanarPose& ego_cg) override;
   // Advances SUMO by one step and refreshes Vehicles(). Returns the ego status after it.
   EgoStatus Step() override;
+
+  // Closes the SUMO simulation, files its messages in the SUMO log (sumo/session.h) and
+  // returns the number of SUMO warnings it logged; no other call may follow. Repeated calls
+  // return the same count.
+  int Close();
 
   double Time() const;  // SUMO simulation time [s]
   double StepLength() const { return config_.step_s; }
@@ -179,6 +190,7 @@ class SumoBridge final : public Traffic {
   std::string last_error_;
   double ego_front_s_ = 0;
   bool ego_in_sumo_ = false;
+  std::optional<int> closed_warnings_;  // set by Close()
 };
 
 }  // namespace teleopsim::sumo

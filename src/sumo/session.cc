@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "common/errors.h"
 
@@ -19,6 +19,8 @@ namespace {
 
 std::atomic<bool> g_active{false};
 SumoSession* g_current = nullptr;
+std::string g_log_file;                  // SetSumoLogFile; "" = drop
+std::string g_purpose = "SUMO session";  // SumoLogPurpose
 
 // One line for the CLI: newlines become "; ".
 std::string OneLine(const std::string& s) {
@@ -34,163 +36,197 @@ std::string OneLine(const std::string& s) {
   return out;
 }
 
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int CountWarnings(const std::string& log) {
+  int n = 0;
+  for (std::size_t i = 0; i < log.size();) {
+    if (log.compare(i, 8, "Warning:") == 0) ++n;
+    const std::size_t e = log.find('\n', i);
+    if (e == std::string::npos) break;
+    i = e + 1;
+  }
+  return n;
+}
+
 // libsumo reports command-line errors (a bad sumo.options entry) and early parse errors on
-// stderr itself, before it opens --error-log, so the CLI's one-line error would follow
-// SUMO's own lines. While a libsumo simulation loads, file descriptor 2 goes to a file:
-// on failure its text joins the InputError; on success it is replayed to stderr unchanged.
-class StderrCapture {
+// stderr itself, before it opens its log files, and prints on stdout with --verbose. While a
+// libsumo simulation loads or closes, file descriptors 1 and 2 go to a file; Release()
+// restores them and returns what was written meanwhile (an error message, or text for the log).
+class OutputCapture {
  public:
-  explicit StderrCapture(std::string path) : path_(std::move(path)) {
-    std::cerr.flush();
-    std::fflush(stderr);
-    saved_ = ::dup(2);
+  explicit OutputCapture(std::string path) : path_(std::move(path)) {
+    Flush();
     const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (saved_ >= 0 && fd >= 0 && ::dup2(fd, 2) >= 0) active_ = true;
-    if (fd >= 0) ::close(fd);
-    if (!active_ && saved_ >= 0) ::close(saved_);
+    if (fd < 0) return;
+    saved_out_ = ::dup(1);
+    saved_err_ = ::dup(2);
+    if (saved_out_ >= 0 && saved_err_ >= 0 && ::dup2(fd, 1) >= 0 && ::dup2(fd, 2) >= 0) {
+      active_ = true;
+    } else {
+      Restore();
+    }
+    ::close(fd);
   }
-  StderrCapture(const StderrCapture&) = delete;
-  StderrCapture& operator=(const StderrCapture&) = delete;
-  ~StderrCapture() {
-    const std::string s = Release();
-    if (!s.empty()) std::fputs(s.c_str(), stderr);
-  }
-  // Restores stderr and returns what was written to it meanwhile.
+  OutputCapture(const OutputCapture&) = delete;
+  OutputCapture& operator=(const OutputCapture&) = delete;
+  ~OutputCapture() { Release(); }
   std::string Release() {
     if (!active_) return "";
     active_ = false;
-    std::cerr.flush();
-    std::fflush(stderr);
-    ::dup2(saved_, 2);
-    ::close(saved_);
-    std::ifstream in(path_);
-    std::stringstream ss;
-    ss << in.rdbuf();
+    Flush();
+    Restore();
+    std::string s = ReadAll(path_);
     std::error_code ec;
     std::filesystem::remove(path_, ec);
-    return ss.str();
+    return s;
   }
 
  private:
+  static void Flush() {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(stdout);
+    std::fflush(stderr);
+  }
+  void Restore() {
+    if (saved_out_ >= 0) {
+      ::dup2(saved_out_, 1);
+      ::close(saved_out_);
+    }
+    if (saved_err_ >= 0) {
+      ::dup2(saved_err_, 2);
+      ::close(saved_err_);
+    }
+    saved_out_ = saved_err_ = -1;
+  }
   std::string path_;
-  int saved_ = -1;
+  int saved_out_ = -1, saved_err_ = -1;
   bool active_ = false;
 };
 
-// First element name of an XML file (skipping the declaration, comments and whitespace);
-// empty if none is found in the first 64 kB.
-std::string RootElement(std::istream& in) {
-  std::string buf(65536, '\0');
-  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-  buf.resize(static_cast<std::size_t>(in.gcount()));
-  std::size_t i = 0;
-  while ((i = buf.find('<', i)) != std::string::npos) {
-    if (buf.compare(i, 4, "<!--") == 0) {
-      const std::size_t e = buf.find("-->", i + 4);
-      if (e == std::string::npos) return "";
-      i = e + 3;
-    } else if (buf.compare(i, 2, "<?") == 0 || buf.compare(i, 2, "<!") == 0) {
-      i += 2;
-    } else {
-      std::size_t e = i + 1;
-      while (e < buf.size() && (std::isalnum(static_cast<unsigned char>(buf[e])) || buf[e] == '_')) ++e;
-      return buf.substr(i + 1, e - i - 1);
-    }
+bool NamesOption(const std::vector<std::string>& options, const char* long_name, const char* short_name) {
+  for (const auto& o : options) {
+    const std::string n = SumoOptionName(o);
+    if (n == long_name || n == short_name) return true;
   }
-  return "";
+  return false;
 }
 
-std::string CheckXmlFile(const std::string& path, const std::string& field, const char* what) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (path.empty()) throw InputError(path, field, std::string("no ") + what + " file given");
-  if (!fs::exists(path, ec)) throw InputError(path, field, std::string(what) + " file does not exist");
-  if (!fs::is_regular_file(path, ec))
-    throw InputError(path, field, std::string(what) + " path is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, field, std::string(what) + " file is not readable");
-  return RootElement(in);
+std::string Joined(const std::vector<std::string>& files) {
+  std::string r;
+  for (const auto& f : files) r += (r.empty() ? "" : ",") + f;
+  return r;
 }
 
 }  // namespace
 
-void CheckNetFile(const std::string& path, const std::string& field) {
-  const std::string root = CheckXmlFile(path, field, "SUMO network");
-  if (root != "net") {
-    throw InputError(
-        path, field,
-        "not a SUMO network (root element <" + root + ">, expected <net>; build it with netconvert)");
-  }
+void SetSumoLogFile(const std::string& path) { g_log_file = path; }
+
+const std::string& SumoLogFile() { return g_log_file; }
+
+void AppendToSumoLog(const std::string& text) {
+  if (g_log_file.empty() || text.empty()) return;
+  std::ofstream out(g_log_file, std::ios::app | std::ios::binary);
+  out << text;
+  if (text.back() != '\n') out << '\n';
 }
 
-void CheckDemandFile(const std::string& path, const std::string& field) {
-  const std::string root = CheckXmlFile(path, field, "SUMO demand");
-  if (root != "routes" && root != "additional") {
-    throw InputError(
-        path, field,
-        "not a SUMO route/demand file (root element <" + root + ">, expected <routes> or <additional>)");
-  }
-}
+SumoLogPurpose::SumoLogPurpose(std::string purpose)
+    : previous_(std::exchange(g_purpose, std::move(purpose))) {}
+
+SumoLogPurpose::~SumoLogPurpose() { g_purpose = std::move(previous_); }
 
 SumoSession::SumoSession(const std::string& net_file, const std::vector<std::string>& demand_files,
-                         const std::vector<std::string>& options, const SumoLaunch& launch) {
+                         const std::vector<std::string>& options, const SumoLaunch& launch)
+    : SumoSession(SumoFiles{net_file, demand_files, {}}, options, launch) {}
+
+SumoSession::SumoSession(const SumoFiles& files, const std::vector<std::string>& options,
+                         const SumoLaunch& launch)
+    : purpose_(g_purpose), net_file_(files.net_file), use_traci_(launch.use_traci) {
   TELEOPSIM_CHECK(!g_active.exchange(true), "a libsumo simulation is already loaded in this process");
   try {
-    CheckNetFile(net_file, "net");
-    for (std::size_t i = 0; i < demand_files.size(); ++i) {
-      CheckDemandFile(demand_files[i], "demand[" + std::to_string(i) + "]");
-    }
+    CheckNetFile(files.net_file, "net");
+    for (std::size_t i = 0; i < files.demand_files.size(); ++i)
+      CheckDemandFile(files.demand_files[i], "demand[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < files.additional_files.size(); ++i)
+      CheckAdditionalFile(files.additional_files[i], "additional[" + std::to_string(i) + "]");
   } catch (...) {
     g_active = false;
     throw;
   }
   static std::atomic<int> counter{0};
-  error_log_path_ =
-      (std::filesystem::temp_directory_path() /
-       ("teleopsim_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".log"))
-          .string();
-  std::vector<std::string> args = {"-n", net_file};
-  if (!demand_files.empty()) {
-    std::string r;
-    for (const auto& f : demand_files) r += (r.empty() ? "" : ",") + f;
-    args.insert(args.end(), {"-r", r});
-  }
-  args.insert(args.end(), {"--no-step-log", "true", "--xml-validation", "never", "--xml-validation.net",
-                           "never", "--error-log", error_log_path_, "--duration-log.disable", "true"});
+  log_path_ = (std::filesystem::temp_directory_path() /
+               ("teleopsim_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".log"))
+                  .string();
+  std::vector<std::string> args = {"-n", files.net_file};
+  if (!files.demand_files.empty()) args.insert(args.end(), {"-r", Joined(files.demand_files)});
+  if (!files.additional_files.empty()) args.insert(args.end(), {"-a", Joined(files.additional_files)});
+  args.insert(args.end(),
+              {"--no-step-log", "true", "--xml-validation", "never", "--xml-validation.net", "never",
+               "--message-log", log_path_, "--error-log", log_path_, "--duration-log.disable", "true"});
+  if (!NamesOption(options, "no-warnings", "W")) args.insert(args.end(), {"--no-warnings", "true"});
   if (launch.use_traci && launch.binary.find("gui") != std::string::npos) {
     args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
   }
   args.insert(args.end(), options.begin(), options.end());
   backend_ = launch.use_traci ? MakeLibtraciBackend(launch.binary) : MakeLibsumoBackend();
-  // libtraci: SUMO is a child process that inherits fd 2 for its whole life; not captured.
-  std::optional<StderrCapture> capture;
-  if (!launch.use_traci) capture.emplace(error_log_path_ + ".stderr");
+  // libtraci: SUMO is a child process that inherits fds 1 and 2 for its whole life; not captured.
+  std::optional<OutputCapture> capture;
+  if (!launch.use_traci) capture.emplace(log_path_ + ".out");
   try {
     backend_->Load(args);
   } catch (const std::exception& e) {
-    const std::string early = capture ? OneLine(capture->Release()) : "";
+    const std::string early = capture ? capture->Release() : "";
     const std::string log = ErrorLog();
     std::error_code ec;
-    std::filesystem::remove(error_log_path_, ec);
+    std::filesystem::remove(log_path_, ec);
     g_active = false;
+    closed_ = true;
     const std::string what = log.empty() ? std::string(e.what()) : log;
-    throw InputError(net_file, "",
-                     "SUMO could not load the simulation: " + (early.empty() ? what : early + "; " + what));
+    const std::string message = early.empty() ? what : OneLine(early) + "; " + what;
+    AppendToSumoLog("== teleopsim: " + purpose_ + ": SUMO on " + net_file_ + " did not load ==\n" + early +
+                    what + "\n");
+    throw InputError(files.net_file, "", "SUMO could not load the simulation: " + message);
   }
-  capture.reset();  // replays anything SUMO printed while loading (warnings)
+  if (capture) captured_ = capture->Release();
   g_current = this;
 }
 
-SumoSession::~SumoSession() {
+SumoSession::~SumoSession() { Close(); }
+
+int SumoSession::Close() {
+  if (closed_) return warnings_;
+  closed_ = true;
   g_current = nullptr;
-  try {
-    backend_->Close();
-  } catch (const std::exception&) {
-    // Closing an already failed simulation: nothing more to release.
+  std::string printed;
+  {
+    std::optional<OutputCapture> capture;
+    if (!use_traci_) capture.emplace(log_path_ + ".out");
+    try {
+      backend_->Close();
+    } catch (const std::exception&) {
+      // Closing an already failed simulation: nothing more to release.
+    }
+    if (capture) printed = capture->Release();
   }
+  const std::string log = ReadAll(log_path_);
+  warnings_ = CountWarnings(log);
+  std::string entry = "== teleopsim: " + purpose_ + ": SUMO on " + net_file_ + ", " +
+                      std::to_string(warnings_) + (warnings_ == 1 ? " warning" : " warnings") + " ==\n";
+  if (!captured_.empty() || !printed.empty())
+    entry += "(printed by SUMO on stdout/stderr:)\n" + captured_ + printed;
+  entry += log;
+  AppendToSumoLog(entry);
   std::error_code ec;
-  std::filesystem::remove(error_log_path_, ec);
+  std::filesystem::remove(log_path_, ec);
   g_active = false;
+  return warnings_;
 }
 
 bool SumoSession::Active() { return g_active; }
@@ -200,11 +236,6 @@ SumoSession& SumoSession::Current() {
   return *g_current;
 }
 
-std::string SumoSession::ErrorLog() const {
-  std::ifstream in(error_log_path_);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return OneLine(ss.str());
-}
+std::string SumoSession::ErrorLog() const { return OneLine(ReadAll(log_path_)); }
 
 }  // namespace teleopsim::sumo
