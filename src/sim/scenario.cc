@@ -1,12 +1,15 @@
 #include "src/sim/scenario.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
 #include "common/units.h"
 #include "src/sim/yaml_reader.h"
+#include "src/sumo/sumo_inputs.h"
 
 namespace teleopsim::sim {
 namespace fs = std::filesystem;
@@ -20,17 +23,117 @@ double CosRamp(double u) {
   return 0.5 * (1.0 - std::cos(M_PI * u));
 }
 
-std::string Resolve(const std::string& scenario_file, const std::string& rel) {
-  const fs::path p(rel);
+// $NAME and ${NAME} (NAME: letters, digits, '_', not starting with a digit) replaced by the
+// environment variable's value; any other '$' stays as it is. An unset variable, or a '${'
+// without its '}', is an InputError naming the field.
+std::string ExpandEnvironment(const std::string& file, const std::string& field, const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '$' || i + 1 >= text.size()) {
+      out += text[i];
+      continue;
+    }
+    const bool braced = text[i + 1] == '{';
+    const std::size_t b = i + (braced ? 2 : 1);
+    std::size_t e = b;
+    while (e < text.size() && (std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_')) ++e;
+    const std::string name = text.substr(b, e - b);
+    if (braced && (e >= text.size() || text[e] != '}'))
+      throw InputError(file, field, "'${' without a closing '}' (or not a variable name) in '" + text + "'");
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) {
+      out += text[i];
+      continue;
+    }
+    const char* value = std::getenv(name.c_str());
+    if (!value)
+      throw InputError(file, field, "environment variable " + name + " is not set (in '" + text + "')");
+    out += value;
+    i = braced ? e : e - 1;
+  }
+  return out;
+}
+
+// Environment variables expanded, then relative to the scenario file.
+std::string Resolve(const std::string& scenario_file, const std::string& field, const std::string& rel) {
+  const fs::path p(ExpandEnvironment(scenario_file, field, rel));
   if (p.is_absolute()) return p.string();
   return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
 std::string RequireFile(const YamlReader& r, const std::string& key) {
-  const std::string path = Resolve(r.file(), r.String(key));
+  const std::string path = Resolve(r.file(), r.Field(key), r.String(key));
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) r.Fail(key, "file not found: " + path);
   return path;
+}
+
+// A list of files (sumo.demand, sumo.additional), each resolved and required to exist.
+std::vector<sumo::InputFile> RequireFiles(const YamlReader& r, const std::string& key) {
+  std::vector<sumo::InputFile> out;
+  if (!r.Has(key)) return out;
+  const auto files = r.Strings(key);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string field = r.Field(key) + "[" + std::to_string(i) + "]";
+    const std::string p = Resolve(r.file(), field, files[i]);
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) throw InputError(r.file(), field, "file not found: " + p);
+    out.push_back({p, field});
+  }
+  return out;
+}
+
+// The sumo block's files and options: sumo.net or sumo.config (a .sumocfg), plus sumo.demand
+// and sumo.additional, all checked (sumo/sumo_inputs.h) before SUMO ever starts.
+void ParseSumoInputs(const YamlReader& sumo, Scenario& sc) {
+  // Options teleopsim sets itself: SUMO rejects an option given twice, and these would send
+  // SUMO's messages elsewhere than OUT/sumo.log (sumo/session.h).
+  for (std::size_t i = 0; i < sc.sumo_options.size(); ++i) {
+    const std::string name = sumo::SumoOptionName(sc.sumo_options[i]);
+    if (name == "log" || name == "l" || name == "message-log" || name == "error-log")
+      throw InputError(sumo.file(), sumo.Field("options") + "[" + std::to_string(i) + "]",
+                       "teleopsim sets SUMO's log files itself (" + sc.sumo_options[i] +
+                           "): SUMO's messages go to OUT/sumo.log (docs/networks.md, \"SUMO's messages\")");
+  }
+  std::vector<sumo::InputFile> demand, additional;
+  if (sumo.Has("config")) {
+    if (sumo.Has("net"))
+      sumo.Fail("net", "give either sumo.net or sumo.config (whose <input> names the network), not both");
+    sc.sumo_config_file = RequireFile(sumo, "config");
+    const sumo::SumoConfigFile cfg = sumo::ReadSumoConfig(sc.sumo_config_file);
+    const std::string name = fs::path(cfg.file).filename().string();
+    sc.net_file = cfg.net_file;
+    for (const auto& f : cfg.route_files) demand.push_back({f, name + ": input.route-files"});
+    for (const auto& f : cfg.additional_files) additional.push_back({f, name + ": input.additional-files"});
+    // The .sumocfg's options, less those sumo.options gives too (SUMO takes each once).
+    std::set<std::string> user;
+    for (const auto& o : sc.sumo_options)
+      if (const std::string n = sumo::SumoOptionName(o); !n.empty()) user.insert(n);
+    std::vector<std::string> overridden;
+    for (std::size_t i = 0; i + 1 < cfg.options.size(); i += 2) {
+      const std::string n = sumo::SumoOptionName(cfg.options[i]);
+      if (user.count(n)) {
+        overridden.push_back(n);
+        continue;
+      }
+      sc.sumo_config_options.push_back(cfg.options[i]);
+      sc.sumo_config_options.push_back(cfg.options[i + 1]);
+    }
+    sc.sumo_notes = cfg.notes;
+    if (!overridden.empty()) {
+      std::string list;
+      for (const auto& n : overridden) list += (list.empty() ? "" : ", ") + n;
+      sc.sumo_notes.push_back(name + ": options overridden by sumo.options: " + list);
+    }
+  } else {
+    if (!sumo.Has("net")) sumo.Fail("net", "missing required field (or give sumo.config, a .sumocfg)");
+    sc.net_file = RequireFile(sumo, "net");
+  }
+  for (auto& f : RequireFiles(sumo, "demand")) demand.push_back(std::move(f));
+  for (auto& f : RequireFiles(sumo, "additional")) additional.push_back(std::move(f));
+  const sumo::SumoInputCheck check = sumo::CheckSumoInputs(sc.net_file, demand, additional);
+  for (const auto& f : demand) sc.demand_files.push_back(f.path);
+  sc.additional_files = check.additional_files;
+  sc.sumo_notes.insert(sc.sumo_notes.end(), check.notes.begin(), check.notes.end());
 }
 
 teleop::DelaySpec ParseDelay(const YamlReader& r) {
@@ -206,24 +309,15 @@ Scenario LoadScenario(const std::string& path) {
   sc.seed = root.UInt64("seed", 1);
 
   const YamlReader sumo = root.Child("sumo");
-  sumo.AllowOnly({"net", "demand", "step_s", "warmup_s", "options", "signal_priority", "scripted_events"});
-  sc.net_file = RequireFile(sumo, "net");
-  if (sumo.Has("demand")) {
-    const auto files = sumo.Strings("demand");
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const std::string p = Resolve(path, files[i]);
-      std::error_code ec;
-      if (!fs::is_regular_file(p, ec))
-        throw InputError(path, sumo.Field("demand") + "[" + std::to_string(i) + "]", "file not found: " + p);
-      sc.demand_files.push_back(p);
-    }
-  }
+  sumo.AllowOnly({"net", "config", "demand", "additional", "step_s", "warmup_s", "options", "signal_priority",
+                  "scripted_events"});
+  if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
+  ParseSumoInputs(sumo, sc);
   sc.sumo_step_s = sumo.InRange("step_s", 0.001, 1.0, 0.02);
   // The plant ticks at 1 ms: the SUMO step must be a whole number of ticks.
   const double ticks = sc.sumo_step_s * 1000.0;
   if (std::abs(ticks - std::round(ticks)) > 1e-9) sumo.Fail("step_s", "must be a multiple of 0.001 s");
   sc.sumo_warmup_s = sumo.InRange("warmup_s", 0.0, 3600.0, 0.0);
-  if (sumo.Has("options")) sc.sumo_options = sumo.Strings("options");
   sc.signal_priority = sumo.Bool("signal_priority", false);
   if (sumo.Has("scripted_events")) sc.scripted_events = ParseScriptedEvents(sumo, sc.demand_files);
 

@@ -3,7 +3,9 @@
 // validated in one place (LoadScenario). The schema, with every field, unit and default, is
 // documented in scenarios/README.md; errors name the file and the field, e.g.
 // "scenarios/x.yaml: sections[2].end_m: must be greater than start_m (120 <= 150)".
-// Paths inside a scenario are relative to the scenario file.
+// Paths inside a scenario may name environment variables ($VAR or ${VAR}, e.g.
+// $SUMO_HOME/tools/game/DRT/osm.net.xml), expanded first; then a relative path is relative
+// to the scenario file.
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
@@ -85,10 +87,20 @@ struct Scenario {
   std::uint64_t seed = 1;
   // SUMO
   std::string net_file;
-  std::vector<std::string> demand_files;
+  std::vector<std::string> demand_files;  // a .sumocfg's route files, then sumo.demand
+  // A .sumocfg's additional files, then sumo.additional; those that only define SUMO outputs
+  // are left out (sumo/sumo_inputs.h CheckSumoInputs, noted in sumo_notes).
+  std::vector<std::string> additional_files;
+  std::string sumo_config_file;  // sumo.config: the .sumocfg read ("" without one)
+  // The .sumocfg's <processing> and <routing> options as SUMO arguments, less those that
+  // sumo.options sets too (sumo.options wins); passed before sumo_options.
+  std::vector<std::string> sumo_config_options;
+  // What teleopsim did with the SUMO inputs (parts of the .sumocfg not carried over, additional
+  // files left out, outputs SUMO will write), one line each, for the run's OUT/sumo.log.
+  std::vector<std::string> sumo_notes;
   double sumo_step_s = 0.02;
-  double sumo_warmup_s = 0.0;  // SUMO runs this long without the ego first (fills the network)
-  std::vector<std::string> sumo_options;
+  double sumo_warmup_s = 0.0;             // SUMO runs this long without the ego first (fills the network)
+  std::vector<std::string> sumo_options;  // sumo.options
   // Actions on named background vehicles at run times (sumo/scripted_events.h), in at_s order.
   std::vector<sumo::ScriptedEvent> scripted_events;
   // Ego

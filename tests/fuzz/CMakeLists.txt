@@ -19,6 +19,8 @@ teleopsim_fuzzer(scenario_fuzz
   ${PROJECT_SOURCE_DIR}/src/sim/scenario.cc
   ${PROJECT_SOURCE_DIR}/src/sim/yaml_reader.cc
   ${PROJECT_SOURCE_DIR}/src/sumo/scripted_events.cc
+  ${PROJECT_SOURCE_DIR}/src/sumo/sumo_inputs.cc
+  ${PROJECT_SOURCE_DIR}/src/sumo/xml_scan.cc
   ${PROJECT_SOURCE_DIR}/teleop/delay.cc
   ${PROJECT_SOURCE_DIR}/teleop/gev.cc
 )

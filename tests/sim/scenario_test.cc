@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -215,6 +216,99 @@ TEST(Scenario, ScriptedEventsRejectBadInputNamingTheField) {
   ExpectError(Base().replace(Base().find("ego:"), 0,
                              "  scripted_events: [{vehicle: lead, at_s: 1, action: brake, decel_mps2: 2}]\n"),
               f + "vehicle");
+}
+
+// --- real SUMO scenarios: environment variables, sumo.config, sumo.additional ----------------
+
+// SUMO's shipped scenarios under $SUMO_HOME (set to the SUMO the build found if unset).
+std::string SumoHome() {
+  ::setenv("SUMO_HOME", TELEOPSIM_SUMO_HOME, /*overwrite=*/0);
+  return std::getenv("SUMO_HOME");
+}
+
+// Base() with its sumo block replaced by `sumo` (a YAML mapping body, indented by 2).
+std::string WithSumo(const std::string& sumo) {
+  std::string y = Base();
+  const auto b = y.find("sumo:\n"), e = y.find("ego:");
+  return y.replace(b, e - b, "sumo:\n" + sumo);
+}
+
+TEST(Scenario, EnvironmentVariablesInPaths) {
+  ::setenv("TELEOPSIM_TEST_SRC", kSrc.c_str(), 1);
+  const Scenario sc = LoadScenario(
+      Write(WithSumo("  net: $TELEOPSIM_TEST_SRC/sumo_net/paper_track/paper_track.net.xml\n"
+                     "  demand: [\"${TELEOPSIM_TEST_SRC}/sumo_net/paper_track/paper_track.rou.xml\"]\n")));
+  EXPECT_EQ(sc.net_file, kSrc + "/sumo_net/paper_track/paper_track.net.xml");
+  EXPECT_EQ(sc.demand_files, std::vector<std::string>{kSrc + "/sumo_net/paper_track/paper_track.rou.xml"});
+  // Expanded first, then relative to the scenario file (in the temporary directory).
+  ::setenv("TELEOPSIM_TEST_REL", "no_such_dir", 1);
+  ExpectError(WithSumo("  net: $TELEOPSIM_TEST_REL/x.net.xml\n"),
+              "sumo.net: file not found: " + (fs::temp_directory_path() / "no_such_dir/x.net.xml").string());
+  ::unsetenv("TELEOPSIM_TEST_UNSET");
+  ExpectError(WithSumo("  net: $TELEOPSIM_TEST_UNSET/x.net.xml\n"),
+              "sumo.net: environment variable TELEOPSIM_TEST_UNSET is not set");
+  ExpectError(
+      WithSumo("  net: " + kSrc + "/sumo_net/paper_track/paper_track.net.xml\n" + "  demand: [" + kSrc +
+               "/sumo_net/paper_track/paper_track.rou.xml, \"${TELEOPSIM_TEST_UNSET}/b.rou.xml\"]\n"),
+      "sumo.demand[1]: environment variable TELEOPSIM_TEST_UNSET is not set");
+  ExpectError(WithSumo("  net: ${TELEOPSIM_TEST_SRC/x.net.xml\n"), "sumo.net: '${' without a closing '}'");
+  std::string ego = Base();
+  ego.replace(ego.find(kSrc + "/vehicle"), kSrc.size(), "$TELEOPSIM_TEST_UNSET");
+  ExpectError(ego, "ego.vehicle: environment variable TELEOPSIM_TEST_UNSET is not set");
+  ExpectError(Base() + "network:\n  uplink: {model: trace, file: \"${TELEOPSIM_TEST_UNSET}.csv\"}\n",
+              "network.uplink.file: environment variable TELEOPSIM_TEST_UNSET is not set");
+  // A '$' that starts no variable name stays as it is.
+  ExpectError(WithSumo("  net: /nonexistent/$1/a$.net.xml\n"), "file not found: /nonexistent/$1/a$.net.xml");
+}
+
+TEST(Scenario, SumoConfigOfA10kw) {
+  const std::string game = SumoHome() + "/tools/game/";
+  const fs::path types =
+      fs::temp_directory_path() / ("teleopsim_scenario_types_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(types) << "<additional><vType id=\"bus\" vClass=\"bus\"/></additional>\n";
+  const Scenario sc =
+      LoadScenario(Write(WithSumo("  config: $SUMO_HOME/tools/game/A10KW.sumocfg\n"
+                                  "  additional: [" +
+                                  types.string() + "]\n  options: [\"--time-to-teleport\", \"-1\"]\n")));
+  EXPECT_EQ(sc.sumo_config_file, game + "A10KW.sumocfg");
+  EXPECT_EQ(sc.net_file, game + "A10KW/osm.net.xml");
+  ASSERT_EQ(sc.demand_files.size(), 7u);
+  EXPECT_EQ(sc.demand_files[6], game + "A10KW/extra.rou.xml");
+  // input_additional.add.xml (outputs only) is left out; sumo.additional comes after the cfg's.
+  EXPECT_EQ(sc.additional_files, (std::vector<std::string>{game + "A10KW/osm.poly.xml", types.string()}));
+  // time-to-teleport: sumo.options wins, the cfg's 0 is dropped.
+  EXPECT_EQ(sc.sumo_config_options, (std::vector<std::string>{"--ignore-route-errors", "true",
+                                                              "--device.rerouting.adaptation-steps", "180"}));
+  EXPECT_EQ(sc.sumo_options, (std::vector<std::string>{"--time-to-teleport", "-1"}));
+  std::string notes;
+  for (const auto& n : sc.sumo_notes) notes += n + "\n";
+  EXPECT_THAT(notes, HasSubstr("A10KW.sumocfg: options overridden by sumo.options: time-to-teleport"));
+  EXPECT_THAT(notes, HasSubstr("input_additional.add.xml: not loaded"));
+  EXPECT_THAT(notes, HasSubstr("<time> not carried over"));
+  fs::remove(types);
+}
+
+TEST(Scenario, SumoConfigErrors) {
+  SumoHome();
+  ExpectError(WithSumo("  config: $SUMO_HOME/tools/game/A10KW.sumocfg\n  net: " + kSrc +
+                       "/sumo_net/paper_track/paper_track.net.xml\n"),
+              "sumo.net: give either sumo.net or sumo.config");
+  ExpectError(WithSumo("  step_s: 0.02\n"), "sumo.net: missing required field (or give sumo.config");
+  ExpectError(WithSumo("  config: /nonexistent/x.sumocfg\n"), "sumo.config: file not found");
+  // The demand of another network: A10KW's passenger routes on the paper track.
+  // The demand of another network: A10KW's passenger routes on the paper track. The error
+  // names the demand file (not the scenario).
+  const std::string other =
+      Write(WithSumo("  net: " + kSrc + "/sumo_net/paper_track/paper_track.net.xml\n" +
+                     "  demand: [$SUMO_HOME/tools/game/A10KW/osm.passenger.rou.xml]\n"));
+  EXPECT_THAT(
+      [&] { LoadScenario(other); },
+      ThrowsMessage<InputError>(HasSubstr("/tools/game/A10KW/osm.passenger.rou.xml: line 36: vehicle 'veh0': "
+                                          "edge '290296351' is not in the network")));
+  for (const char* option : {"--log", "--message-log", "--error-log", "-l"})
+    ExpectError(WithSumo("  net: " + kSrc + "/sumo_net/paper_track/paper_track.net.xml\n" +
+                         "  options: [\"--no-warnings\", \"" + option + "\", x.log]\n"),
+                std::string("sumo.options[1]: teleopsim sets SUMO's log files itself (") + option + ")");
 }
 
 }  // namespace
