@@ -135,6 +135,7 @@ teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
   SOURCES
     cli/cli_diagram_test.cc
     cli/cli_errors_test.cc
+    cli/cli_sumo_log_test.cc
     cli/cli_sweep_test.cc
     cli/cli_version_test.cc
 )

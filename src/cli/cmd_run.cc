@@ -12,6 +12,7 @@
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
+#include "src/sumo/session.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -83,6 +84,17 @@ void Run(const RunArgs& a) {
   }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
+  // SUMO's messages (every session: the world's geometry loads, each mode's run) go to
+  // OUT/sumo.log, appended, and never to the terminal (docs/networks.md, "SUMO's messages").
+  // --print-diagram runs nothing and writes nothing: its geometry loads' messages are dropped.
+  if (!a.print_diagram) {
+    std::filesystem::create_directories(a.out);
+    sumo::SetSumoLogFile((std::filesystem::path(a.out) / "sumo.log").string());
+    std::string head =
+        "== teleopsim run: scenario " + sc.file + " (" + sc.name + "), modes " + a.modes + " ==\n";
+    for (const auto& note : sc.sumo_notes) head += "teleopsim: " + note + "\n";
+    sumo::AppendToSumoLog(head);
+  }
   if (!a.quiet)
     std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n",
                  sc.name.c_str());
@@ -136,7 +148,14 @@ void Run(const RunArgs& a) {
     const double t = sim::WriteChaseVideos(world, runs, a.out);
     if (!a.quiet) std::fprintf(stderr, "  videos written in %.2f s\n", t);
   }
-  if (!a.quiet) std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out << "/\n";
+  if (!a.quiet) {
+    int warnings = 0;
+    for (const auto& r : runs)
+      if (std::find(modes.begin(), modes.end(), r.mode) != modes.end()) warnings += r.sumo_warnings;
+    std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out
+              << "/ (SUMO's messages: sumo.log, " << warnings << (warnings == 1 ? " warning" : " warnings")
+              << " in this invocation's runs)\n";
+  }
 }
 
 }  // namespace
@@ -146,7 +165,7 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand(
       "run",
       "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
-      "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, "
+      "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, OUT/sumo.log (SUMO's messages, appended), "
       "OUT/<mode>/{trajectory.csv,metrics.json},\n"
       "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/safety.png, "
       "OUT/rms_by_section.png;\n"

@@ -166,6 +166,7 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   j["wall_s"] = Round(r.wall_s, 3);
   j["real_time_factor"] = Round(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, 1);
   j["collisions"] = r.collisions;
+  j["sumo_warnings"] = r.sumo_warnings;
   j["overall_rms_lateral_m"] = Round(r.overall.rms_lateral_m, 4);
   j["overall_max_abs_lateral_m"] = Round(r.overall.max_abs_lateral_m, 4);
   j["distance_m"] = Round(r.overall.covered_m, 2);
@@ -321,6 +322,7 @@ std::optional<RunResult> ParseModeMetrics(const ordered_json& j, Mode mode) {
     r.sim_s = j.at("sim_s").get<double>();
     r.wall_s = j.at("wall_s").get<double>();
     r.collisions = j.at("collisions").get<int>();
+    r.sumo_warnings = j.value("sumo_warnings", 0);  // absent in files written before it
     for (const auto& sj : j.at("sections")) {
       SectionResult sr;
       sr.range.id = sj.at("id").get<std::string>();

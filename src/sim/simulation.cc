@@ -6,6 +6,7 @@
 #include "common/units.h"
 #include "src/sim/modes.h"
 #include "src/sumo/bridge.h"
+#include "src/sumo/session.h"
 #include "vehicle/car.h"
 
 namespace teleopsim::sim {
@@ -23,9 +24,11 @@ sumo::SumoBridge::Config SumoConfigFor(const World& world, double v_ref_mps, con
   bc.source_file = sc.file;
   bc.net_file = sc.net_file;
   bc.demand_files = sc.demand_files;
+  bc.additional_files = sc.additional_files;
   bc.step_s = sc.sumo_step_s;
   bc.seed = sc.seed;
-  bc.extra_options = sc.sumo_options;
+  bc.extra_options = sc.sumo_config_options;  // the .sumocfg's, then sumo.options
+  bc.extra_options.insert(bc.extra_options.end(), sc.sumo_options.begin(), sc.sumo_options.end());
   bc.route_edges = sc.route_edges;
   bc.route_lane = sc.route_lane;
   bc.ego_length_m = vp.length_m;
@@ -64,9 +67,10 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   const teleop::PathSample start = world.reference.At(world.start_s);
   vehicle::Car car(vp, start.x, start.y, start.heading, v_ref);
 
-  // SUMO with the ego inserted at its pose.
+  // SUMO with the ego inserted at its pose; its messages go to the SUMO log under the mode's name.
   sumo::SumoBridge bridge(SumoConfigFor(world, v_ref, options));
   {
+    const sumo::SumoLogPurpose purpose(std::string("mode ") + ModeName(mode));
     const auto s0 = car.State();
     bridge.Start(sumo::PlanarPose{s0.x, s0.y, s0.yaw});
   }
@@ -103,6 +107,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   lo.label = ModeName(mode);
   lo.view_period = options.record_views ? kViewPeriod : 0;
   LoopRecord rec = RunLoop(blocks, diagram.schedule, limits, lo);
+  res.sumo_warnings = bridge.Close();  // SUMO writes its messages when it closes
 
   res.outcome = rec.outcome;
   res.completed = rec.outcome == Outcome::kFinished;

@@ -4,6 +4,7 @@
 #include "common/errors.h"
 #include "src/sim/simulation.h"
 #include "src/sumo/network.h"
+#include "src/sumo/session.h"
 
 namespace teleopsim::sim {
 namespace {
@@ -22,11 +23,16 @@ World BuildWorld(const Scenario& sc) {
 
   // Geometry from SUMO: every lane (rendering) and the route's lane centre line, junction
   // internal lanes included (the route is validated there: edges exist, are connected).
-  const sumo::NetworkGeometry net = sumo::LoadNetworkGeometry(sc.net_file);
+  const sumo::NetworkGeometry net = [&] {
+    const sumo::SumoLogPurpose purpose("world: lane geometry");
+    return sumo::LoadNetworkGeometry(sc.net_file);
+  }();
   for (const auto& l : net.lanes)
     w.lanes.push_back({l.id, l.edge_id, l.index, l.shape, l.width_m, l.internal});
-  const sumo::RouteCentreLine route =
-      sumo::LoadRouteCentreLine(sc.net_file, sc.route_edges, sc.route_lane, sc.file);
+  const sumo::RouteCentreLine route = [&] {
+    const sumo::SumoLogPurpose purpose("world: route centre line");
+    return sumo::LoadRouteCentreLine(sc.net_file, sc.route_edges, sc.route_lane, sc.file);
+  }();
   w.centre_line =
       teleop::ReferencePath::FromPolyline(route.points, sc.reference_spacing_m, sc.reference_smoothing_m);
   const double length = w.centre_line.Length();

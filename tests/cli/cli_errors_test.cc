@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -246,6 +247,65 @@ TEST_F(CliErrors, DemandFileIsANetwork) {
   const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.rou.xml",
                                      kSource + "/sumo_net/paper_track/paper_track.net.xml"));
   ExpectOneLineError(r, {"paper_track.net.xml", "not a SUMO route/demand file"});
+}
+
+// --- real SUMO scenarios: environment variables, .sumocfg, demand checks ---------------------
+
+// SUMO's shipped scenarios ($SUMO_HOME/tools/game); the child inherits SUMO_HOME.
+std::string Game() {
+  ::setenv("SUMO_HOME", TELEOPSIM_SUMO_HOME, /*overwrite=*/0);
+  return std::string(std::getenv("SUMO_HOME")) + "/tools/game/";
+}
+
+TEST_F(CliErrors, UnsetEnvironmentVariableInAPath) {
+  ::unsetenv("TELEOPSIM_CLI_UNSET");
+  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.net.xml",
+                                     "$TELEOPSIM_CLI_UNSET/x.net.xml"));
+  ExpectOneLineError(r, {Path("s.yaml"), "sumo.net", "environment variable TELEOPSIM_CLI_UNSET is not set"});
+}
+
+TEST_F(CliErrors, SumocfgNamesAMissingRouteFile) {
+  // SUMO's bs3d.sumocfg beside its network and additional file, without bs3d/bs3d.rou.xml.
+  const std::string game = Game();
+  fs::copy_file(game + "bs3d.sumocfg", Path("bs3d.sumocfg"));
+  fs::create_directories(Path("bs3d"));
+  fs::create_symlink(game + "bs3d/bs.net.xml", Path("bs3d/bs.net.xml"));
+  fs::create_symlink(game + "input_additional.add.xml", Path("input_additional.add.xml"));
+  std::string text = Replace(base_, "net: " + kSource + "/sumo_net/paper_track/paper_track.net.xml",
+                             "config: " + Path("bs3d.sumocfg"));
+  text = Replace(text, "demand: [" + kSource + "/sumo_net/paper_track/paper_track.rou.xml]", "");
+  const auto r = RunScenario(text);
+  ExpectOneLineError(
+      r, {Path("bs3d.sumocfg"), "input.route-files", "file not found: " + Path("bs3d/bs3d.rou.xml")});
+}
+
+TEST_F(CliErrors, SumocfgAndNetTogether) {
+  const auto r = RunScenario(Replace(base_, "sumo:\n", "sumo:\n  config: " + Game() + "A10KW.sumocfg\n"));
+  ExpectOneLineError(r, {Path("s.yaml"), "sumo.net", "give either sumo.net or sumo.config"});
+}
+
+TEST_F(CliErrors, DemandWithAnUndefinedVehicleType) {
+  WriteFile(Path("d.rou.xml"),
+            "<routes>\n  <vehicle id=\"v0\" type=\"van\" depart=\"0\">\n    <route edges=\"t_start t_AB\"/>\n"
+            "  </vehicle>\n</routes>\n");
+  const auto r =
+      RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.rou.xml", Path("d.rou.xml")));
+  ExpectOneLineError(r, {Path("d.rou.xml"), "line 2", "vehicle 'v0' has type 'van'", "no <vType>"});
+}
+
+TEST_F(CliErrors, DemandOfAnotherNetwork) {
+  // A10KW's passenger routes on the paper track: none of their 71 edges is in it.
+  const std::string demand = Game() + "A10KW/osm.passenger.rou.xml";
+  const auto r = RunScenario(Replace(base_, kSource + "/sumo_net/paper_track/paper_track.rou.xml", demand));
+  ExpectOneLineError(
+      r, {demand, "line 36", "vehicle 'veh0': edge '290296351' is not in the network", "71 of the 71 edges"});
+}
+
+TEST_F(CliErrors, SumoLogOptionsAreTeleopsims) {
+  const auto r =
+      RunScenario(Replace(base_, "options: [\"--no-warnings\"]", "options: [\"--log\", \"x.log\"]"));
+  ExpectOneLineError(r,
+                     {Path("s.yaml"), "sumo.options[0]", "teleopsim sets SUMO's log files itself (--log)"});
 }
 
 // --- vehicle parameter file ------------------------------------------------------------------

@@ -288,6 +288,21 @@ TEST(Scenario, SumoConfigOfA10kw) {
   fs::remove(types);
 }
 
+TEST(Scenario, ShippedSumocfgGivesTheSameInputsAsNetAndDemand) {
+  // sumo_net/paper_track/paper_track.sumocfg names the paper track's net and demand; its
+  // <processing> collision.action is the bridge's own (warn), so nothing is carried over.
+  const Scenario by_net = LoadScenario(kSrc + "/scenarios/paper_track.yaml");
+  const Scenario by_cfg =
+      LoadScenario(Write(WithSumo("  config: " + kSrc + "/sumo_net/paper_track/paper_track.sumocfg\n")));
+  EXPECT_EQ(by_cfg.net_file, by_net.net_file);
+  EXPECT_EQ(by_cfg.demand_files, by_net.demand_files);
+  EXPECT_TRUE(by_cfg.additional_files.empty());
+  EXPECT_TRUE(by_cfg.sumo_config_options.empty());
+  ASSERT_EQ(by_cfg.sumo_notes.size(), 3u);
+  EXPECT_THAT(by_cfg.sumo_notes[1],
+              HasSubstr("<processing> not carried over: collision.action (teleopsim sets it)"));
+}
+
 TEST(Scenario, SumoConfigErrors) {
   SumoHome();
   ExpectError(WithSumo("  config: $SUMO_HOME/tools/game/A10KW.sumocfg\n  net: " + kSrc +

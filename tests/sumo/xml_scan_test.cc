@@ -90,11 +90,11 @@ TEST(XmlScan, AttributesDecodedWithQuotesAndNewlines) {
 
 TEST(XmlScan, EndTagsPairWithStartTags) {
   std::vector<std::string> events;
-  ScanXml(
-      "<r><a/><b><c></c></b></r>", [&](const XmlTag& t) { events.push_back("+" + std::string(t.name)); },
-      [&](std::string_view name, int depth) {
-        events.push_back("-" + std::string(name) + std::to_string(depth));
-      });
+  const auto start = [&](const XmlTag& t) { events.push_back(std::string(1, '+').append(t.name)); };
+  const auto end = [&](std::string_view name, int depth) {
+    events.push_back(std::string(1, '-').append(name).append(std::to_string(depth)));
+  };
+  ScanXml("<r><a/><b><c></c></b></r>", start, end);
   const std::vector<std::string> want = {"+r", "+a", "-a1", "+b", "+c", "-c2", "-b1", "-r0"};
   EXPECT_EQ(events, want);
 }
