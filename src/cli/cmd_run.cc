@@ -124,6 +124,12 @@ void Run(const RunArgs& a) {
                    "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
                    sim::ModeName(m), sim::OutcomeName(r.outcome), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
                    r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
+    // A run SUMO ended (its error, or the ego removed): one line, also under --quiet, like
+    // every teleopsim warning; the event is in metrics.json, SUMO's messages in sumo.log.
+    for (const auto& e : r.events)
+      if (e.detail.rfind("removed: ", 0) == 0)
+        std::fprintf(stderr, "teleopsim: warning: %s: mode %s: the run ended at t = %.2f s (%s): %s\n",
+                     sc.file.c_str(), sim::ModeName(m), e.t_s, e.kind.c_str(), e.detail.substr(9).c_str());
   }
   // Modes already in --out from earlier runs of the same scenario join the summary and the
   // images, so `run --mode smith --out DIR` after `run --mode nodelay --out DIR` compares both.

@@ -216,6 +216,8 @@ EgoStatus SumoBridge::Step() {
     sim_failed_ = true;
     vehicles_.clear();
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO step failed: ") + e.what());
+    // libsumo throws without logging: the session's block in the SUMO log gets it.
+    session_->AddNote("teleopsim: " + last_error_);
     return status_;
   }
   try {

@@ -222,6 +222,7 @@ int SumoSession::Close() {
   if (!captured_.empty() || !printed.empty())
     entry += "(printed by SUMO on stdout/stderr:)\n" + captured_ + printed;
   entry += log;
+  if (!notes_.empty()) entry += (entry.back() == '\n' ? "" : "\n") + notes_;
   AppendToSumoLog(entry);
   std::error_code ec;
   std::filesystem::remove(log_path_, ec);

@@ -85,6 +85,9 @@ class SumoSession {
   // The session that exists now (programmer error if none).
   static SumoSession& Current();
   Backend& Api() { return *backend_; }
+  // A line of teleopsim's about this session (e.g. SUMO's exception that ended a run, which
+  // SUMO itself does not log), written after SUMO's messages in the session's block.
+  void AddNote(const std::string& line) { notes_ += line + "\n"; }
   // Contents of SUMO's error log so far (SUMO writes it at close: empty while the simulation
   // runs), on one line, for error messages.
   std::string ErrorLog() const;
@@ -93,6 +96,7 @@ class SumoSession {
   std::string log_path_;  // SUMO's private --message-log / --error-log
   std::string purpose_, net_file_;
   std::string captured_;  // what SUMO printed on fds 1 and 2 while loading
+  std::string notes_;     // AddNote
   std::unique_ptr<Backend> backend_;
   bool use_traci_ = false;
   bool closed_ = false;

@@ -1,4 +1,4 @@
-// SUMO's messages in a run (docs/networks.md, "SUMO's messages"): on SUMO's own Adlershof OSM
+// SUMO's messages in a run (docs/networks.md, "SUMO's messages"). On SUMO's own Adlershof OSM
 // network, loaded through its DRT.sumocfg (scenarios/drt_osm.yaml, cut to its first 200 m so
 // the test takes seconds), `teleopsim run` prints nothing of SUMO's on the terminal, with or
 // without --quiet, and OUT/sumo.log holds every session's messages under its header, with the
@@ -114,6 +114,32 @@ TEST_F(CliSumoLog, DrtRunPrintsNothingFromSumoAndLogsEverySession) {
   // Same scenario and seed: the same count (deterministic).
   EXPECT_THAT(Read(out + "/nodelay/metrics.json"),
               HasSubstr("\"sumo_warnings\": " + std::to_string(mode_warnings) + ","));
+}
+
+// A SUMO error during a run (a vehicle whose route is not connected, inserted at 3 s: the
+// load-time checks see only unknown edges, and libsumo throws from the step that inserts it,
+// without logging) ends the mode's run as end_of_route and reaches the user as one line,
+// also under --quiet; the session's block in sumo.log records it.
+TEST_F(CliSumoLog, SumoErrorDuringARunIsOneLine) {
+  std::string s = Read(kSource + "/scenarios/paper_track.yaml");
+  for (const char* rel : {"sumo_net/paper_track/paper_track.net.xml", "vehicle/params/small_fwd_car.yaml"})
+    s = ReplaceOnce(s, std::string("../") + rel, kSource + "/" + rel);
+  std::ofstream(dir_ + "/late.rou.xml")
+      << "<routes>\n  <vehicle id=\"late\" depart=\"3\"><route edges=\"t_start "
+         "t_DE\"/></vehicle>\n</routes>\n";
+  s = ReplaceOnce(
+      s, "demand: [../sumo_net/paper_track/paper_track.rou.xml]",
+      "demand: [" + kSource + "/sumo_net/paper_track/paper_track.rou.xml, " + dir_ + "/late.rou.xml]");
+  std::ofstream(dir_ + "/p.yaml") << s;
+  const auto r = teleopsim::cli_test::RunTeleopsim(
+      "run --scenario " + dir_ + "/p.yaml --mode nodelay --no-images --quiet --out " + dir_ + "/out", "2>&1");
+  EXPECT_EQ(r.exit_code, 0) << r.text;  // the results are written; the run's outcome says what happened
+  EXPECT_EQ(r.text,
+            "teleopsim: warning: " + dir_ +
+                "/p.yaml: mode nodelay: the run ended at t = 2.98 s (end_of_route): SUMO step failed: "
+                "Vehicle 'late' has no valid route. No connection between edge 't_start' and edge 't_DE'.\n");
+  EXPECT_THAT(Read(dir_ + "/out/sumo.log"),
+              HasSubstr("teleopsim: SUMO step failed: Vehicle 'late' has no valid route."));
 }
 
 }  // namespace
