@@ -12,6 +12,7 @@
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
 #include "src/sim/simulation.h"
+#include "src/sumo/session.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -83,6 +84,17 @@ void Run(const RunArgs& a) {
   }
   if (a.speed_kmh != -1 && !(a.speed_kmh > 0 && a.speed_kmh <= 150))
     throw InputError("", "--speed-kmh", "must be in (0, 150]");
+  // SUMO's messages (every session: the world's geometry loads, each mode's run) go to
+  // OUT/sumo.log, appended, and never to the terminal (docs/networks.md, "SUMO's messages").
+  // --print-diagram runs nothing and writes nothing: its geometry loads' messages are dropped.
+  if (!a.print_diagram) {
+    std::filesystem::create_directories(a.out);
+    sumo::SetSumoLogFile((std::filesystem::path(a.out) / "sumo.log").string());
+    std::string head =
+        "== teleopsim run: scenario " + sc.file + " (" + sc.name + "), modes " + a.modes + " ==\n";
+    for (const auto& note : sc.sumo_notes) head += "teleopsim: " + note + "\n";
+    sumo::AppendToSumoLog(head);
+  }
   if (!a.quiet)
     std::fprintf(stderr, "teleopsim: %s: building the world (network, reference, environment)\n",
                  sc.name.c_str());
@@ -112,6 +124,12 @@ void Run(const RunArgs& a) {
                    "\r  %-8s %-16s overall RMS %.3f m, %.1f s simulated in %.1f s (%.0fx real time)\n",
                    sim::ModeName(m), sim::OutcomeName(r.outcome), r.overall.rms_lateral_m, r.sim_s, r.wall_s,
                    r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0);
+    // A run SUMO ended (its error, or the ego removed): one line, also under --quiet, like
+    // every teleopsim warning; the event is in metrics.json, SUMO's messages in sumo.log.
+    for (const auto& e : r.events)
+      if (e.detail.rfind("removed: ", 0) == 0)
+        std::fprintf(stderr, "teleopsim: warning: %s: mode %s: the run ended at t = %.2f s (%s): %s\n",
+                     sc.file.c_str(), sim::ModeName(m), e.t_s, e.kind.c_str(), e.detail.substr(9).c_str());
   }
   // Modes already in --out from earlier runs of the same scenario join the summary and the
   // images, so `run --mode smith --out DIR` after `run --mode nodelay --out DIR` compares both.
@@ -136,7 +154,14 @@ void Run(const RunArgs& a) {
     const double t = sim::WriteChaseVideos(world, runs, a.out);
     if (!a.quiet) std::fprintf(stderr, "  videos written in %.2f s\n", t);
   }
-  if (!a.quiet) std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out << "/\n";
+  if (!a.quiet) {
+    int warnings = 0;
+    for (const auto& r : runs)
+      if (std::find(modes.begin(), modes.end(), r.mode) != modes.end()) warnings += r.sumo_warnings;
+    std::cout << sim::SummaryMarkdown(world, runs) << "\nresults in " << a.out
+              << "/ (SUMO's messages: sumo.log, " << warnings << (warnings == 1 ? " warning" : " warnings")
+              << " in this invocation's runs)\n";
+  }
 }
 
 }  // namespace
@@ -146,7 +171,7 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand(
       "run",
       "Drive a scenario in closed loop in one or more modes and write trajectories, metrics and images.\n"
-      "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, "
+      "Writes OUT/summary.json, OUT/summary.md, OUT/reference.csv, OUT/sumo.log (SUMO's messages, appended), "
       "OUT/<mode>/{trajectory.csv,metrics.json},\n"
       "OUT/overlay_all.png, OUT/overlay_<section>.png, OUT/signals.png, OUT/safety.png, "
       "OUT/rms_by_section.png;\n"

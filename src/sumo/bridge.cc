@@ -69,7 +69,8 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   SumoLaunch launch;
   launch.use_traci = config_.use_traci;
   launch.binary = config_.traci_binary;
-  session_ = std::make_unique<SumoSession>(config_.net_file, config_.demand_files, options, launch);
+  session_ = std::make_unique<SumoSession>(
+      SumoFiles{config_.net_file, config_.demand_files, config_.additional_files}, options, launch);
   api_ = &session_->Api();
   Backend& api = *api_;
   try {
@@ -140,6 +141,17 @@ void SumoBridge::Start(const PlanarPose& ego_cg) {
   }
 }
 
+int SumoBridge::Close() {
+  if (closed_warnings_) return *closed_warnings_;
+  TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge closed before Start");
+  perception_.reset();
+  signals_.reset();
+  api_ = nullptr;
+  closed_warnings_ = session_->Close();
+  session_.reset();
+  return *closed_warnings_;
+}
+
 double SumoBridge::Time() const {
   TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
   return api_->Time();
@@ -203,6 +215,8 @@ EgoStatus SumoBridge::Step() {
     sim_failed_ = true;
     vehicles_.clear();
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO step failed: ") + e.what());
+    // libsumo throws without logging: the session's block in the SUMO log gets it.
+    session_->AddNote("teleopsim: " + last_error_);
     return status_;
   }
   try {
