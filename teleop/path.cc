@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/errors.h"
 #include "common/units.h"
@@ -103,6 +104,21 @@ ReferencePath ReferencePath::FromPolyline(const std::vector<Eigen::Vector2d>& po
     const double ds = path.samples_[b].s - path.samples_[a].s;
     path.samples_[i].curvature = ds > 0 ? (path.samples_[b].heading - path.samples_[a].heading) / ds : 0.0;
   }
+  return path;
+}
+
+ReferencePath ReferencePath::FromSamples(std::vector<PathSample> samples) {
+  TELEOPSIM_CHECK(samples.size() >= 2, "ReferencePath::FromSamples needs at least two samples");
+  TELEOPSIM_CHECK(samples.front().s == 0.0, "ReferencePath::FromSamples: s must start at 0");
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const PathSample& q = samples[i];
+    TELEOPSIM_CHECK(std::isfinite(q.s) && std::isfinite(q.x) && std::isfinite(q.y) &&
+                        std::isfinite(q.heading) && std::isfinite(q.curvature),
+                    "ReferencePath::FromSamples: sample is not finite");
+    TELEOPSIM_CHECK(i == 0 || q.s > samples[i - 1].s, "ReferencePath::FromSamples: s must increase");
+  }
+  ReferencePath path;
+  path.samples_ = std::move(samples);
   return path;
 }
 

@@ -35,6 +35,10 @@ class ReferencePath {
   // (kills the kinks of SUMO lane shapes at junctions so curvature is usable).
   static ReferencePath FromPolyline(const std::vector<Eigen::Vector2d>& points, double spacing = 0.25,
                                     double smoothing_m = 0.0);
+  // Takes samples as they are (position, heading and curvature from an analytic curve, e.g.
+  // the cubic B-spline of SmoothInTube, teleop/reference_smoothing.h) instead of finite
+  // differences. Checks: at least two samples, all finite, s[0] = 0 and s strictly increasing.
+  static ReferencePath FromSamples(std::vector<PathSample> samples);
   // Shifts every sample laterally by offset(s) (left positive), e.g. a double lane change.
   ReferencePath WithLateralOffset(const std::function<double(double)>& offset) const;
 
