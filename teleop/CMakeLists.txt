@@ -15,6 +15,7 @@ teleopsim_library(teleopsim_teleop
     nmpc_warm_start.cc
     path.cc
     pose_selector.cc
+    reference_smoothing.cc
     smith.cc
     srpt_controller.cc
     stage_kkt.cc
