@@ -723,6 +723,10 @@ class KnotSolver {
     }
     std::vector<double> d = qp.Solve();
     for (const auto& [dep, base] : follows) d[dep] = -2.0 * d[base];
+    // A follower moves along its base knot's normal: then x_1 + 2 x_0 - 3 x_first, the start
+    // tangent, does not change at all (and likewise at the far end).
+    std::vector<Vec2> normal = f.normal;
+    for (const auto& [dep, base] : follows) normal[dep] = f.normal[base];
     // Globalisation: the step, halved until the window's merit (the programme's objective on
     // the true geometry) decreases; none found: the window is at a (local) minimum.
     const double merit = Merit(x, i0, i1);
@@ -730,7 +734,7 @@ class KnotSolver {
     for (double alpha = 1.0; alpha >= kMinAlpha; alpha *= 0.5) {
       double largest = 0.0;
       for (int i = 0; i < n; ++i) {
-        x[i0 + i] = before[i] + alpha * d[i] * f.normal[i];
+        x[i0 + i] = before[i] + alpha * d[i] * normal[i];
         largest = std::max(largest, alpha * std::abs(d[i]));
       }
       if (Merit(x, i0, i1) < merit) return largest;
