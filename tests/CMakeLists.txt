@@ -67,6 +67,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/nmpc_warm_start_test.cc
     teleop/path_test.cc
     teleop/pose_selector_test.cc
+    teleop/reference_smoothing_test.cc
     teleop/smith_test.cc
     teleop/srpt_controller_test.cc
     teleop/stage_kkt_map_test.cc
