@@ -53,7 +53,7 @@ struct TubeSmoothing {
   // moves the path by ~5 cm.
   double kink_smoothing_m = 2.5;
   // Passes (quadratic programmes) per window at most; a window normally converges (no knot
-  // moves by more than 0.1 mm) in 2-6 passes, a corner the tube makes infeasible in 10-20.
+  // moves by more than 1 mm) in 2-6 passes, a corner the tube makes infeasible in 10-20.
   int max_iterations = 50;
 };
 

@@ -239,7 +239,7 @@ TEST(SmoothInTube, RealJunctionTurnTooTightForTheCarIsEasedWithinTheTube) {
 
 TEST(SmoothInTube, RealJunctionTurnWithinReachMeetsTheBound) {
   // Turn B (6.7 m radius) needs 0.7 m of tube for the bound (measured 0.1396 1/m, offset
-  // 0.695 m); in 0.5 m it comes to 0.1485 1/m.
+  // 0.695 m); in 0.5 m it comes to 0.149 1/m.
   const ReferencePath ref = SmoothInTube(kRightTurnB, Params(0.7, kCarBound));
   const ReferenceQuality q = MeasureReference(ref, kRightTurnB);
   EXPECT_LE(q.max_curvature, kCarBound);
