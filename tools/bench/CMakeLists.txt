@@ -6,6 +6,7 @@ set(BENCH_SOURCES
   render_overlay_bench.cc
   sumo_cosim_bench.cc
   teleop_nmpc_bench.cc
+  teleop_smoothing_bench.cc
   vehicle_plant_bench.cc
 )
 foreach(src ${BENCH_SOURCES})
