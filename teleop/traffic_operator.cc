@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/errors.h"
 
@@ -18,6 +19,9 @@ void TrafficOperatorParams::Validate() const {
   require(delta > 0, "delta", "must be > 0");
   require(reaction_s >= 0 && reaction_s <= 3.0, "reaction_s", "must be in [0, 3] s");
   require(critical_gap_s >= 0, "critical_gap_s", "must be >= 0");
+  require(curve_lateral_accel_mps2 >= 0, "curve_lateral_accel_mps2", "must be >= 0 (0: no curve limit)");
+  require(wheelbase_m >= 0 && steer_rate_max_rad_s >= 0 && steer_rate_share > 0 && steer_rate_share <= 1,
+          "steer_rate_share", "must be in (0, 1]");
   require(corridor.half_width_m > 0 && corridor.range_m > 0, "corridor", "half width and range must be > 0");
 }
 
@@ -33,6 +37,8 @@ const char* ReasonName(LongitudinalReason r) {
       return "red";
     case LongitudinalReason::kAmber:
       return "amber";
+    case LongitudinalReason::kCurve:
+      return "curve";
     case LongitudinalReason::kYield:
       return "yield";
   }
@@ -46,7 +52,53 @@ LongitudinalOperator::LongitudinalOperator(const ReferencePath* path, TrafficOpe
       v0_(v0_mps),
       cg_to_front_(cg_to_front_m),
       dt_(command_period_s),
-      v_cmd_(v0_mps) {}
+      v_cmd_(v0_mps) {
+  if (p_.law == Longitudinal::kTraffic && p_.curve_lateral_accel_mps2 > 0 && path_ != nullptr) {
+    const auto& q = path_->Samples();
+    curve_speed_.reserve(q.size());
+    const double rate = p_.steer_rate_share * p_.steer_rate_max_rad_s;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      double v = std::sqrt(p_.curve_lateral_accel_mps2 / std::max(std::abs(q[k].curvature), 1e-6));
+      if (rate > 0 && p_.wheelbase_m > 0 && q.size() > 2) {
+        const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, q.size() - 1);
+        const double dkds = std::abs(q[b].curvature - q[a].curvature) / std::max(q[b].s - q[a].s, 1e-9);
+        v = std::min(v, rate / (p_.wheelbase_m * std::max(dkds, 1e-9)));
+      }
+      curve_speed_.push_back(v);
+    }
+  }
+}
+
+double LongitudinalOperator::CurveBraking(double s, double v) const {
+  if (curve_speed_.empty()) return std::numeric_limits<double>::infinity();
+  const auto& q = path_->Samples();
+  const double preview = v0_ * v0_ / (2.0 * p_.comfort_decel_mps2) + 20.0;
+  auto k = static_cast<std::size_t>(
+      std::lower_bound(q.begin(), q.end(), s, [](const PathSample& a, double x) { return a.s < x; }) -
+      q.begin());
+  double a = std::numeric_limits<double>::infinity();
+  for (; k < q.size() && q[k].s <= s + preview; ++k) {
+    const double vc = curve_speed_[k];
+    if (v <= vc) continue;
+    a = std::min(a, (vc * vc - v * v) / (2.0 * std::max(q[k].s - s, 1.0)));
+  }
+  return a;
+}
+
+double LongitudinalOperator::DesiredSpeed(double s) const {
+  if (curve_speed_.empty()) return v0_;
+  const auto& q = path_->Samples();
+  const double preview = v0_ * v0_ / (2.0 * p_.comfort_decel_mps2) + 20.0;
+  auto k = static_cast<std::size_t>(
+      std::lower_bound(q.begin(), q.end(), s, [](const PathSample& a, double v) { return a.s < v; }) -
+      q.begin());
+  double v = v0_;
+  for (; k < q.size() && q[k].s <= s + preview; ++k) {
+    const double d = std::max(0.0, q[k].s - s);
+    v = std::min(v, std::sqrt(curve_speed_[k] * curve_speed_[k] + 2.0 * p_.comfort_decel_mps2 * d));
+  }
+  return v;
+}
 
 double LongitudinalOperator::IdmAccel(double v, double s, double v_l, double s0) const {
   const double a = p_.max_accel_mps2, b = p_.comfort_decel_mps2;
@@ -64,11 +116,13 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
   const PathProjection pr = path_->Project(Eigen::Vector2d(x, y), s_hint_, 30.0);
   s_hint_ = pr.s;
 
-  double a = p_.max_accel_mps2 * (1.0 - std::pow(std::max(0.0, v) / v0_, p_.delta));
-  LongitudinalReason why = LongitudinalReason::kFree;
+  const double v_desired = DesiredSpeed(pr.s);
+  double a = p_.max_accel_mps2 * (1.0 - std::pow(std::max(0.0, v) / v_desired, p_.delta));
+  LongitudinalReason why = v_desired < v0_ ? LongitudinalReason::kCurve : LongitudinalReason::kFree;
   const auto consider = [&](double accel, LongitudinalReason r) {
     if (accel < a) a = accel, why = r;
   };
+  consider(CurveBraking(pr.s, v), LongitudinalReason::kCurve);
   // At rest close behind a standing obstacle: hold (the IDM alone would creep up to it, and
   // with the reaction time overshoot its jam distance).
   const auto obstacle = [&](double gap, double v_l, double s0, LongitudinalReason r) {

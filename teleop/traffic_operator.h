@@ -16,7 +16,17 @@
 //              - the stop line of a minor link (no priority: YieldAhead) while a foe
 //                conflicts: it is in the junction, within foe_near_m of it, or reaches it
 //                within the critical gap t_c (distance / speed < t_c).
-//            a_free = a [1 - (v / v0)^delta],
+//            - a curve ahead (curve_lateral_accel_mps2 > 0): the desired speed is
+//              v0' = min(v0, min_k sqrt(v_c,k^2 + 2 b d_k)) over the path samples k within
+//              v0^2 / (2 b) + 20 m ahead of the CG, v_c,k = min(sqrt(a_lat / |kappa_k|),
+//              share * steer_rate_max / (L |kappa'_k|)) the speed at which the reference's
+//              curvature gives the lateral acceleration a_lat and its curvature rate a share
+//              of the steer-rate limit, d_k the distance to that sample: the operator brakes comfortably into
+//              a turn it sees and takes it at a_lat at most (a person reads the bend from the view); with the
+//              IDM's soft free term alone the car would still enter a bend ~1.35 v_c fast, so the curve is
+//              also an obstacle: the constant deceleration (v_c,k^2 - v^2) / (2 d_k) that reaches v_c,k at
+//              sample k (CurveBraking);
+//            a_free = a [1 - (v / v0')^delta],
 //            a_k    = a [1 - (v / v0)^delta - (s*_k / s_k)^2],
 //            s*_k   = s0_k + max(0, v T + v (v - v_l) / (2 sqrt(a b))),
 //            a_IDM  = min(a_free, min_k a_k), clamped to [-max_decel, a];
@@ -36,6 +46,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/choices.h"
 #include "common/sim_time.h"
@@ -65,6 +76,18 @@ struct TrafficOperatorParams {
   // Gap acceptance at minor links: HCM 2010 base critical headway, minor-street through
   // movement across a two-lane major street.
   double critical_gap_s = 6.5;
+  // Curve speed: the lateral acceleration the operator accepts in turns; 0 (the default,
+  // so the hand-built scenarios keep their measured results) turns it off. `scenario init`
+  // writes 2.5 m/s^2 (~0.25 g): drivers' comfortable lateral acceleration at urban speeds is
+  // about 0.2-0.35 g (Xu et al., "Establishing style-oriented driver models", 2015).
+  double curve_lateral_accel_mps2 = 0.0;
+  // ... and the steer rate a bend asks for: following curvature kappa(s) at speed v turns the
+  // road wheels at L kappa' v, so v_c,k <= steer_rate_share * steer_rate_max / (L |kappa'_k|)
+  // (a tight turn without a transition curve is taken slowly enough to build up the steer).
+  // Set by the mode factory from the vehicle (0: no limit); the share leaves the rest of the
+  // rate to the feedback.
+  double wheelbase_m = 0, steer_rate_max_rad_s = 0;
+  double steer_rate_share = 0.7;
   double foe_near_m = 10.0;
   double corridor_margin_m = 0.3;  // corridor half width = ego half width + this
   CorridorConfig corridor;         // half_width_m set by the mode factory from the ego's width
@@ -72,7 +95,7 @@ struct TrafficOperatorParams {
 };
 
 // Why the operator commands what it commands (diagnostics and tests).
-enum class LongitudinalReason { kCruise, kFree, kLeader, kRed, kAmber, kYield };
+enum class LongitudinalReason { kCruise, kFree, kLeader, kRed, kAmber, kYield, kCurve };
 const char* ReasonName(LongitudinalReason r);
 
 class LongitudinalOperator {
@@ -91,12 +114,18 @@ class LongitudinalOperator {
   const std::optional<PathLeader>& leader() const { return leader_; }
   // IDM acceleration for gap s to an obstacle at speed v_l, jam distance s0 (exposed for tests).
   double IdmAccel(double v, double s, double v_l, double s0) const;
+  // The desired speed v0' at arc length s with the curves ahead (= v0 without a curve limit).
+  double DesiredSpeed(double s) const;
+  // The constant deceleration that brings speed v down to v_c,k at every sample k ahead,
+  // min over k of (v_c,k^2 - v^2) / (2 max(d_k, 1 m)) where v > v_c,k; +inf if none.
+  double CurveBraking(double s, double v) const;
 
  private:
   const ReferencePath* path_;
   TrafficOperatorParams p_;
   double v0_, cg_to_front_, dt_;
   double v_cmd_;
+  std::vector<double> curve_speed_;  // v_c at each path sample [m/s] (empty: no curve limit)
   double s_hint_ = std::numeric_limits<double>::quiet_NaN();
   struct Decision {
     SimTime t;
