@@ -120,11 +120,18 @@ void RunBenchRun(const BenchRunOptions& o) {
     j["real_time_factor_cpu"] = sim::Round(rtf_cpu, 1);
     j["target_real_time_factor"] = target;
     j["meets_target"] = rtf >= target;
-    j["time_s"] = {{"plant", R3(t.plant_s)},
-                   {"sumo", R3(t.sumo_s)},
-                   {"control", R3(t.control_s)},
-                   {"nmpc", R3(t.nmpc_s)},
-                   {"other", R3(t.other_s)}};
+    j["time_s"] = {{"plant", R3(t.plant_s)}, {"sumo", R3(t.sumo_s)},   {"control", R3(t.control_s)},
+                   {"nmpc", R3(t.nmpc_s)},   {"other", R3(t.other_s)}, {"start", R3(t.start_s)}};
+    // Inside sumo: SUMO's step, reading the vehicles, perception; inside other: collisions.
+    j["sumo_parts_s"] = {{"sumo_step", R3(t.sumo_step_s)},
+                         {"read_vehicles", R3(t.sumo_read_s)},
+                         {"perception", R3(t.perception_s)},
+                         {"collision_checks", R3(t.collision_s)}};
+    j["mean_vehicles_in_network"] =
+        t.traffic_steps > 0 ? sim::Round(static_cast<double>(t.vehicle_reads) / t.traffic_steps, 1) : 0.0;
+    // The loop alone (SUMO's load and the warm-up left out): what a run costs per simulated second.
+    const double loop_s = r.wall_s - t.start_s;
+    j["real_time_factor_loop"] = loop_s > 0 ? sim::Round(r.sim_s / loop_s, 1) : 0.0;
     j["time_fraction"] = {{"plant", frac(t.plant_s)},
                           {"sumo", frac(t.sumo_s)},
                           {"control", frac(t.control_s)},

@@ -196,7 +196,10 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
       // Collision: ego footprint (rectangle about its geometric centre) against traffic.
       const auto ego = sumo::FootprintFromPose(sumo::PlanarPose{s.x, s.y, s.yaw}, b.length_m, b.width_m,
                                                b.cg_to_front_bumper_m);
+      const auto k0 = Clock::now();
       const auto hits = b.traffic->CollidingVehicles(ego);
+      rec.time.collision_s += Seconds(Clock::now() - k0);
+      ++rec.time.traffic_steps;
       if (!hits.empty() && !in_collision) {
         ++rec.collisions;
         std::string who = hits.front();

@@ -108,6 +108,11 @@ struct TrafficSnapshot {
 
 struct TimeBreakdown {
   double plant_s = 0, sumo_s = 0, control_s = 0, nmpc_s = 0, other_s = 0;
+  // Parts: of sumo_s (the bridge's Step: SUMO's step, reading the vehicles, perception) and of
+  // other_s (the footprint collision check against every vehicle).
+  double sumo_step_s = 0, sumo_read_s = 0, perception_s = 0, collision_s = 0;
+  double start_s = 0;  // loading SUMO and the warm-up, before the loop (not in the parts above)
+  long traffic_steps = 0, vehicle_reads = 0;  // mean vehicles in the network = reads / steps
 };
 
 // The wiring, built once per run; the loop owns none of it.

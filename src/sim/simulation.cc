@@ -69,10 +69,13 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
 
   // SUMO with the ego inserted at its pose; its messages go to the SUMO log under the mode's name.
   sumo::SumoBridge bridge(SumoConfigFor(world, v_ref, options));
+  double start_s = 0;
   {
     const sumo::SumoLogPurpose purpose(std::string("mode ") + ModeName(mode));
     const auto s0 = car.State();
+    const auto t0 = Clock::now();
     bridge.Start(sumo::PlanarPose{s0.x, s0.y, s0.yaw});
+    start_s = Seconds(Clock::now() - t0);
   }
 
   ModeDiagram diagram = MakeModeDiagram(world, mode, v_ref, options);
@@ -118,6 +121,14 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   res.traffic = std::move(rec.traffic);
   res.views = std::move(rec.views);
   res.time = rec.time;
+  {
+    const sumo::Traffic::Timing t = bridge.StepTiming();
+    res.time.sumo_step_s = t.step_s;
+    res.time.sumo_read_s = t.read_s;
+    res.time.perception_s = t.perception_s;
+    res.time.vehicle_reads = t.vehicle_reads;
+    res.time.start_s = start_s;
+  }
   // Packets that entered the link (not lost in an outage) and packets delivered.
   res.frames_sent = diagram.downlink->Sent() - diagram.downlink->Dropped();
   res.frames_received = diagram.downlink->Delivered();
@@ -133,8 +144,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     res.nmpc_kkt_solver = nmpc->kkt_solver;
   }
   res.wall_s = Seconds(Clock::now() - wall_start);
-  res.time.other_s =
-      std::max(0.0, res.wall_s - res.time.plant_s - res.time.sumo_s - res.time.control_s - res.time.nmpc_s);
+  res.time.other_s = std::max(0.0, res.wall_s - res.time.start_s - res.time.plant_s - res.time.sumo_s -
+                                       res.time.control_s - res.time.nmpc_s);
   return res;
 }
 

@@ -210,7 +210,9 @@ EgoStatus SumoBridge::Step() {
   TELEOPSIM_CHECK(session_ != nullptr, "SumoBridge used before Start");
   if (sim_failed_) return status_;
   try {
+    const auto t0 = std::chrono::steady_clock::now();
     api_->Step();
+    step_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (const std::exception& e) {
     sim_failed_ = true;
     vehicles_.clear();
@@ -241,7 +243,10 @@ EgoStatus SumoBridge::Step() {
         api_->SetVehicleRoute(config_.ego_id, std::vector<std::string>(it, edges.end()));
       }
     }
+    const auto r0 = std::chrono::steady_clock::now();
     ReadVehicles();
+    read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    vehicle_reads_ += static_cast<long>(vehicles_.size());
     if (ego_in_sumo_ && config_.perception.enabled) {
       const auto t0 = std::chrono::steady_clock::now();
       street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);

@@ -93,8 +93,8 @@ class SumoBridge final : public Traffic {
     double ego_max_speed_mps = 30.0;  // SUMO keeps the old speed above the vType max
     double cg_to_front_bumper_m = 2.3;
     std::vector<std::string> route_edges;
-    LaneChoice route_lane;  // ego.route.lane (sumo/network.h): an index, one per edge, or a class
-    int keep_route_mode = 3;              // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
+    LaneChoice route_lane;    // ego.route.lane (sumo/network.h): an index, one per edge, or a class
+    int keep_route_mode = 3;  // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
     double end_of_route_margin_m = 10.0;  // front bumper this close to the route end -> kEgoEndOfRoute
     double off_route_distance_m = 15.0;   // front bumper farther from the centre line -> kEgoOffNetwork
     // SUMO runs this long before the ego is added (background traffic reaches its steady
@@ -156,6 +156,7 @@ class SumoBridge final : public Traffic {
   // Wall time spent in StreetPerception::Perceive so far [s] (its share of Step; the
   // co-simulation benchmark reports it per step).
   double PerceptionSeconds() const { return perception_s_; }
+  Timing StepTiming() const override { return {step_s_, read_s_, perception_s_, vehicle_reads_}; }
   // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
   double EgoFrontS() const { return ego_front_s_; }
   const RouteCentreLine& CentreLine() const { return centre_line_; }
@@ -182,6 +183,8 @@ class SumoBridge final : public Traffic {
   std::optional<StreetPerception> perception_;  // from Start on; uses session_'s backend
   teleop::StreetView street_;
   double perception_s_ = 0;
+  double step_s_ = 0, read_s_ = 0;
+  long vehicle_reads_ = 0;
   PlanarPose ego_cg_;  // the last pose given to MoveEgo
   std::vector<BackgroundVehicle> vehicles_;
   std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once

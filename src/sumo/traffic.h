@@ -46,6 +46,14 @@ class Traffic {
   virtual const teleop::StreetView& Street() const = 0;
   // Why the ego left the simulation ("" if it did not or no reason is known).
   virtual const std::string& LastError() const = 0;
+  // Wall time spent so far inside Step(), by part (for `bench run`; zeros if not measured).
+  struct Timing {
+    double step_s = 0;        // SUMO's own simulation step
+    double read_s = 0;        // reading every background vehicle's pose, speed and size
+    double perception_s = 0;  // the street in the frame (sumo/perception.h)
+    long vehicle_reads = 0;   // background vehicles read, summed over the steps
+  };
+  virtual Timing StepTiming() const { return {}; }
 };
 
 }  // namespace teleopsim::sumo
