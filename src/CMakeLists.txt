@@ -44,12 +44,16 @@ teleopsim_library(teleopsim_sim
     sim/results.cc
     sim/safety.cc
     sim/scenario.cc
+    sim/scenario_init.cc
     sim/simulation.cc
     sim/sweep.cc
     sim/sweep_stats.cc
     sim/world.cc
     sim/yaml_reader.cc
   DEPS teleopsim_sumo teleopsim_render nlohmann_json::nlohmann_json yaml-cpp)
+# scenario init's default vehicle: the shipped small car of this source tree.
+target_compile_definitions(teleopsim_sim
+  PRIVATE TELEOPSIM_SHIPPED_VEHICLE="${PROJECT_SOURCE_DIR}/vehicle/params/small_fwd_car.yaml")
 
 add_executable(teleopsim
   cli/cmd_bench.cc
@@ -57,6 +61,7 @@ add_executable(teleopsim
   cli/cmd_delay.cc
   cli/cmd_maneuver.cc
   cli/cmd_run.cc
+  cli/cmd_scenario.cc
   cli/cmd_sweep.cc
   cli/main.cc
 )

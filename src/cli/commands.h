@@ -11,6 +11,7 @@ void AddManeuverCommand(CLI::App& app);  // cmd_maneuver.cc: open-loop plant val
 void AddDelayCommand(CLI::App& app);     // cmd_delay.cc: delay model statistics, GEV fit
 void AddSweepCommand(CLI::App& app);     // cmd_sweep.cc: seeds x parameter grid
 void AddBenchCommand(CLI::App& app);     // cmd_bench.cc: JSON benchmarks (nmpc, run)
+void AddScenarioCommand(CLI::App& app);  // cmd_scenario.cc: scenario init from any SUMO net
 // cmd_bench_run.cc: `bench run`, whole-run speed per mode; called by AddBenchCommand.
 void AddBenchRunSubcommand(CLI::App* bench);
 

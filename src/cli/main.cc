@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   teleopsim::cli::AddDelayCommand(app);
   teleopsim::cli::AddSweepCommand(app);
   teleopsim::cli::AddBenchCommand(app);
+  teleopsim::cli::AddScenarioCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -329,8 +329,30 @@ Scenario LoadScenario(const std::string& path) {
   route.AllowOnly({"edges", "lane"});
   sc.route_edges = route.Strings("edges");
   if (sc.route_edges.empty()) route.Fail("edges", "the ego route needs at least one edge");
-  sc.route_lane = route.Int("lane", 0);
-  if (sc.route_lane < 0) route.Fail("lane", "must be >= 0");
+  // lane: an index on every edge (0 = rightmost), a list of one index per edge, or a vehicle
+  // class whose rightmost allowed lane is taken on each edge (sumo::LaneChoice).
+  if (route.Has("lane")) {
+    const YAML::Node lane = route.node()["lane"];
+    if (lane.IsSequence()) {
+      std::vector<int> per_edge;
+      for (const double v : route.Numbers("lane")) {
+        if (v < 0 || v != std::floor(v) || v > 64)
+          route.Fail("lane", "lane indices must be whole numbers >= 0");
+        per_edge.push_back(static_cast<int>(v));
+      }
+      if (per_edge.size() != sc.route_edges.size())
+        route.Fail("lane", "gives " + std::to_string(per_edge.size()) + " lane indices for " +
+                               std::to_string(sc.route_edges.size()) + " route edges (one per edge)");
+      sc.route_lane = sumo::LaneChoice::PerEdge(per_edge);
+    } else if (int k = 0; YAML::convert<int>::decode(lane, k)) {
+      if (k < 0) route.Fail("lane", "must be >= 0");
+      sc.route_lane = sumo::LaneChoice(k);
+    } else {
+      // The ego is a passenger car in SUMO (its vType copies DEFAULT_VEHTYPE), so it can be
+      // mapped only onto lanes that allow passenger cars.
+      sc.route_lane = sumo::LaneChoice::Class(route.Enum("lane", {"passenger"}, "passenger"));
+    }
+  }
   sc.start_m = ego.InRange("start_m", 0.0, 1e6, 5.0);
   if (ego.Has("end_m")) {
     sc.end_m = ego.Number("end_m");
@@ -338,9 +360,15 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (ego.Has("reference")) {
     const YamlReader ref = ego.Child("reference");
-    ref.AllowOnly({"spacing_m", "smoothing_m"});
+    ref.AllowOnly({"spacing_m", "smoothing_m", "method", "tube_m"});
     sc.reference_spacing_m = ref.InRange("spacing_m", 0.05, 0.5, 0.25);
+    sc.reference_method = ref.Choose("method", kReferenceMethodNames, ReferenceMethod::kMovingAverage);
+    if (sc.reference_method == ReferenceMethod::kTube && ref.Has("smoothing_m"))
+      ref.Fail("smoothing_m", "is the moving_average window; the tube method takes tube_m");
+    if (sc.reference_method == ReferenceMethod::kMovingAverage && ref.Has("tube_m"))
+      ref.Fail("tube_m", "belongs to method: tube");
     sc.reference_smoothing_m = ref.InRange("smoothing_m", 0.0, 50.0, 4.0);
+    sc.reference_tube_m = ref.InRange("tube_m", 0.05, 2.0, 0.5);
   }
 
   sc.speed_kmh = root.InRange("speed_kmh", 0.0, 150.0, 20.0, /*lo_open=*/true);
@@ -435,7 +463,7 @@ Scenario LoadScenario(const std::string& path) {
     const YamlReader op = root.Child("operator");
     op.AllowOnly({"stanley_k", "longitudinal", "reaction_s", "time_headway_s", "jam_distance_m",
                   "max_accel_mps2", "comfort_decel_mps2", "max_decel_mps2", "stop_line_jam_m",
-                  "critical_gap_s", "corridor_margin_m", "perception_range_m"});
+                  "critical_gap_s", "corridor_margin_m", "perception_range_m", "curve_lateral_accel_mps2"});
     sc.stanley_k = op.Positive("stanley_k", 0.7);
     auto& lp = sc.longitudinal;
     lp.law = op.Choose("longitudinal", kLongitudinalNames, Longitudinal::kTraffic);
@@ -447,6 +475,8 @@ Scenario LoadScenario(const std::string& path) {
     lp.max_decel_mps2 = op.InRange("max_decel_mps2", lp.comfort_decel_mps2, 15.0, lp.max_decel_mps2);
     lp.stop_line_jam_m = op.InRange("stop_line_jam_m", 0.0, 20.0, lp.stop_line_jam_m);
     lp.critical_gap_s = op.InRange("critical_gap_s", 0.0, 20.0, lp.critical_gap_s);
+    lp.curve_lateral_accel_mps2 =
+        op.InRange("curve_lateral_accel_mps2", 0.0, 10.0, lp.curve_lateral_accel_mps2);
     const double margin = op.InRange("corridor_margin_m", 0.0, 3.0, 0.3);
     sc.perception_range_m = op.InRange("perception_range_m", 10.0, 500.0, 80.0);
     sc.longitudinal.corridor.range_m = sc.perception_range_m;

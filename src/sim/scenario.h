@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/choices.h"
+#include "src/sumo/network.h"
 #include "src/sumo/scripted_events.h"
 #include "teleop/delay.h"
 #include "teleop/srpt_defaults.h"
@@ -109,11 +110,13 @@ struct Scenario {
   // (vehicle::LoadSingleTrackParams), or "" for the paper's Table I.
   std::string controller_model_file;
   std::vector<std::string> route_edges;
-  int route_lane = 0;
+  sumo::LaneChoice route_lane;  // ego.route.lane: index, one per edge, or a vehicle class
   double start_m = 5.0;         // initial position along the reference
   std::optional<double> end_m;  // finish line along the reference (default: length - 15 m)
   double reference_spacing_m = 0.25;
-  double reference_smoothing_m = 4.0;
+  double reference_smoothing_m = 4.0;  // moving_average: the window
+  ReferenceMethod reference_method = ReferenceMethod::kMovingAverage;
+  double reference_tube_m = 0.5;  // tube: the reference stays this close to the lane centre [m]
   // Speeds
   double speed_kmh = 20.0;
   std::map<Mode, double> mode_speed_kmh;  // per-mode override, e.g. delayed: 12

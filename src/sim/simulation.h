@@ -16,6 +16,7 @@
 #include "src/sim/metrics.h"
 #include "src/sim/safety.h"
 #include "src/sim/scenario.h"
+#include "src/sumo/network.h"
 #include "teleop/path.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/params.h"
@@ -55,6 +56,13 @@ struct World {
 
 // Loads the vehicle, reads the network through SUMO, builds the reference and environment.
 World BuildWorld(const Scenario& scenario);
+
+// The lane centre line the ego follows, from the route's lane shapes (ego.reference): a
+// moving average, or smoothed in a tube with its curvature bounded by the car's turning circle
+// (docs/networks.md, "Smoothing the reference on real networks").
+teleop::ReferencePath BuildReferenceLine(const sumo::RouteCentreLine& line, const Scenario& sc,
+                                         const vehicle::VehicleParams& vehicle);
+inline const char* ReferenceMethodName(ReferenceMethod m) { return ChoiceName(kReferenceMethodNames, m); }
 
 struct SectionResult {
   SectionRange range;

@@ -2,16 +2,40 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "common/units.h"
 #include "src/sim/simulation.h"
 #include "src/sumo/network.h"
 #include "src/sumo/session.h"
+#include "teleop/reference_smoothing.h"
 
 namespace teleopsim::sim {
 namespace {
 
 constexpr double kDefaultEndMargin = 15.0;  // [m] finish this far before the route's end
+constexpr double kTurningCircleMargin = 1.08;
 
 }  // namespace
+
+teleop::ReferencePath BuildReferenceLine(const sumo::RouteCentreLine& line, const Scenario& sc,
+                                         const vehicle::VehicleParams& vehicle) {
+  switch (sc.reference_method) {
+    case ReferenceMethod::kMovingAverage:
+      return teleop::ReferencePath::FromPolyline(line.points, sc.reference_spacing_m,
+                                                 sc.reference_smoothing_m);
+    case ReferenceMethod::kTube: {
+      // Curvature bound: the car's turning circle, R_min = L / tan(steer_max) (6.5 m for the
+      // small car), with 8 % to spare for the feedback. How fast a bend may be taken is the
+      // operator's business (teleop/traffic_operator.h, curve speed).
+      teleop::TubeSmoothing p;
+      p.tube_m = sc.reference_tube_m;
+      p.spacing_m = sc.reference_spacing_m;
+      const double r_min = (vehicle.lf_m + vehicle.lr_m) / std::tan(DegToRad(vehicle.steer_max_deg));
+      p.max_curvature = 1.0 / (kTurningCircleMargin * r_min);
+      return teleop::SmoothInTube(line.points, p);
+    }
+  }
+  return {};
+}
 
 World BuildWorld(const Scenario& sc) {
   World w;
@@ -33,8 +57,7 @@ World BuildWorld(const Scenario& sc) {
     const sumo::SumoLogPurpose purpose("world: route centre line");
     return sumo::LoadRouteCentreLine(sc.net_file, sc.route_edges, sc.route_lane, sc.file);
   }();
-  w.centre_line =
-      teleop::ReferencePath::FromPolyline(route.points, sc.reference_spacing_m, sc.reference_smoothing_m);
+  w.centre_line = BuildReferenceLine(route, sc, w.vehicle);
   const double length = w.centre_line.Length();
   if (length < 20.0)
     throw InputError(sc.file, "ego.route.edges",
