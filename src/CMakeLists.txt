@@ -34,6 +34,9 @@ teleopsim_library(teleopsim_render
     render/world_to_pixel.cc
   DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
+# SUMO's data folder of the SUMO this build links (SUMO_DIR is its cmake/ folder): $SUMO_HOME in
+# scenario paths falls back to it.
+get_filename_component(TELEOPSIM_SUMO_HOME "${SUMO_DIR}/.." ABSOLUTE)
 teleopsim_library(teleopsim_sim
   SOURCES
     sim/environment_field.cc
@@ -53,7 +56,8 @@ teleopsim_library(teleopsim_sim
   DEPS teleopsim_sumo teleopsim_render nlohmann_json::nlohmann_json yaml-cpp)
 # scenario init's default vehicle: the shipped small car of this source tree.
 target_compile_definitions(teleopsim_sim
-  PRIVATE TELEOPSIM_SHIPPED_VEHICLE="${PROJECT_SOURCE_DIR}/vehicle/params/small_fwd_car.yaml")
+  PRIVATE TELEOPSIM_SHIPPED_VEHICLE="${PROJECT_SOURCE_DIR}/vehicle/params/small_fwd_car.yaml"
+          TELEOPSIM_SUMO_HOME="${TELEOPSIM_SUMO_HOME}")
 
 add_executable(teleopsim
   cli/cmd_bench.cc

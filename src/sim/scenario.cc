@@ -11,6 +11,10 @@
 #include "src/sim/yaml_reader.h"
 #include "src/sumo/sumo_inputs.h"
 
+#ifndef TELEOPSIM_SUMO_HOME
+#define TELEOPSIM_SUMO_HOME "/usr/share/sumo"
+#endif
+
 namespace teleopsim::sim {
 namespace fs = std::filesystem;
 
@@ -45,6 +49,9 @@ std::string ExpandEnvironment(const std::string& file, const std::string& field,
       continue;
     }
     const char* value = std::getenv(name.c_str());
+    // SUMO_HOME unset: the SUMO this build links (Debian's /usr/share/sumo), so the shipped
+    // scenarios on SUMO's own networks run without it.
+    if (!value && name == "SUMO_HOME") value = TELEOPSIM_SUMO_HOME;
     if (!value)
       throw InputError(file, field, "environment variable " + name + " is not set (in '" + text + "')");
     out += value;

@@ -161,7 +161,7 @@ std::string ShippedVehicle() { return TELEOPSIM_SHIPPED_VEHICLE; }
 // SUMO's tools write is dropped so the same seed gives the same file.
 std::string RandomTrips(const InitRequest& rq, const std::string& out_stem) {
   const char* home = std::getenv("SUMO_HOME");
-  const std::string sumo_home = home && *home ? home : "/usr/share/sumo";
+  const std::string sumo_home = home && *home ? home : TELEOPSIM_SUMO_HOME;
   const std::string script = sumo_home + "/tools/randomTrips.py";
   std::error_code ec;
   if (!fs::is_regular_file(script, ec))
@@ -244,8 +244,9 @@ std::string SectionName(const Crossing& c) {
 
 std::string PathForScenario(const std::string& path, const std::string& scenario_file) {
   const fs::path abs = fs::absolute(path).lexically_normal();
-  if (const char* home = std::getenv("SUMO_HOME"); home && *home) {
-    const fs::path h = fs::absolute(home).lexically_normal();
+  {
+    const char* env = std::getenv("SUMO_HOME");
+    const fs::path h = fs::absolute(env && *env ? env : TELEOPSIM_SUMO_HOME).lexically_normal();
     const std::string hs = h.string(), as = abs.string();
     if (as.size() > hs.size() && as.compare(0, hs.size(), hs) == 0 && as[hs.size()] == '/')
       return "$SUMO_HOME" + as.substr(hs.size());
@@ -334,6 +335,7 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
         sumo::ReadRouteCentreLine(api, res.edges, sc.route_lane, "scenario init");
     res.lanes = line.lanes;
     reference = BuildReferenceLine(line, sc, vp);
+    res.quality = teleop::MeasureReference(reference, line.points);
     crossings = Crossings(api, line);
     // Crossing ranges onto the reference's arc length (the smoothed line is a little shorter).
     for (auto& c : crossings) {
@@ -410,6 +412,12 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
             ? " (the reference blends between the lane centres over 30 m per lane, mid-edge)"
             : " (a sequence of connected lanes exists)")
     << ".\n";
+  const teleop::ReferenceQuality& q = res.quality;
+  y << "# Reference (method tube, 0.5 m): max curvature " << Fmt(q.max_curvature, 4) << " 1/m (radius "
+    << Fmt(1.0 / std::max(q.max_curvature, 1e-9), 1) << " m) at " << Fmt(q.s_at_max_curvature, 0)
+    << " m, max curvature jump " << Fmt(q.max_curvature_jump, 4) << " 1/m per sample, max curvature rate "
+    << Fmt(q.max_curvature_rate, 4) << " 1/m^2,\n# max offset from the lane centre " << Fmt(q.max_offset_m, 2)
+    << " m at " << Fmt(q.s_at_max_offset, 0) << " m.\n";
   y << "name: " << Quote(fs::path(out).stem().string()) << "\n"
     << "description: \"" << rq.from << " to " << rq.to << " on " << fs::path(rq.net_file).filename().string()
     << "\"\nseed: 1\n\nsumo:\n";

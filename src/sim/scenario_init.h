@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "src/sumo/network.h"
+#include "teleop/reference_smoothing.h"
 
 namespace teleopsim::sim {
 
@@ -47,9 +48,10 @@ struct InitResult {
   std::vector<InitSection> sections;
   double length_m = 0;
   double warmup_s = 0;
-  int peak_vehicles = 0;          // in the warm-up measurement
-  std::string random_trips_file;  // the generated demand, if any
-  int signals = 0;                // signalised junctions on the route
+  int peak_vehicles = 0;             // in the warm-up measurement
+  std::string random_trips_file;     // the generated demand, if any
+  int signals = 0;                   // signalised junctions on the route
+  teleop::ReferenceQuality quality;  // the tube reference against the lane centre line
 };
 
 // Builds the scenario and writes it (and the generated demand) next to out_file. `progress`

@@ -410,3 +410,45 @@ TEST_F(CliErrors, UnknownOption) {
 }
 
 }  // namespace
+
+// --- scenario init (issue 13), on SUMO's own OSM imports and the shipped nets -------------
+
+class InitErrors : public CliErrors {
+ protected:
+  static std::string Drt() { return std::string(TELEOPSIM_SUMO_HOME) + "/tools/game/DRT/osm.net.xml"; }
+  CliResult Init(const std::string& args) {
+    return RunCli("scenario init -q " + args + " --out " + Path("i.yaml"));
+  }
+};
+
+TEST_F(InitErrors, EdgeNotInTheNet) {
+  ExpectOneLineError(Init("--net " + Drt() + " --from nope --to 143308521#2"),
+                     {"--from", "edge 'nope' is not in the network"});
+}
+
+TEST_F(InitErrors, DestinationTheRouterCannotReach) {
+  // The paper track's side-road arm J1_inL ends at a dead end with no turnaround: nothing
+  // leads from the track's end back to it.
+  ExpectOneLineError(
+      Init("--net " + kSource + "/sumo_net/paper_track/paper_track.net.xml --from t_F --to J1_inL"),
+      {"--to", "finds no route for a passenger car from 't_F' to 'J1_inL'"});
+}
+
+TEST_F(InitErrors, ViaOnNoRoute) {
+  ExpectOneLineError(Init("--net " + kSource +
+                          "/sumo_net/paper_track/paper_track.net.xml --from t_start --via J1_inL "
+                          "--to t_F"),
+                     {"--via", "'J1_inL' is not on any route from 't_start' to 't_F'"});
+}
+
+TEST_F(InitErrors, UTurnIsRefused) {
+  // Measured: SUMO's router turns around on the dual carriageway right after 318210378#4.
+  ExpectOneLineError(Init("--net " + Drt() + " --from 318210378#4 --to 461514282#0"),
+                     {"--via", "turns around at junction", "U-turn the car cannot drive"});
+}
+
+TEST_F(InitErrors, EdgeWithoutACarLane) {
+  // A footway of the DRT import: every lane is closed to passenger cars.
+  ExpectOneLineError(Init("--net " + Drt() + " --from -114024899 --to 143308521#2"),
+                     {"--from", "has no lane that allows passenger cars"});
+}
