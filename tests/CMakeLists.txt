@@ -122,6 +122,7 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
 
 teleopsim_test_suite(regression_tests LABEL regression LIBS teleopsim_sim
   SOURCES
+    regression/city_test.cc
     regression/connection_loss_test.cc
     regression/determinism_test.cc
     regression/paper_track_test.cc

@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-17 16:11 UTC at commit a4b11ed.
+# Last re-baselined 2026-12-17 19:56 UTC at commit d7741a1.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -473,3 +473,275 @@ runs:
     measured_rms_m: {follow: 0.0, brake: 0.0, resume: 0.0, overall: 0.0}
     max_rms_m: {follow: 0.01, brake: 0.01, resume: 0.01, overall: 0.01}
     min_speed_ratio: {follow: 0.4238, brake: 0.0063, resume: 0.4028}
+  - key: city_adlershof_a_nodelay
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1961, J2: 0.2022, J3: 0.178, J4: 0.0952, J5: 0.1879, J6: 0.2233, overall: 0.0925}
+    max_rms_m: {J1: 0.256, J2: 0.263, J3: 0.233, J4: 0.129, J5: 0.245, J6: 0.29, overall: 0.126}
+    min_speed_ratio: {J1: 0.1566, J2: 0.1484, J3: 0.0, J4: 0.0, J5: 0.1643, J6: 0.0508}
+  - key: city_adlershof_a_nodelay_s2
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.196, J2: 0.2024, J3: 0.0056, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0976}
+    max_rms_m: {J1: 0.255, J2: 0.263, J3: 0.017, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.132}
+    min_speed_ratio: {J1: 0.1584, J2: 0.1541, J3: 0.0001}
+  - key: city_adlershof_a_nodelay_s3
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1961, J2: 0.2021, J3: 0.178, J4: 0.0952, J5: 0.1879, J6: 0.2233, overall: 0.0924}
+    max_rms_m: {J1: 0.256, J2: 0.263, J3: 0.233, J4: 0.129, J5: 0.245, J6: 0.29, overall: 0.126}
+    min_speed_ratio: {J1: 0.1566, J2: 0.1484, J3: 0.0, J4: 0.0, J5: 0.1643, J6: 0.0483}
+  - key: city_adlershof_a_smith
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1912, J2: 0.1972, J3: 0.1719, J4: 0.0965, J5: 0.183, J6: 0.2189, overall: 0.0911}
+    max_rms_m: {J1: 0.249, J2: 0.257, J3: 0.225, J4: 0.131, J5: 0.239, J6: 0.284, overall: 0.124}
+    min_speed_ratio: {J1: 0.1474, J2: 0.1404, J3: 0.0, J4: 0.0, J5: 0.1641, J6: 0.0661}
+  - key: city_adlershof_a_smith_s2
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: timeout
+    measured_rms_m: {J1: 0.1908, J2: 0.1974, J3: 0.0059, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0979}
+    max_rms_m: {J1: 0.249, J2: 0.257, J3: 0.018, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.133}
+    min_speed_ratio: {J1: 0.1471, J2: 0.1478, J3: 0.0819}
+  - key: city_adlershof_a_smith_s3
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1912, J2: 0.1962, J3: 0.1722, J4: 0.0967, J5: 0.183, J6: 0.2186, overall: 0.091}
+    max_rms_m: {J1: 0.249, J2: 0.256, J3: 0.226, J4: 0.131, J5: 0.239, J6: 0.284, overall: 0.124}
+    min_speed_ratio: {J1: 0.1483, J2: 0.1426, J3: 0.0, J4: 0.0, J5: 0.1638, J6: 0.0681}
+  - key: city_adlershof_a_srpt
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: left_road
+    measured_rms_m: {J1: 0.0647, J2: 0.0871, J3: 0.0395, J4: 0.0329, J5: 0.0634, J6: 0.6373, overall: 0.2286}
+    max_rms_m: {J1: 0.091, J2: 0.119, J3: 0.06, J4: 0.052, J5: 0.09, J6: 0.807, overall: 0.296}
+    min_speed_ratio: {J1: 0.1089, J2: 0.1285, J3: 0.0, J4: 0.0, J5: 0.1098, J6: 0.0206}
+  - key: city_adlershof_a_srpt_s2
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: timeout
+    measured_rms_m: {J1: 0.0641, J2: 0.0992, J3: 0.007, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0474}
+    max_rms_m: {J1: 0.091, J2: 0.134, J3: 0.019, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.07}
+    min_speed_ratio: {J1: 0.1174, J2: 0.1291, J3: 0.0234}
+  - key: city_adlershof_a_srpt_s3
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
+      change; written by scenario init; 30 km/h with the curve speed.
+    outcome: left_road
+    measured_rms_m: {J1: 0.0611, J2: 0.0887, J3: 0.0321, J4: 0.0327, J5: 0.0618, J6: 0.6, overall: 0.2787}
+    max_rms_m: {J1: 0.087, J2: 0.121, J3: 0.051, J4: 0.051, J5: 0.088, J6: 0.76, overall: 0.359}
+    min_speed_ratio: {J1: 0.1103, J2: 0.1283, J3: 0.0, J4: 0.0, J5: 0.1096, J6: 0.0203}
+  - key: city_adlershof_a_delayed
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: delayed at the scenario's 30 km/h, as measured.
+    outcome: finished
+    measured_rms_m: {J1: 0.1881, J2: 0.1931, J3: 0.0806, J4: 0.111, J5: 0.1785, J6: 0.2178, overall: 0.0904}
+    max_rms_m: {J1: 0.246, J2: 0.252, J3: 0.111, J4: 0.149, J5: 0.234, J6: 0.283, overall: 0.123}
+    min_speed_ratio: {J1: 0.1447, J2: 0.1354, J3: 0.0, J4: 0.0001, J5: 0.1283, J6: 0.0005}
+  - key: city_adlershof_b_nodelay
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0019, J5: 0.0, overall: 0.0813}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.013, J5: 0.01, overall: 0.112}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+  - key: city_adlershof_b_nodelay_s2
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0019, J5: 0.0, overall: 0.0813}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.013, J5: 0.01, overall: 0.112}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+  - key: city_adlershof_b_nodelay_s3
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0014, J5: 0.0, overall: 0.0814}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.012, J5: 0.01, overall: 0.112}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+  - key: city_adlershof_b_smith
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1847, J2: 0.158, J3: 0.1932, J4: 0.0021, J5: 0.0, overall: 0.0792}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.013, J5: 0.01, overall: 0.109}
+    min_speed_ratio: {J1: 0.1507, J2: 0.2228, J3: 0.1371, J4: 0.0}
+  - key: city_adlershof_b_smith_s2
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1846, J2: 0.158, J3: 0.1934, J4: 0.0018, J5: 0.0, overall: 0.0793}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.013, J5: 0.01, overall: 0.11}
+    min_speed_ratio: {J1: 0.15, J2: 0.2199, J3: 0.1387, J4: 0.0}
+  - key: city_adlershof_b_smith_s3
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1847, J2: 0.1578, J3: 0.1932, J4: 0.0008, J5: 0.0, overall: 0.0793}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.011, J5: 0.01, overall: 0.11}
+    min_speed_ratio: {J1: 0.152, J2: 0.2136, J3: 0.1364, J4: 0.0}
+  - key: city_adlershof_b_srpt
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.0617, J2: 0.0331, J3: 0.1117, J4: 0.0009, J5: 0.0, overall: 0.0334}
+    max_rms_m: {J1: 0.088, J2: 0.052, J3: 0.15, J4: 0.012, J5: 0.01, overall: 0.052}
+    min_speed_ratio: {J1: 0.0895, J2: 0.0949, J3: 0.0841, J4: 0.0}
+  - key: city_adlershof_b_srpt_s2
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.0604, J2: 0.0333, J3: 0.1093, J4: 0.0009, J5: 0.0, overall: 0.0327}
+    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.147, J4: 0.012, J5: 0.01, overall: 0.051}
+    min_speed_ratio: {J1: 0.0894, J2: 0.0977, J3: 0.084, J4: 0.0}
+  - key: city_adlershof_b_srpt_s3
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
+      30 km/h with the curve speed.
+    outcome: stopped
+    measured_rms_m: {J1: 0.0605, J2: 0.0331, J3: 0.1228, J4: 0.0011, J5: 0.0, overall: 0.0356}
+    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.164, J4: 0.012, J5: 0.01, overall: 0.055}
+    min_speed_ratio: {J1: 0.0895, J2: 0.0962, J3: 0.0848, J4: 0.0}
+  - key: city_adlershof_b_delayed
+    scenario: scenarios/osm/adlershof_b.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: delayed at the scenario's 30 km/h, as measured.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1807, J2: 0.1545, J3: 0.1891, J4: 0.0062, J5: 0.0, overall: 0.0779}
+    max_rms_m: {J1: 0.236, J2: 0.204, J3: 0.247, J4: 0.018, J5: 0.01, overall: 0.108}
+    min_speed_ratio: {J1: 0.1147, J2: 0.1927, J3: 0.1045, J4: 0.0}
+  - key: city_a10kw_nodelay
+    scenario: scenarios/osm/a10kw.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 1
+    check_rms: false
+    reason: >
+      issue 13, a finding: the A10KW motorway junction (OSM import, randomTrips demand),
+      0.94 km, 2 signals, 2 lane changes. The ego stops in a queue behind a car that stands
+      at a red signal 16 m ahead for the rest of the run (from ~150 s on), and a SUMO car
+      brushes its side there; measured, not bounded.
+    outcome: stopped
+    measured_rms_m: {J1: 0.1253, J2: 0.0, J3: 0.0, overall: 0.0477}
+    min_speed_ratio: {J1: 0.3494}
