@@ -94,7 +94,8 @@ class CentreLine {
 };
 
 // C2 cubic spline through points, parameterised by cumulative chord length, with clamped
-// end tangents: re-spaces the knots uniformly between passes.
+// end tangents: re-spaces a window's knots when they have drifted far from uniform
+// (RespaceRange).
 class ChordSpline {
  public:
   ChordSpline(const std::vector<Vec2>& knots, const Vec2& start_tangent, const Vec2& end_tangent)
@@ -265,9 +266,9 @@ class Band {
 //              d_i = 0                            (fixed knots)
 // solved by a primal-dual interior-point method with Mehrotra's predictor-corrector: every
 // iteration one banded factorisation (the excesses eliminated, P + sum_j c_j a_j a_j^T +
-// sum_k c_k row_k row_k^T keeps P's band) and two solves, 10-25 iterations whatever the
-// active set; the start need not be feasible (slacks with residuals), and d = 0 is feasible
-// for the hard rows, so the programme always is.
+// sum_k c_k row_k row_k^T keeps P's band) and two solves, 4-13 iterations (measured) whatever
+// the active set; the start need not be feasible (slacks with residuals), and d = 0 is
+// feasible for the hard rows, so the programme always is.
 struct PassQp {
   struct Hard {
     Row row;
@@ -816,8 +817,8 @@ class KnotSolver {
   }
 
   // Passes stop when no knot moved by more than this [m]: the steps shrink fast near the end
-  // (by 5-20x a pass), so the last one left undone is well under it; 1 mm in position is
-  // below anything a driven car resolves.
+  // (by 5-20x a pass), so the last one left undone is well under it (stopping at 0.1 mm
+  // instead changes the curvature by less than 1e-4 1/m on the tests' turns).
   static constexpr double kStepTolM = 1e-3;
 
  private:
