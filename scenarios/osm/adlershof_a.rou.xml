@@ -2,32 +2,6 @@
 
 
 
-<!-- generated on 2026-12-17 19:34:56 by Eclipse SUMO duarouter Version 1.15.0
-<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
-
-    <input>
-        <net-file value="/usr/share/sumo/tools/game/DRT/osm.net.xml"/>
-        <route-files value="/work/main/scenarios/osm/adlershof_a.trips.xml"/>
-    </input>
-
-    <output>
-        <output-file value="/work/main/scenarios/osm/adlershof_a.rou.xml"/>
-        <alternatives-output value="NUL"/>
-    </output>
-
-    <time>
-        <begin value="0"/>
-        <end value="900"/>
-    </time>
-
-    <report>
-        <no-warnings value="true"/>
-        <ignore-errors value="true"/>
-        <no-step-log value="true"/>
-    </report>
-
-</configuration>
--->
 
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <vType id="passenger" vClass="passenger"/>

@@ -189,9 +189,12 @@ std::string RandomTrips(const InitRequest& rq, const std::string& out_stem) {
   text << in.rdbuf();
   in.close();
   std::string s = text.str();
-  if (const std::size_t a = s.find("<!-- generated on"); a != std::string::npos) {
+  // Every "generated on" comment (randomTrips' and duarouter's, which also holds absolute paths).
+  for (std::size_t a = s.find("<!-- generated on"); a != std::string::npos;
+       a = s.find("<!-- generated on", a)) {
     const std::size_t b = s.find("-->", a);
-    if (b != std::string::npos) s.erase(a, b + 3 - a);
+    if (b == std::string::npos) break;
+    s.erase(a, b + 3 - a);
   }
   std::ofstream(routes) << s;
   fs::remove(trips, ec);
