@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "teleop/reference_smoothing.h"
+#include "tests/teleop/osm_like.h"
 
 namespace {
 
@@ -30,21 +31,7 @@ using teleopsim::teleop::SmoothInTube;
 using teleopsim::teleop::TubeSmoothing;
 using Points = std::vector<Eigen::Vector2d>;
 
-Points OsmLike(int n, std::uint32_t seed) {
-  Points p{{0, 0}};
-  double heading = 0.0;
-  auto next = [&]() {
-    seed = seed * 1103515245u + 12345u;
-    return static_cast<double>((seed >> 16) & 0x7fff) / 32767.0;
-  };
-  for (int i = 0; i < n; ++i) {
-    const double len = 2.0 + 3.0 * next();
-    const double turn = (3.0 + 7.0 * next()) * M_PI / 180.0 * (next() < 0.5 ? -1.0 : 1.0);
-    heading += turn;
-    p.emplace_back(p.back() + len * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
-  }
-  return p;
-}
+using teleopsim::teleop::testing::OsmLike;
 
 // Junction turns from the last point of the incoming lane: the internal lane and the first
 // 20 m of the outgoing lane (tests/teleop/reference_smoothing_test.cc, kRightTurnA/B).
