@@ -100,6 +100,8 @@ class Backend : public TrafficLightApi {
   virtual void SetVehicleDecel(const std::string& id, double decel_mps2) = 0;
   virtual void SetVehicleEmergencyDecel(const std::string& id, double decel_mps2) = 0;
   virtual void SetVehicleSpeed(const std::string& id, double speed_mps) = 0;
+  // Vehicle::setSpeedMode: the bit set of SUMO's own checks for a vehicle (0 none, 31 all).
+  virtual void SetVehicleSpeedMode(const std::string& id, int mode) = 0;
 };
 
 // libsumo in this process.

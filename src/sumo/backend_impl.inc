@@ -116,6 +116,7 @@ class BACKEND_CLASS final : public teleopsim::sumo::Backend {
   void SetVehicleDecel(const std::string& id, double d) override { api::Vehicle::setDecel(id, d); }
   void SetVehicleEmergencyDecel(const std::string& id, double d) override { api::Vehicle::setEmergencyDecel(id, d); }
   void SetVehicleSpeed(const std::string& id, double v) override { api::Vehicle::setSpeed(id, v); }
+  void SetVehicleSpeedMode(const std::string& id, int mode) override { api::Vehicle::setSpeedMode(id, mode); }
   BACKEND_EXTRA
 };
 

@@ -198,6 +198,17 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
     return status_;
   }
   try {
+    // Stand/move hysteresis for SUMO's right-of-way model of the ego (bridge.h).
+    constexpr double kStandSpeed = 0.2, kMoveSpeed = 0.5;  // [m/s]
+    if (last_bumper_) {
+      const double v = std::hypot(b.x - last_bumper_->first, b.y - last_bumper_->second) / config_.step_s;
+      const bool yields = ego_yields_in_sumo_ ? v < kMoveSpeed : v < kStandSpeed;
+      if (yields != ego_yields_in_sumo_) {
+        api_->SetVehicleSpeedMode(config_.ego_id, yields ? 31 : 0);
+        ego_yields_in_sumo_ = yields;
+      }
+    }
+    last_bumper_ = {b.x, b.y};
     api_->MoveToXY(config_.ego_id, b.x, b.y, b.angle_deg, config_.keep_route_mode);
     if (signals_ && !signals_->Approaches().empty()) signals_->Update(api_->Time(), ego_front_s_);
   } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection

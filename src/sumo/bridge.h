@@ -48,6 +48,16 @@
 // The bridge owns one SignalPreemption block (sumo/signal_preemption.h) and updates it after
 // each MoveEgo with the SUMO time and EgoFrontS().
 //
+// Standing at a junction: the ego runs with SUMO's checks off (speed mode 0), so SUMO's model
+// of it always claims its next link (its approach says "will pass") and vehicles that must
+// yield to that link wait for it. While the ego stands (front bumper moved less than
+// kStandSpeed * step in the last step) that claim is false, and on a permissive turn it
+// deadlocks with a foe that waits inside the junction for the ego while the ego's operator
+// waits for the foe (measured on SUMO's DRT import). So while the ego stands the bridge gives
+// it SUMO's full right-of-way model (speed mode 31: it then claims a link only when SUMO's
+// junction logic would let it go) and from kMoveSpeed on the checks are off again; the
+// ego's motion is never SUMO's (moveToXY sets the position either way).
+//
 // Collisions are not taken from SUMO (it misses those with remote-controlled vehicles,
 // #6327/#10952): use Vehicles() with sumo/footprint.h, e.g. CollidingVehicles().
 #include <cstdint>
@@ -193,6 +203,10 @@ class SumoBridge final : public Traffic {
   std::string last_error_;
   double ego_front_s_ = 0;
   bool ego_in_sumo_ = false;
+  // SUMO's right-of-way model for the ego (see "Standing at a junction" above): on while the
+  // ego stands, off while it moves; the front bumper of the last MoveEgo, to tell which.
+  bool ego_yields_in_sumo_ = false;
+  std::optional<std::pair<double, double>> last_bumper_;
   std::optional<int> closed_warnings_;  // set by Close()
 };
 
