@@ -10,7 +10,9 @@
 //   yield   the next junction on the route where the ego's link has no priority (SUMO's
 //           link priority of the ego's connection), with the distance to its stop line and
 //           the vehicles approaching it on lanes that have priority over the ego (SUMO's
-//           lane foes), each with its distance to the junction and speed.
+//           lane foes; a lane whose every link shows red is skipped: its signal holds them),
+//           each with its distance to the junction and speed, and those already on a
+//           junction-internal foe lane.
 // The station works only from received frames; the loop's safety metrics read the same
 // view of the true street at the same instants (src/sim/loop.h).
 #include <optional>

@@ -1,5 +1,6 @@
 #include "src/sumo/perception.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/sumo/backend.h"
@@ -89,6 +90,13 @@ teleop::StreetView StreetPerception::Perceive(const PlanarPose& ego, double ego_
     auto foes = foe_lanes_.find(key);
     if (foes == foe_lanes_.end()) foes = foe_lanes_.emplace(key, api_.LaneFoes(c.from_lane, c.to_lane)).first;
     for (const std::string& lane : foes->second) {
+      // A foe lane whose every link is red (or red-amber) is held by its signal: the
+      // vehicles queued on it do not enter (those already inside are the internal foes).
+      const auto links = api_.LaneLinks(lane);
+      const bool held = !links.empty() && std::all_of(links.begin(), links.end(), [](const auto& l) {
+        return !l.state.empty() && (l.state[0] == 'r' || l.state[0] == 'u');
+      });
+      if (held) continue;
       const double len = api_.LaneLength(lane);
       for (const std::string& id : api_.LaneVehicleIDs(lane)) {
         if (id == ego_id_) continue;
