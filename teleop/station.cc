@@ -36,7 +36,7 @@ void StanleyStation::OnFrame(SimTime, const StateFrame& frame) { latest_ = frame
 std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   const StateFrame& f = *latest_;
-  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
+  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street, f.steer);
   if (!HoldsWheel(f.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(f);
   return SteerCommand{now, *last_steer_, v_cmd, longitudinal_.accel_cmd()};
 }
@@ -67,9 +67,9 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
     s_frame_hint_ = pf.s, s_pred_hint_ = pp.s;
     const StreetView street =
         PredictStreet(latest_->street, ToSeconds(p->capture_time - latest_->capture_time), pp.s - pf.s);
-    v_cmd = longitudinal_.Command(now, p->x, p->y, p->speed, street);
+    v_cmd = longitudinal_.Command(now, p->x, p->y, p->speed, street, p->steer);
   } else {
-    v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street);
+    v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street, shown.steer);
   }
   if (!HoldsWheel(shown.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(shown);
   smith_.OnCommand(now, *last_steer_);
@@ -92,7 +92,7 @@ std::optional<UplinkMessage> PoseSelectorStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   const StateFrame& f = *latest_;
   const PathProjection delayed = selector_.Locate(f);
-  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street);
+  const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street, f.steer);
   return selector_.SelectFrom(delayed, f, now, v_cmd, mu_cons_.At(delayed.s));
 }
 

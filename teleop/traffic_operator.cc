@@ -108,7 +108,8 @@ double LongitudinalOperator::IdmAccel(double v, double s, double v_l, double s0)
   return a * (free - (s_star / gap) * (s_star / gap));
 }
 
-double LongitudinalOperator::Command(SimTime now, double x, double y, double v, const StreetView& street) {
+double LongitudinalOperator::Command(SimTime now, double x, double y, double v, const StreetView& street,
+                                     double steer_rad) {
   if (p_.law == Longitudinal::kCruise) {
     reason_ = LongitudinalReason::kCruise;
     return v_cmd_ = v0_;
@@ -116,7 +117,15 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
   const PathProjection pr = path_->Project(Eigen::Vector2d(x, y), s_hint_, 30.0);
   s_hint_ = pr.s;
 
-  const double v_desired = DesiredSpeed(pr.s);
+  double v_desired = DesiredSpeed(pr.s);
+  if (!curve_speed_.empty() && p_.wheelbase_m > 0 && p_.steer_rate_max_rad_s > 0) {
+    // The steer to give back: the wheel against the reference's steady-state angle here.
+    const double e = std::abs(steer_rad - std::atan(p_.wheelbase_m * pr.curvature));
+    if (e > p_.unwind_tolerance_rad)
+      v_desired =
+          std::min(v_desired, std::max(p_.unwind_min_mps, p_.steer_rate_share * p_.steer_rate_max_rad_s *
+                                                              p_.unwind_distance_m / e));
+  }
   double a = p_.max_accel_mps2 * (1.0 - std::pow(std::max(0.0, v) / v_desired, p_.delta));
   LongitudinalReason why = v_desired < v0_ ? LongitudinalReason::kCurve : LongitudinalReason::kFree;
   const auto consider = [&](double accel, LongitudinalReason r) {

@@ -26,6 +26,13 @@
 //              IDM's soft free term alone the car would still enter a bend ~1.35 v_c fast, so the curve is
 //              also an obstacle: the constant deceleration (v_c,k^2 - v^2) / (2 d_k) that reaches v_c,k at
 //              sample k (CurveBraking);
+//              with the curve speed on, also the steer the car has to give back: when the
+//              road-wheel angle in the frame differs from the reference's steady-state
+//              angle atan(L kappa(s)) by e > unwind_tolerance_rad (after a corner taken
+//              wide, at full lock), v0' <= max(unwind_min_mps, share * steer_rate_max *
+//              unwind_distance_m / e): the wheel is unwound within unwind_distance_m instead
+//              of the car accelerating out of the corner still turning (measured: overshoot
+//              of 1.7 m and a weave off the road after 7 m corners, docs/operators.md);
 //            a_free = a [1 - (v / v0')^delta],
 //            a_k    = a [1 - (v / v0)^delta - (s*_k / s_k)^2],
 //            s*_k   = s0_k + max(0, v T + v (v - v_l) / (2 sqrt(a b))),
@@ -88,6 +95,8 @@ struct TrafficOperatorParams {
   // rate to the feedback.
   double wheelbase_m = 0, steer_rate_max_rad_s = 0;
   double steer_rate_share = 0.7;
+  // The steer to give back (see the class comment): tolerance, distance, lowest speed.
+  double unwind_tolerance_rad = 0.05, unwind_distance_m = 5.0, unwind_min_mps = 1.0;
   double foe_near_m = 10.0;
   double corridor_margin_m = 0.3;  // corridor half width = ego half width + this
   CorridorConfig corridor;         // half_width_m set by the mode factory from the ego's width
@@ -105,7 +114,9 @@ class LongitudinalOperator {
 
   // The commanded speed at a command instant, from the station's estimate of the ego (CG
   // position, speed) and the street in the same instant.
-  double Command(SimTime now, double x, double y, double speed_mps, const StreetView& street);
+  // steer_rad: the road-wheel angle in the frame (the steer to give back; 0 if unknown).
+  double Command(SimTime now, double x, double y, double speed_mps, const StreetView& street,
+                 double steer_rad = 0.0);
 
   double v_cmd() const { return v_cmd_; }
   // The acceleration applied with v_cmd (the pedal, a_IDM(t - T_r)); 0 with cruise.

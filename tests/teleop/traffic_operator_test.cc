@@ -129,5 +129,33 @@ TEST(TrafficOperator, YieldsToAFoeInsideTheCriticalGapOnly) {
   }
 }
 
+// The steer to give back: on a straight (steady-state steer 0) with the wheel at 0.4 rad the
+// curve speed caps v0' at 0.7 * 10 deg/s * 5 m / 0.4 = 1.527 m/s, so the operator brakes from
+// 5 m/s; with the wheel straight it keeps 5 m/s. Both after the 0.7 s reaction time.
+TEST(TrafficOperator, CurveSpeedWaitsForTheWheelToUnwind) {
+  const ReferencePath path = Straight();
+  TrafficOperatorParams p = Traffic();
+  p.curve_lateral_accel_mps2 = 2.5;
+  p.wheelbase_m = 3.0;
+  p.steer_rate_max_rad_s = 10.0 * M_PI / 180.0;
+  const double cap = 0.7 * p.steer_rate_max_rad_s * 5.0 / 0.4;
+  ASSERT_NEAR(cap, 1.527, 1e-3);
+  for (const double steer : {0.0, 0.4}) {
+    LongitudinalOperator op(&path, p, 5.0, kCgToFront, kCmdPeriod);
+    double v_cmd = 0;
+    for (int k = 0; k <= 30; ++k) v_cmd = op.Command(k * kCmdTick, 100, 0, 5.0, StreetView{}, steer);
+    if (steer == 0.0) {
+      EXPECT_DOUBLE_EQ(v_cmd, 5.0);
+      EXPECT_EQ(op.reason(), LongitudinalReason::kFree);
+    } else {
+      // a = 0.73 (1 - (5 / 1.527)^4) = -83 m/s^2, clamped to the full pedal -8 m/s^2 for the
+      // ticks applied after the reaction time: the command has dropped below 5 m/s.
+      EXPECT_LT(v_cmd, 5.0 - 8.0 * kCmdPeriod * 0.5);
+      EXPECT_NEAR(op.accel_cmd(), -8.0, 1e-9);
+      EXPECT_EQ(op.reason(), LongitudinalReason::kCurve);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace teleopsim::teleop
