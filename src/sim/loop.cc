@@ -33,15 +33,21 @@ teleop::StateFrame Capture(SimTime t, const vehicle::CarState& s, const teleop::
 }
 
 // Who ran into whom, from the other's centre in the ego's body frame (x forward): beyond the
-// front half of the ego and the ego closing on it -> the ego ran into it; beyond the rear
-// half and it closing on the ego -> it ran into the ego; anything else is a side impact.
+// front half of the ego, the ego moving and closing on it -> the ego ran into it; beyond the
+// front half and it coming at the standing ego (a car crossing a junction into the front of
+// an ego that waits there), or beyond the rear half and it closing on the ego -> it ran into
+// the ego; anything else is a side impact.
 std::string CollisionRole(const sumo::OrientedBox& ego, const vehicle::CarState& s,
                           const sumo::BackgroundVehicle& v) {
   const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
   const double dx = v.pose.x - ego.centre.x(), dy = v.pose.y - ego.centre.y();
   const double fwd = c * dx + sn * dy;
   const double v_other = v.speed_mps * std::cos(v.pose.yaw - s.yaw);  // along the ego's heading
-  if (fwd > 0.5 * ego.length_m && s.speed() > v_other) return "ego_ran_into_other";
+  constexpr double kMoving = 0.3;                                     // [m/s] slower counts as standing
+  if (fwd > 0.5 * ego.length_m) {
+    if (s.speed() >= kMoving && s.speed() > v_other) return "ego_ran_into_other";
+    if (s.speed() < kMoving && v_other <= -kMoving) return "other_ran_into_ego";
+  }
   if (fwd < -0.5 * ego.length_m && v_other > s.speed()) return "other_ran_into_ego";
   return "side";
 }

@@ -79,8 +79,9 @@ struct Event {
   std::string kind;
   std::string detail;  // e.g. the other vehicle's id and pose
   // Collisions: the other party and who ran into whom ("ego_ran_into_other": the other was
-  // ahead of the ego's front axle in the ego frame and the ego was closing; "other_ran_into_ego":
-  // behind the rear axle and closing; "side": anything else). Empty for other kinds.
+  // ahead of the ego's front half in the ego frame and the moving ego was closing;
+  // "other_ran_into_ego": behind the rear half and closing, or ahead and coming at the
+  // standing ego (< 0.3 m/s); "side": anything else). Empty for other kinds.
   std::string other_id, role;
 };
 
