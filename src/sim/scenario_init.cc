@@ -1,6 +1,7 @@
 #include "src/sim/scenario_init.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,10 @@ constexpr double kUTurnDeg = 150.0;       // ... and a turnaround
 constexpr double kStartM = 5.0;           // the ego's CG this far along the route at the start
 constexpr double kEndMarginM = 15.0;      // the finish this far before the route's end
 constexpr double kMaxWarmupS = 900.0;
+// Reference tubes tried in turn [m] and how close to the curvature bound counts as within it
+// (the smoothing's bound is soft: it lands within 1 % where the tube leaves room).
+constexpr std::array<double, 5> kTubes = {0.5, 0.75, 1.0, 1.25, 1.5};
+constexpr double kBoundSlack = 1.02;
 const char* const kEgoClass = "passenger";
 
 void Say(void (*progress)(const std::string&), const std::string& line) {
@@ -337,8 +342,16 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
     const sumo::RouteCentreLine line =
         sumo::ReadRouteCentreLine(api, res.edges, sc.route_lane, "scenario init");
     res.lanes = line.lanes;
-    reference = BuildReferenceLine(line, sc, vp);
-    res.quality = teleop::MeasureReference(reference, line.points);
+    // The narrowest tube in which the reference turns no tighter than the car can (a junction
+    // lane of 5 m radius needs the car to swing out by more than 0.5 m); kMaxTube at most.
+    const double bound = ReferenceCurvatureBound(vp);
+    for (double tube : kTubes) {
+      sc.reference_tube_m = tube;
+      reference = BuildReferenceLine(line, sc, vp);
+      res.quality = teleop::MeasureReference(reference, line.points);
+      res.tube_m = tube;
+      if (res.quality.max_curvature <= kBoundSlack * bound) break;
+    }
     crossings = Crossings(api, line);
     // Crossing ranges onto the reference's arc length (the smoothed line is a little shorter).
     for (auto& c : crossings) {
@@ -416,11 +429,17 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
             : " (a sequence of connected lanes exists)")
     << ".\n";
   const teleop::ReferenceQuality& q = res.quality;
-  y << "# Reference (method tube, 0.5 m): max curvature " << Fmt(q.max_curvature, 4) << " 1/m (radius "
-    << Fmt(1.0 / std::max(q.max_curvature, 1e-9), 1) << " m) at " << Fmt(q.s_at_max_curvature, 0)
-    << " m, max curvature jump " << Fmt(q.max_curvature_jump, 4) << " 1/m per sample, max curvature rate "
-    << Fmt(q.max_curvature_rate, 4) << " 1/m^2,\n# max offset from the lane centre " << Fmt(q.max_offset_m, 2)
-    << " m at " << Fmt(q.s_at_max_offset, 0) << " m.\n";
+  y << "# Reference (method tube, " << Fmt(res.tube_m, 2) << " m): max curvature " << Fmt(q.max_curvature, 4)
+    << " 1/m (radius " << Fmt(1.0 / std::max(q.max_curvature, 1e-9), 1) << " m) at "
+    << Fmt(q.s_at_max_curvature, 0) << " m, max curvature jump " << Fmt(q.max_curvature_jump, 4)
+    << " 1/m per sample, max curvature rate " << Fmt(q.max_curvature_rate, 4)
+    << " 1/m^2,\n# max offset from the lane centre " << Fmt(q.max_offset_m, 2) << " m at "
+    << Fmt(q.s_at_max_offset, 0) << " m.\n";
+  if (res.tube_m > kTubes[0])
+    y << "# The tube is widened to " << Fmt(res.tube_m, 2) << " m: in a " << Fmt(kTubes[0], 2)
+      << " m tube the reference turned tighter than the car's turning circle allows.\n";
+  else if (q.max_curvature > kBoundSlack * ReferenceCurvatureBound(vp))
+    y << "# Even a " << Fmt(kTubes.back(), 2) << " m tube leaves the reference tighter than the car turns.\n";
   y << "name: " << Quote(fs::path(out).stem().string()) << "\n"
     << "description: \"" << rq.from << " to " << rq.to << " on " << fs::path(rq.net_file).filename().string()
     << "\"\nseed: 1\n\nsumo:\n";
@@ -454,7 +473,8 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
   y << "]\n    lane: passenger\n"
     << "  start_m: " << Fmt(kStartM) << "\n"
     << "  end_m: " << Fmt(end_m) << "   # the reference is " << Fmt(res.length_m) << " m long\n"
-    << "  reference: {method: " << ReferenceMethodName(sc.reference_method) << "}\n\n"
+    << "  reference: {method: " << ReferenceMethodName(sc.reference_method)
+    << (res.tube_m > kTubes[0] ? ", tube_m: " + Fmt(res.tube_m, 2) : std::string()) << "}\n\n"
     << "speed_kmh: " << Fmt(rq.speed_kmh) << "\n\n"
     << "operator:   # slow for bends: lateral acceleration <= 2.5 m/s^2, steer rate the bend needs\n"
     << "  curve_lateral_accel_mps2: 2.5\n\n";

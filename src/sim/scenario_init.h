@@ -12,6 +12,9 @@
 //    before the junction to 20 m after it, named after the junction; overlapping ones merge;
 //  - the warm-up: measured, SUMO run alone on the demand (1 s steps) until the number of
 //    vehicles in the network stops growing (less than 5 % more over 60 s), at most 900 s;
+//  - the reference: smoothed in a 0.5 m tube, widened in steps of 0.25 m up to 1.5 m until
+//    its curvature stays within 2 % of the car's turning-circle bound (a corner tighter than
+//    the car needs the car to swing out of the lane centre); the header states the tube;
 //  - demand on request: SUMO's randomTrips.py + duarouter at a stated seed and period.
 // Every problem with the input is an InputError naming the option or file.
 #include <string>
@@ -52,6 +55,7 @@ struct InitResult {
   std::string random_trips_file;     // the generated demand, if any
   int signals = 0;                   // signalised junctions on the route
   teleop::ReferenceQuality quality;  // the tube reference against the lane centre line
+  double tube_m = 0.5;               // the tube it was smoothed in (widened where 0.5 m is too tight)
 };
 
 // Builds the scenario and writes it (and the generated demand) next to out_file. `progress`

@@ -62,6 +62,8 @@ World BuildWorld(const Scenario& scenario);
 // (docs/networks.md, "Smoothing the reference on real networks").
 teleop::ReferencePath BuildReferenceLine(const sumo::RouteCentreLine& line, const Scenario& sc,
                                          const vehicle::VehicleParams& vehicle);
+// The tube method's curvature bound: 1 / (1.08 R_min), R_min = L / tan(steer_max) [1/m].
+double ReferenceCurvatureBound(const vehicle::VehicleParams& vehicle);
 inline const char* ReferenceMethodName(ReferenceMethod m) { return ChoiceName(kReferenceMethodNames, m); }
 
 struct SectionResult {

@@ -29,12 +29,16 @@ teleop::ReferencePath BuildReferenceLine(const sumo::RouteCentreLine& line, cons
       teleop::TubeSmoothing p;
       p.tube_m = sc.reference_tube_m;
       p.spacing_m = sc.reference_spacing_m;
-      const double r_min = (vehicle.lf_m + vehicle.lr_m) / std::tan(DegToRad(vehicle.steer_max_deg));
-      p.max_curvature = 1.0 / (kTurningCircleMargin * r_min);
+      p.max_curvature = ReferenceCurvatureBound(vehicle);
       return teleop::SmoothInTube(line.points, p);
     }
   }
   return {};
+}
+
+double ReferenceCurvatureBound(const vehicle::VehicleParams& vehicle) {
+  const double r_min = (vehicle.lf_m + vehicle.lr_m) / std::tan(DegToRad(vehicle.steer_max_deg));
+  return 1.0 / (kTurningCircleMargin * r_min);
 }
 
 World BuildWorld(const Scenario& sc) {
