@@ -60,6 +60,13 @@ enum class KktSolver { kRiccati, kMumps };
 inline constexpr std::array<Choice<KktSolver>, 2> kKktSolverNames{
     {{KktSolver::kRiccati, "riccati"}, {KktSolver::kMumps, "mumps"}}};
 
+// Who solves the SRPT NMPC (docs/nmpc.md): Ipopt to convergence at every update, or the
+// real-time iteration, one Gauss-Newton SQP step per update with a stage-structured
+// interior-point QP solver ("Real-time iteration solver").
+enum class NmpcSolverKind { kIpopt, kRti };
+inline constexpr std::array<Choice<NmpcSolverKind>, 2> kNmpcSolverNames{
+    {{NmpcSolverKind::kIpopt, "ipopt"}, {NmpcSolverKind::kRti, "rti"}}};
+
 // Which direction of the link a scenario's outage cuts (network.outages[].direction).
 // How the operator chooses its speed (teleop/traffic_operator.h): a constant V_ref (the
 // paper's), or the IDM on the street it sees.

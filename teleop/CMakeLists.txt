@@ -12,6 +12,7 @@ teleopsim_library(teleopsim_teleop
     nmpc_ipopt.cc
     nmpc_ocp.cc
     nmpc_problem.cc
+    nmpc_rti.cc
     nmpc_warm_start.cc
     path.cc
     pose_selector.cc
@@ -21,6 +22,7 @@ teleopsim_library(teleopsim_teleop
     stage_kkt.cc
     stage_kkt_ipopt.cc
     stage_kkt_map.cc
+    stage_qp_ipm.cc
     stanley.cc
     station.cc
     traffic_operator.cc

@@ -10,6 +10,7 @@
 #include "teleop/nmpc_hessian.h"
 #include "teleop/nmpc_ipopt.h"
 #include "teleop/nmpc_ocp.h"
+#include "teleop/nmpc_rti.h"
 
 namespace teleopsim::teleop {
 
@@ -32,15 +33,23 @@ Nmpc::Nmpc(const vehicle::SingleTrackParams& params, const NmpcConfig& config)
   params_.Validate();
   config_.Validate();
   ocp_ = std::make_unique<NmpcOcp>(params_, config_);
-  hessian_ = std::make_unique<NmpcLagrangianHessian>(ocp_.get());
-  solver_ = std::make_unique<NmpcIpoptSolver>(ocp_.get(), hessian_.get());
+  if (config_.solver == NmpcSolver::kRti) {
+    rti_ = std::make_unique<NmpcRtiSolver>(ocp_.get());
+  } else {
+    hessian_ = std::make_unique<NmpcLagrangianHessian>(ocp_.get());
+    solver_ = std::make_unique<NmpcIpoptSolver>(ocp_.get(), hessian_.get());
+  }
   start_ = NmpcWarmStart::Zeros(ocp_->layout());
 }
 
 Nmpc::~Nmpc() = default;
 
-const KktSolverStats& Nmpc::kkt_stats() const { return solver_->kkt_stats(); }
-bool Nmpc::uses_riccati_kkt() const { return solver_->uses_riccati_kkt(); }
+const KktSolverStats& Nmpc::kkt_stats() const {
+  static const KktSolverStats kNone;
+  return solver_ ? solver_->kkt_stats() : kNone;
+}
+// The RTI's Newton systems all go to the Riccati recursion (inside its QP solver).
+bool Nmpc::uses_riccati_kkt() const { return solver_ ? solver_->uses_riccati_kkt() : true; }
 
 NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
   using vehicle::kAccel;
@@ -86,12 +95,23 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     // call, or after N/2 intervals without a solution) and may take several times longer.
     const auto deadline = warm ? t0 + std::chrono::microseconds(static_cast<long>(config_.deadline_ms * 1000))
                                : std::chrono::steady_clock::time_point::max();
-    const NmpcIpoptRun run = solver_->Solve(start_, warm, deadline);
-    r.linear_solver_ms = run.linear_solver_ms;
-    r.iterations = run.iterations;
-    r.eval_ms = run.eval_ms;
-    r.status = run.status;
-    r.reason = "ipopt status " + std::to_string(run.ipopt_status);
+    if (rti_) {
+      const NmpcRtiRun run =
+          rti_->Solve(&start_, warm, warm ? config_.rti_warm_iterations : config_.rti_cold_max_iterations);
+      r.iterations = run.sqp_iterations;
+      r.qp_iterations = run.qp_iterations;
+      r.eval_ms = run.linearize_ms;
+      r.linear_solver_ms = run.qp_ms;
+      r.status = run.status;
+      r.reason = run.reason;
+    } else {
+      const NmpcIpoptRun run = solver_->Solve(start_, warm, deadline);
+      r.linear_solver_ms = run.linear_solver_ms;
+      r.iterations = run.iterations;
+      r.eval_ms = run.eval_ms;
+      r.status = run.status;
+      r.reason = "ipopt status " + std::to_string(run.ipopt_status);
+    }
   } catch (const std::exception& e) {
     r.status = SolveStatus::kNumericalFailure;
     r.reason = std::string("exception: ") + e.what();
@@ -99,9 +119,15 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     r.status = SolveStatus::kNumericalFailure;
     r.reason = "unknown exception";
   }
-  NmpcIpoptSolution* sol = solver_->solution();
-  if (sol != nullptr && static_cast<int>(sol->point.primal.size()) == L.n()) {
-    const std::vector<double>& w = sol->point.primal;
+  // The final iterate: Ipopt's solution, or the RTI's point (updated in place).
+  NmpcWarmStart* point = nullptr;
+  if (rti_) {
+    point = &start_;
+  } else if (NmpcIpoptSolution* sol = solver_->solution()) {
+    point = &sol->point;
+  }
+  if (point != nullptr && static_cast<int>(point->primal.size()) == L.n()) {
+    const std::vector<double>& w = point->primal;
     bool ok = true;
     for (double v : w) ok = ok && std::isfinite(v);
     if (!ok && IsUsable(r.status)) {
@@ -119,11 +145,11 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
     }
     r.steer_rate_radps = r.inputs[0][kSteerRate];
     r.accel_mps2 = r.inputs[0][kAccel];
-    r.cost = sol->objective;
+    r.cost = rti_ ? ocp_->Objective(w.data()) : solver_->solution()->objective;
   }
   if (IsUsable(r.status)) {
     // This solution is the next warm start (a failed solve keeps the shifted plan instead).
-    if (sol != nullptr) std::swap(plan_, sol->point);
+    if (point != nullptr) std::swap(plan_, *point);
     have_plan_ = true;
     shifts_since_solution_ = 0;
   }

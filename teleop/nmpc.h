@@ -1,13 +1,16 @@
 #pragma once
 // Nmpc: the on-vehicle NMPC of successive reference-pose tracking (paper Section II-C,
-// Appendix weights), solved with Ipopt 3.11 through its C++ TNLP interface.
+// Appendix weights), solved with Ipopt 3.11 through its C++ TNLP interface, or
+// (NmpcConfig::solver = kRti) by the real-time iteration of teleop/nmpc_rti.h: one
+// Gauss-Newton SQP step per update on the same shifted warm start.
 //
 // Inputs (one NmpcProblem per solve): x0 (9-state single-track state, pose already reset to
 //   x = y = psi = 0), the target pose in the vehicle frame, V_ref and mu_cons.
 // Outputs (NmpcResult): a typed status, iterations, wall time, the first interval's inputs
 //   (steer rate, acceleration), the predicted states x_0..x_N and inputs u_0..u_{N-1}.
 // State: the last usable plan (NmpcWarmStart: primal and duals) for the shifted warm start,
-//   how many intervals it has aged, and the solver's own state (NmpcIpoptSolver).
+//   how many intervals it has aged, and the solver's own state (NmpcIpoptSolver or
+//   NmpcRtiSolver).
 // Update per Solve: shift the plan one interval (if warm starting), check the problem data,
 //   solve from the shifted plan (warm) or from a zero-input rollout of x0 (cold), keep the
 //   new solution as the plan if it is usable; after N/2 shifts without one, start cold.
@@ -44,15 +47,17 @@ namespace teleopsim::teleop {
 class NmpcOcp;
 class NmpcLagrangianHessian;
 class NmpcIpoptSolver;
+class NmpcRtiSolver;
 
 struct NmpcResult {
   SolveStatus status = SolveStatus::kNumericalFailure;
-  std::string reason;  // Ipopt's return status or our check that failed
-  int iterations = 0;
+  std::string reason;           // Ipopt's return status or our check that failed
+  int iterations = 0;           // Ipopt iterations, or the RTI's SQP steps
+  int qp_iterations = 0;        // RTI: interior-point iterations of its QPs (0 with Ipopt)
   double wall_ms = 0;           // whole Solve() call
   double cpu_ms = 0;            // its thread CPU time (what an idle core would take; robust to load)
   double eval_ms = 0;           // of which in our function/derivative evaluations
-  double linear_solver_ms = 0;  // of which in Ipopt's KKT factorisation + back-solves (CPU)
+  double linear_solver_ms = 0;  // of which in Ipopt's KKT factorisation + back-solves (CPU); RTI: in its QPs
   double steer_rate_radps = 0;  // u_0
   double accel_mps2 = 0;
   double cost = 0;
@@ -79,7 +84,8 @@ class Nmpc {
   const vehicle::SingleTrackParams& params() const { return params_; }
   // What the KKT solver did over all solves so far (zero with MUMPS).
   const KktSolverStats& kkt_stats() const;
-  // True if Ipopt's KKT systems go to the Riccati solver (config kRiccati and Ipopt 3.11.9).
+  // True if Ipopt's KKT systems go to the Riccati solver (config kRiccati and Ipopt 3.11.9);
+  // always true with the RTI, whose QP's Newton systems are Riccati solves.
   bool uses_riccati_kkt() const;
 
  private:
@@ -87,7 +93,8 @@ class Nmpc {
   NmpcConfig config_;
   std::unique_ptr<NmpcOcp> ocp_;
   std::unique_ptr<NmpcLagrangianHessian> hessian_;
-  std::unique_ptr<NmpcIpoptSolver> solver_;
+  std::unique_ptr<NmpcIpoptSolver> solver_;  // config solver kIpopt
+  std::unique_ptr<NmpcRtiSolver> rti_;       // config solver kRti
   NmpcWarmStart start_;  // the point handed to Ipopt; a cold solve rewrites only its primal
   NmpcWarmStart plan_;   // the last usable solution, shifted once per Solve since
   bool have_plan_ = false;

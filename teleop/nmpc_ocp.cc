@@ -212,20 +212,37 @@ void NmpcOcp::JacobianValues(const double* w, double* v) const {
     }
   }
   for (int k = 0; k < ly.N; ++k) {
-    AdEllipse in[5];
-    for (int d = 0; d < 5; ++d) {
-      in[d].value() = w[ly.Z(k, kEllipseDeps[d])];
-      in[d].derivatives().setZero();
-      in[d].derivatives()[d] = 1.0;
-    }
-    AdEllipse util[L::kAxles];
-    Utilisation<AdEllipse>(p_, prob_.mu_cons, in[0], in[1], in[2], in[3], in[4], util);
+    double util[L::kAxles], jac[L::kAxles * 5];
+    EllipseJacobian(&w[ly.Z(k, 0)], util, jac);
     for (int a = 0; a < L::kAxles; ++a) {
-      for (int d = 0; d < 5; ++d) v[e++] = util[a].derivatives()[d];
+      for (int d = 0; d < 5; ++d) v[e++] = jac[a * 5 + d];
       v[e++] = -1.0;  // slack
     }
   }
   TELEOPSIM_CHECK(e == static_cast<int>(jac_rows_.size()), "Jacobian value count");
+}
+
+void NmpcOcp::EllipseJacobian(const double* z, double* util, double* jac, double* component_jac) const {
+  AdEllipse in[5];
+  for (int d = 0; d < 5; ++d) {
+    in[d].value() = z[kEllipseDeps[d]];
+    in[d].derivatives().setZero();
+    in[d].derivatives()[d] = 1.0;
+  }
+  // As Utilisation, keeping the four normalised force components.
+  const vehicle::SingleTrackTyreTerms<AdEllipse> t =
+      vehicle::SingleTrackTyres<AdEllipse>(p_, prob_.mu_cons, in[0], in[1], in[2], in[3], in[4]);
+  const double nf = 1.0 / (p_.mF() * p_.g), nr = 1.0 / (p_.mR() * p_.g);
+  const AdEllipse comp[4] = {AdEllipse(t.zeta_F * p_.C_alpha_f * t.alpha_F * nf), AdEllipse(t.Fx_F * nf),
+                             AdEllipse(t.zeta_R * p_.C_alpha_r * t.alpha_R * nr), AdEllipse(t.Fx_R * nr)};
+  for (int a = 0; a < L::kAxles; ++a) {
+    const AdEllipse u = comp[2 * a] * comp[2 * a] + comp[2 * a + 1] * comp[2 * a + 1];
+    util[a] = u.value();
+    for (int d = 0; d < 5; ++d) jac[a * 5 + d] = u.derivatives()[d];
+  }
+  if (component_jac != nullptr)
+    for (int q = 0; q < 4; ++q)
+      for (int d = 0; d < 5; ++d) component_jac[q * 5 + d] = comp[q].derivatives()[d];
 }
 
 // ------------------------------------------------------------------------------------------

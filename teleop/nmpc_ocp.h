@@ -57,6 +57,12 @@ class NmpcOcp {
   // Value and dense nx x nz Jacobian (row-major) by forward AutoDiff.
   void IntervalJacobian(const double* z, double* x_next, double* jac) const;
 
+  // Squared friction utilisation of both axles of node k (without the slack) and its
+  // gradient over kEllipseDeps (row-major 2 x 5; by 5-direction AutoDiff), z = z_k; if
+  // component_jac is not null, also the gradients (4 x 5) of the normalised components
+  // v = (lat_F, lon_F, lat_R, lon_R) with util_A = |v_A|^2 (for Gauss-Newton curvature).
+  void EllipseJacobian(const double* z, double* util, double* jac, double* component_jac = nullptr) const;
+
   // ---- cost ----
   double Objective(const double* w) const;
   void Gradient(const double* w, double* grad) const;

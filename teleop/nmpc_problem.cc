@@ -55,6 +55,9 @@ void NmpcConfig::Validate() const {
   require(tol > 0, "tol", "must be > 0");
   require(mu_init_warm > 0 && mu_init_cold > 0, "mu_init_warm", "must be > 0");
   require(deadline_ms >= 0, "deadline_ms", "must be >= 0 (0 = no deadline)");
+  require(rti_warm_iterations >= 1, "rti_warm_iterations", "must be >= 1");
+  require(rti_cold_max_iterations >= 1, "rti_cold_max_iterations", "must be >= 1");
+  require(rti_step_tol > 0, "rti_step_tol", "must be > 0");
   require(min_target_ahead_m > 0, "min_target_ahead_m", "must be > 0");
   require(max_target_heading_deg > 0 && max_target_heading_deg < 90, "max_target_heading_deg",
           "must be in (0, 90)");

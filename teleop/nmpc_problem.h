@@ -58,7 +58,12 @@ enum class NmpcHessian {
 // passed, else MUMPS), or kMumps, Ipopt's own path: MUMPS on the whole sparse system.
 using NmpcKkt = KktSolver;
 
+// Who solves the NLP (names in common/choices.h): kIpopt (teleop/nmpc_ipopt.h) or kRti, the
+// real-time iteration (teleop/nmpc_rti.h; docs/nmpc.md, "Real-time iteration solver").
+using NmpcSolver = NmpcSolverKind;
+
 struct NmpcConfig {
+  NmpcSolver solver = NmpcSolver::kIpopt;
   int num_intervals = 50;              // N (paper)
   double horizon_s = 1.0;              // T (paper)
   int rk4_substeps = 1;                // RK4 steps per interval (h = T / N / substeps)
@@ -94,6 +99,13 @@ struct NmpcConfig {
   // Further Ipopt options in ipopt.opt syntax ("name value" per line), applied last; for
   // experiments and `bench nmpc` (docs/nmpc.md lists the measured alternatives).
   std::string ipopt_extra_options;
+  // Real-time iteration (solver kRti; docs/nmpc.md, "Real-time iteration solver"): SQP steps
+  // per warm update, the bound on SQP iterations of a cold solve (first solve, after a
+  // reset), and the step size (infinity norm over the scaled NLP variables) below which the
+  // SQP iteration counts as converged.
+  int rti_warm_iterations = 1;
+  int rti_cold_max_iterations = 30;
+  double rti_step_tol = 1e-6;
   // Targets closer than this along the vehicle's x axis cannot define the spline
   // (eq. spline2 is singular at x_ref = 0): the solve returns kInfeasible without Ipopt.
   double min_target_ahead_m = 0.5;

@@ -68,6 +68,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/nmpc_hessian_test.cc
     teleop/nmpc_io_test.cc
     teleop/nmpc_ocp_test.cc
+    teleop/nmpc_rti_test.cc
     teleop/nmpc_test.cc
     teleop/nmpc_warm_start_test.cc
     teleop/path_test.cc
@@ -77,6 +78,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/srpt_controller_test.cc
     teleop/stage_kkt_map_test.cc
     teleop/stage_kkt_test.cc
+    teleop/stage_qp_ipm_test.cc
     teleop/stanley_test.cc
     teleop/traffic_operator_test.cc
 )

@@ -1,0 +1,146 @@
+#pragma once
+// StageQpIpm: a primal-dual interior-point method (Mehrotra predictor-corrector) for the
+// inequality-constrained, stage-structured QP of one SQP step of a multiple-shooting optimal
+// control problem (the QP of the real-time-iteration NMPC solver, teleop/nmpc_rti.h;
+// docs/nmpc.md, "Real-time iteration solver"). Its Newton systems are the KKT systems of an
+// equality-constrained LQ problem, solved by the stage Riccati recursion StageRiccati
+// (teleop/stage_kkt.h) with the inequalities' barrier terms condensed into the stage
+// Hessians and gradients. Pure linear algebra: no NMPC, no Ipopt.
+//
+// Inputs (Qp): stage Hessians H_k over z_k = (x_k, w_k) and H_N over x_N, gradients q_k,
+//   q_N, the initial state x0, the dynamics x_{k+1} = A_k x_k + B_k w_k + c_k, box bounds
+//   lb_k <= z_k <= ub_k and lb_N <= x_N <= ub_N (an entry with |bound| >= kNoBound is no
+//   bound), NG general inequalities per stage D_k z_k <= d_k; optionally the multipliers of
+//   a previous solve as a warm start (Multipliers).
+// Outputs (Solution): z_k, x_N, the equality multipliers y (row block 0: x_0 = x0, row block
+//   k+1: the dynamics of interval k), the inequality multipliers, iterations, status.
+// State: work vectors and the Riccati factorisation only (no state across Solve calls: the
+//   warm start is passed in).
+//
+// Equations: every inequality is written a_i' z + b_i = t_i >= 0 with multiplier l_i >= 0
+//   (lower box: a = e_j, b = -lb; upper: a = -e_j, b = ub; general: a = -D_row, b = d):
+//     r_d = H z + q + J' y - sum_i a_i l_i = 0,   r_e = J z - b_eq = 0,
+//     r_i = a' z + b - t = 0,                     t_i l_i = tau,   t, l >= 0.
+//   Newton step, dt and dl eliminated (W = diag(l / t), stage-local):
+//     [ H + C' W C   J' ] [dz]   [ -r_d - C' T^-1 (r_c + L r_i) ]
+//     [ J            0  ] [dy] = [ -r_e                          ]
+//     dt = C dz + r_i,   dl = -T^-1 (r_c + L dt),
+//   with r_c = t l (predictor) and r_c = t l + dt_aff dl_aff - sigma mu (corrector),
+//   sigma = (mu_aff / mu)^3 (Mehrotra), one common step length alpha <= 0.995 of the
+//   distance to the boundary. Two Riccati back-solves per factorisation.
+// Convergence: ||r_d||_inf <= tol_stationarity, ||r_e||_inf, ||r_i||_inf <= tol_feasibility,
+//   mu = t' l / m <= tol_complementarity.
+#include <Eigen/Core>
+#include <vector>
+
+#include "teleop/stage_kkt.h"
+
+namespace teleopsim::teleop {
+
+template <int NX, int NW, int NG>
+class StageQpIpm {
+ public:
+  static constexpr int kNz = NX + NW;
+  static constexpr double kNoBound = 1e19;
+  using Riccati = StageRiccati<NX, NW>;
+  using MatZ = Eigen::Matrix<double, kNz, kNz>;
+  using MatX = Eigen::Matrix<double, NX, NX>;
+  using MatXW = Eigen::Matrix<double, NX, NW>;
+  using MatG = Eigen::Matrix<double, NG, kNz>;
+  using VecZ = Eigen::Matrix<double, kNz, 1>;
+  using VecX = Eigen::Matrix<double, NX, 1>;
+  using VecW = Eigen::Matrix<double, NW, 1>;
+  using VecG = Eigen::Matrix<double, NG, 1>;
+
+  struct Qp {
+    int N = 0;
+    std::vector<MatZ> H;
+    std::vector<VecZ> q;
+    MatX HN = MatX::Zero();
+    VecX qN = VecX::Zero();
+    VecX x0 = VecX::Zero();
+    std::vector<MatX> A;
+    std::vector<MatXW> B;
+    std::vector<VecX> c;
+    std::vector<VecZ> lb, ub;  // +-kNoBound: none
+    VecX lbN, ubN;
+    std::vector<MatG> D;  // D_k z_k <= d_k
+    std::vector<VecG> d;
+    void Resize(int n);  // zeros, no bounds, D = 0, d = +kNoBound (inactive)
+  };
+
+  // Inequality multipliers (>= 0), the form of a warm start and of the solution's duals.
+  struct Multipliers {
+    std::vector<VecZ> lb, ub;
+    VecX lbN = VecX::Zero(), ubN = VecX::Zero();
+    std::vector<VecG> g;
+    void Resize(int n);
+  };
+
+  struct Options {
+    int max_iter = 50;
+    double tol_stationarity = 1e-7;
+    double tol_feasibility = 1e-8;
+    double tol_complementarity = 1e-8;
+    double fraction_to_boundary = 0.995;
+    // Warm start: slacks t_i = max(a_i' z + b_i, warm_min_slack), multipliers
+    // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: t_i = max(a_i' z + b_i, 1),
+    // l_i = 1.
+    double warm_min_slack = 1e-3;
+    double warm_min_complementarity = 1e-4;
+  };
+
+  enum class Status { kConverged, kIterationLimit, kFactorizationFailed, kNonFinite };
+
+  struct Solution {
+    std::vector<VecZ> z;
+    VecX xN = VecX::Zero();
+    std::vector<VecX> y;  // N + 1 row blocks
+    Multipliers lam;
+    Status status = Status::kNonFinite;
+    int iterations = 0;
+    double mu = 0;  // final complementarity t' l / m
+  };
+
+  // Solves from z = 0, y = 0 with the given multipliers (warm != nullptr) or cold.
+  // Never throws.
+  Status Solve(const Qp& qp, const Multipliers* warm, const Options& options, Solution* out);
+
+ private:
+  struct Ineq {                   // one stage's inequalities: lower box, upper box, general
+    VecZ tl, tu, ll, lu, ml, mu;  // slacks, multipliers, masks (1 = bound present)
+    VecG tg, lg, mg;
+  };
+  struct Step {
+    std::vector<VecZ> dz;
+    VecX dzN;
+    std::vector<VecX> dy;
+    std::vector<Ineq> d;  // dt in t*, dl in l*
+    Ineq dN;
+  };
+  void Residuals(const Qp& qp, const Solution& s);
+  // Assemble and factorise the condensed system at the current iterate; false on failure.
+  bool Factorize(const Qp& qp);
+  // One back-solve for the complementarity right-hand side r_c (per inequality) into *st.
+  void SolveStep(const Qp& qp, const std::vector<Ineq>& rc, const Ineq& rcN, Step* st);
+  double MaxStep(const Step& st) const;
+
+  Riccati riccati_;
+  typename Riccati::System sys_;
+  std::vector<Ineq> in_;  // current slacks and multipliers (stage k < N)
+  Ineq inN_;              // node N (only the x part is used)
+  // Residuals at the current iterate.
+  std::vector<VecZ> rd_, ri_l_, ri_u_;
+  VecX rdN_, ri_lN_, ri_uN_;
+  std::vector<VecG> ri_g_;
+  std::vector<VecX> re_;
+  int m_ = 0;  // number of inequalities present
+  std::vector<double> rhs_r_, rhs_b_, sol_z_, sol_y_;
+  Step aff_, cor_;
+  std::vector<Ineq> rc_;
+  Ineq rcN_;
+};
+
+extern template class StageQpIpm<9, 4, 2>;
+
+}  // namespace teleopsim::teleop

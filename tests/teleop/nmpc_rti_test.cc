@@ -1,0 +1,165 @@
+// Tests of the real-time-iteration NMPC solver (teleop/nmpc_rti.h): one RTI step against the
+// SQP step computed densely from the OCP's own functions (tests/teleop/dense_qp.h), and
+// repeated RTI steps against Ipopt's optimum.
+#include "teleop/nmpc_rti.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "teleop/nmpc.h"
+#include "tests/teleop/dense_qp.h"
+#include "tests/teleop/nmpc_test_util.h"
+
+namespace teleopsim::teleop {
+namespace {
+
+using testing_problems::DenseNlp;
+using testing_problems::Straight;
+using testing_problems::TestConfig;
+using vehicle::SingleTrackParams;
+
+NmpcConfig GaussNewtonConfig() {
+  NmpcConfig c = TestConfig();
+  c.hessian = NmpcHessian::kGaussNewton;  // DenseNlp's Hessian with lambda = 0: the QP's
+  return c;
+}
+
+// The SQP subproblem at w, built densely from NmpcOcp's cost gradient, constraint values,
+// Jacobian triplets and bounds and NmpcLagrangianHessian's Gauss-Newton Hessian: everything
+// the RTI assembles per stage, without its stage code.
+testing_qp::DenseQp DenseSqpQp(const DenseNlp& nlp, const Eigen::VectorXd& w) {
+  const NmpcLayout& ly = nlp.layout();
+  const int n = ly.n(), m = ly.m(), me = (ly.N + 1) * NmpcLayout::kNx;
+  Eigen::VectorXd xl(n), xu(n), gl(m), gu(m);
+  nlp.ocp().Bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  const Eigen::VectorXd g = nlp.Constraints(w);
+  const Eigen::MatrixXd J = nlp.ConstraintJacobian(w);
+  testing_qp::DenseQp qp;
+  qp.H = nlp.Hessian(w, Eigen::VectorXd::Zero(m));
+  qp.g = nlp.Gradient(w);
+  qp.Aeq = J.topRows(me);
+  qp.beq = gl.head(me) - g.head(me);
+  std::vector<Eigen::VectorXd> rows;
+  std::vector<double> rhs;
+  for (int r = me; r < m; ++r) {  // ellipse rows: g <= mu^2
+    rows.push_back(J.row(r).transpose());
+    rhs.push_back(gu[r] - g[r]);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (xl[i] > -1e19) {
+      rows.push_back(-Eigen::VectorXd::Unit(n, i));
+      rhs.push_back(-(xl[i] - w[i]));
+    }
+    if (xu[i] < 1e19) {
+      rows.push_back(Eigen::VectorXd::Unit(n, i));
+      rhs.push_back(xu[i] - w[i]);
+    }
+  }
+  qp.Ain.resize(static_cast<int>(rows.size()), n);
+  qp.bin.resize(static_cast<int>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    qp.Ain.row(static_cast<int>(i)) = rows[i].transpose();
+    qp.bin[static_cast<int>(i)] = rhs[i];
+  }
+  return qp;
+}
+
+// One RTI step (cold QP, one SQP step) from a perturbed rollout (non-zero defects, a
+// non-trivial linearisation) equals the dense SQP step: on the active set where the RTI's
+// step ends, the dense KKT solve is feasible with non-negative multipliers (so it is the
+// QP's optimum) and within 1e-6 of the RTI's step (scaled NLP variables; the IPM stops at
+// complementarity 1e-8). Two problems: a 1 m lateral target at 20 km/h (steer-rate bound
+// active) and a low-friction one (mu_cons 0.25) where the linearised ellipse binds.
+TEST(NmpcRti, OneStepEqualsTheDenseSqpStep) {
+  const NmpcProblem problems[] = {Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56),
+                                  Straight(8.0, Pose2{8.8, 1.0, 2 * std::atan(1.0 / 8.8)}, 8.0, 0.25)};
+  for (const NmpcProblem& prob : problems) {
+    const DenseNlp nlp(SingleTrackParams::Paper(), GaussNewtonConfig(), prob);
+    const NmpcLayout& ly = nlp.layout();
+    Eigen::VectorXd w = nlp.Rollout(0.05, 0.0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    for (int k = 1; k <= ly.N; ++k)
+      for (int j = 0; j < NmpcLayout::kNx; ++j) w[ly.X(k, j)] += 1e-3 * uni(rng);
+    for (int k = 0; k < ly.N; ++k)
+      for (int a = 0; a < NmpcLayout::kAxles; ++a) w[ly.S(k, a)] = 0.01;
+    NmpcRtiSolver rti(&nlp.ocp());
+    NmpcWarmStart point = NmpcWarmStart::Zeros(ly);
+    point.primal.assign(w.data(), w.data() + w.size());
+    const NmpcRtiRun run = rti.Solve(&point, /*warm=*/false, /*max_steps=*/1);
+    ASSERT_NE(run.status, SolveStatus::kNumericalFailure) << run.reason;
+    const Eigen::VectorXd step = Eigen::Map<const Eigen::VectorXd>(point.primal.data(), ly.n()) - w;
+    const testing_qp::DenseQp qp = DenseSqpQp(nlp, w);
+    const std::vector<int> act = testing_qp::ActiveRows(qp, step, 1e-6);
+    const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(qp, act);
+    EXPECT_LE(ref.max_violation, 1e-8);
+    EXPECT_GE(ref.min_multiplier, -1e-7);
+    EXPECT_LE((step - ref.d).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_GE(act.size(), 5u);  // bounds (and, at mu 0.25, ellipse rows) active
+  }
+}
+
+// Ipopt's optimum (tol 1e-9, the default Euler-exact Hessian) of three problems (straight,
+// the 1 m lateral target at the steer-rate limit, the low-friction target where the ellipse
+// binds) and the RTI's: both a cold RTI solve (SQP to rti_step_tol) and 40 single RTI steps
+// with warm-started multipliers from the rollout on the fixed problem reach it, every input
+// of the horizon within 1e-4 (rad/s, m/s^2). Gauss-Newton SQP converges linearly to the
+// same KKT point; Ipopt's interior point leaves active bounds ~1e-6 inside.
+TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
+  const NmpcProblem problems[] = {Straight(5.56, Pose2{5.56, 0.0, 0.0}, 5.56),
+                                  Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56), testing_problems::Cornering(),
+                                  Straight(8.0, Pose2{8.8, 0.5, 2 * std::atan(0.5 / 8.8)}, 8.0, 0.25)};
+  for (const NmpcProblem& prob : problems) {
+    NmpcConfig ci = TestConfig();
+    ci.tol = 1e-9;
+    ci.max_iter = 300;
+    Nmpc ipopt(SingleTrackParams::Paper(), ci);
+    const NmpcResult ref = ipopt.Solve(prob);
+    ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
+
+    NmpcConfig cr = TestConfig();
+    cr.solver = NmpcSolver::kRti;
+    Nmpc rti(SingleTrackParams::Paper(), cr);
+    const NmpcResult cold = rti.Solve(prob);
+    ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
+    double err = 0;
+    for (std::size_t k = 0; k < ref.inputs.size(); ++k)
+      for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(cold.inputs[k][j] - ref.inputs[k][j]));
+    EXPECT_LE(err, 1e-4) << "cold RTI, x_ref " << prob.target_V.x << ", " << cold.iterations << " SQP steps";
+    // Ipopt relaxes bounds by its bound_relax_factor (1e-8): its 100 slacks may end at -1e-8,
+    // worth rho 100 1e-8 = 1e-3 of cost.
+    EXPECT_NEAR(cold.cost, ref.cost, 2e-3 + 1e-4 * std::abs(ref.cost));
+
+    NmpcOcp ocp(SingleTrackParams::Paper(), cr);
+    ocp.SetProblem(prob);
+    NmpcRtiSolver solver(&ocp);
+    NmpcWarmStart point = NmpcWarmStart::Zeros(ocp.layout());
+    ocp.Rollout(0.0, 0.0, 0.0, point.primal.data());
+    for (int i = 0; i < 40; ++i) {
+      const NmpcRtiRun run = solver.Solve(&point, /*warm=*/i > 0, 1);
+      ASSERT_TRUE(IsUsable(run.status) || run.status == SolveStatus::kIterationLimit) << run.reason;
+    }
+    const NmpcLayout& ly = ocp.layout();
+    err = 0;
+    for (int k = 0; k < ly.N; ++k)
+      for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(point.primal[ly.U(k, j)] - ref.inputs[k][j]));
+    EXPECT_LE(err, 1e-4) << "40 RTI steps, x_ref " << prob.target_V.x;
+  }
+}
+
+// Failures are statuses: a target behind the car and NaN data, as with Ipopt.
+TEST(NmpcRti, FailuresAreStatusesNotExceptions) {
+  NmpcConfig c = TestConfig();
+  c.solver = NmpcSolver::kRti;
+  Nmpc nmpc(SingleTrackParams::Paper(), c);
+  EXPECT_EQ(nmpc.Solve(Straight(5.0, Pose2{-1.0, 0.0, 0.0}, 5.0)).status, SolveStatus::kInfeasible);
+  NmpcProblem nan = Straight(5.0, Pose2{5.0, 0.0, 0.0}, 5.0);
+  nan.x0[vehicle::kBeta] = std::nan("");
+  EXPECT_EQ(nmpc.Solve(nan).status, SolveStatus::kNumericalFailure);
+  EXPECT_TRUE(IsUsable(nmpc.Solve(Straight(5.0, Pose2{5.0, 0.2, 0.0}, 5.0)).status));
+}
+
+}  // namespace
+}  // namespace teleopsim::teleop

@@ -1,0 +1,179 @@
+// Tests of the stage-structured interior-point QP solver (teleop/stage_qp_ipm.h) against a
+// dense solve of the same QP (tests/teleop/dense_qp.h).
+#include "teleop/stage_qp_ipm.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/teleop/dense_qp.h"
+
+namespace teleopsim::teleop {
+namespace {
+
+using Ipm = StageQpIpm<9, 4, 2>;
+constexpr int kX = 9, kW = 4, kZ = Ipm::kNz;
+
+// A random stage QP shaped like the NMPC's: w = (two inputs, two slacks), the inputs boxed
+// at +-0.3, slacks >= 0 with a linear cost (like the ellipse's L1 penalty), state 0 bounded
+// above by 0.4 at nodes 1..N, two general rows per stage D z - s <= d (feasible for any
+// inputs thanks to the slack). The gradient pushes the inputs beyond their boxes, so
+// bounds and general rows are active at the solution.
+Ipm::Qp RandomQp(int N, std::mt19937& rng) {
+  std::normal_distribution<double> n01;
+  Ipm::Qp qp;
+  qp.Resize(N);
+  for (int k = 0; k < N; ++k) {
+    Ipm::MatZ M;
+    for (int i = 0; i < kZ; ++i)
+      for (int j = 0; j < kZ; ++j) M(i, j) = n01(rng);
+    M.bottomRows<2>().setZero();  // slacks: linear cost only (H stays PSD)
+    qp.H[k] = 0.1 * M * M.transpose();
+    qp.H[k].block<2, 2>(kX, kX) += Eigen::Matrix2d::Identity();
+    for (int i = 0; i < kZ; ++i) qp.q[k][i] = 3.0 * n01(rng);
+    qp.q[k][kX + 2] = qp.q[k][kX + 3] = 10.0;
+    for (int i = 0; i < kX; ++i)
+      for (int j = 0; j < kX; ++j) qp.A[k](i, j) = (i == j ? 1.0 : 0.0) + 0.05 * n01(rng);
+    for (int i = 0; i < kX; ++i)
+      for (int j = 0; j < 2; ++j) qp.B[k](i, j) = 0.2 * n01(rng);
+    for (int i = 0; i < kX; ++i) qp.c[k][i] = 0.01 * n01(rng);
+    for (int j = 0; j < 2; ++j) {
+      qp.lb[k][kX + j] = -0.3;
+      qp.ub[k][kX + j] = 0.3;
+      qp.lb[k][kX + 2 + j] = 0.0;
+    }
+    if (k >= 1) qp.ub[k][0] = 0.4;
+    for (int a = 0; a < 2; ++a) {
+      for (int j = 0; j < kX + 2; ++j) qp.D[k](a, j) = n01(rng);
+      qp.D[k](a, kX + 2 + a) = -1.0;
+      qp.d[k][a] = 0.2 + 0.1 * n01(rng);
+    }
+  }
+  qp.ubN[0] = 0.4;
+  Ipm::MatX M;
+  for (int i = 0; i < kX; ++i)
+    for (int j = 0; j < kX; ++j) M(i, j) = n01(rng);
+  qp.HN = M * M.transpose();
+  for (int i = 0; i < kX; ++i) qp.qN[i] = n01(rng);
+  for (int i = 0; i < kX; ++i) qp.x0[i] = 0.1 * n01(rng);
+  return qp;
+}
+
+// The same QP over z = [z_0 .. z_{N-1} x_N] as dense matrices.
+testing_qp::DenseQp Dense(const Ipm::Qp& qp) {
+  const int N = qp.N, n = N * kZ + kX, me = (N + 1) * kX;
+  testing_qp::DenseQp d;
+  d.H = Eigen::MatrixXd::Zero(n, n);
+  d.g = Eigen::VectorXd::Zero(n);
+  d.Aeq = Eigen::MatrixXd::Zero(me, n);
+  d.beq = Eigen::VectorXd::Zero(me);
+  std::vector<Eigen::VectorXd> rows;
+  std::vector<double> rhs;
+  const auto ineq = [&](int col, double sign, double b) {  // sign * z_col <= b
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+    r[col] = sign;
+    rows.push_back(r);
+    rhs.push_back(b);
+  };
+  for (int k = 0; k < N; ++k) {
+    d.H.block(k * kZ, k * kZ, kZ, kZ) = qp.H[k];
+    d.g.segment(k * kZ, kZ) = qp.q[k];
+    const int row = (k + 1) * kX;
+    d.Aeq.block(row, (k + 1) * kZ, kX, kX) = Eigen::MatrixXd::Identity(kX, kX);
+    d.Aeq.block(row, k * kZ, kX, kX) = -qp.A[k];
+    d.Aeq.block(row, k * kZ + kX, kX, kW) = -qp.B[k];
+    d.beq.segment(row, kX) = qp.c[k];
+    for (int i = 0; i < kZ; ++i) {
+      if (qp.lb[k][i] > -Ipm::kNoBound) ineq(k * kZ + i, -1.0, -qp.lb[k][i]);
+      if (qp.ub[k][i] < Ipm::kNoBound) ineq(k * kZ + i, 1.0, qp.ub[k][i]);
+    }
+    for (int a = 0; a < 2; ++a) {
+      Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+      r.segment(k * kZ, kZ) = qp.D[k].row(a).transpose();
+      rows.push_back(r);
+      rhs.push_back(qp.d[k][a]);
+    }
+  }
+  d.H.block(N * kZ, N * kZ, kX, kX) = qp.HN;
+  d.g.segment(N * kZ, kX) = qp.qN;
+  d.Aeq.block(0, 0, kX, kX) = Eigen::MatrixXd::Identity(kX, kX);
+  d.beq.head(kX) = qp.x0;
+  for (int i = 0; i < kX; ++i) {
+    if (qp.lbN[i] > -Ipm::kNoBound) ineq(N * kZ + i, -1.0, -qp.lbN[i]);
+    if (qp.ubN[i] < Ipm::kNoBound) ineq(N * kZ + i, 1.0, qp.ubN[i]);
+  }
+  d.Ain.resize(static_cast<int>(rows.size()), n);
+  d.bin.resize(static_cast<int>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    d.Ain.row(static_cast<int>(i)) = rows[i].transpose();
+    d.bin[static_cast<int>(i)] = rhs[i];
+  }
+  return d;
+}
+
+Eigen::VectorXd Stack(const Ipm::Solution& s) {
+  const int N = static_cast<int>(s.z.size());
+  Eigen::VectorXd z(N * kZ + kX);
+  for (int k = 0; k < N; ++k) z.segment(k * kZ, kZ) = s.z[k];
+  z.tail(kX) = s.xN;
+  return z;
+}
+
+// The IPM's solution is the dense QP's: the active set it ends on, solved densely as
+// equalities, gives a feasible point with non-negative multipliers (so the optimum of this
+// convex QP), equal to the IPM's within 1e-6 (the IPM stops at complementarity 1e-8 and
+// stationarity 1e-7, which moves the solution by ~1e-7 on this conditioning; 1e-6 leaves a
+// factor 10). Seeds 1-5, N = 6; at least 10 inequalities active in each.
+TEST(StageQpIpm, SolvesARandomStageQpWithActiveBoundsLikeADenseKktSolve) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(seed);
+    const Ipm::Qp qp = RandomQp(6, rng);
+    Ipm ipm;
+    Ipm::Solution sol;
+    ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &sol), Ipm::Status::kConverged) << "seed " << seed;
+    EXPECT_LT(sol.iterations, 30) << "seed " << seed;
+    const testing_qp::DenseQp dense = Dense(qp);
+    const Eigen::VectorXd z = Stack(sol);
+    const std::vector<int> act = testing_qp::ActiveRows(dense, z, 1e-6);
+    EXPECT_GE(act.size(), 10u) << "seed " << seed;
+    const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(dense, act);
+    EXPECT_LE(ref.max_violation, 1e-9) << "seed " << seed;
+    EXPECT_GE(ref.min_multiplier, -1e-8) << "seed " << seed;
+    EXPECT_LE((z - ref.d).cwiseAbs().maxCoeff(), 1e-6) << "seed " << seed;
+  }
+}
+
+// A warm start from the solution's own multipliers converges in fewer iterations to the
+// same point (the use across NMPC updates: multipliers of the last QP).
+TEST(StageQpIpm, WarmStartFromTheSolutionsMultipliersTakesFewerIterations) {
+  std::mt19937 rng(3);
+  const Ipm::Qp qp = RandomQp(6, rng);
+  Ipm ipm;
+  Ipm::Solution cold, warm;
+  ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &cold), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, &cold.lam, Ipm::Options{}, &warm), Ipm::Status::kConverged);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_LE((Stack(warm) - Stack(cold)).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// Without inequalities the first Newton step is the exact equality-constrained solution.
+TEST(StageQpIpm, WithoutInequalitiesOneNewtonStepSolves) {
+  std::mt19937 rng(7);
+  Ipm::Qp qp = RandomQp(5, rng);
+  for (int k = 0; k < qp.N; ++k) {
+    qp.lb[k].setConstant(-Ipm::kNoBound);
+    qp.ub[k].setConstant(Ipm::kNoBound);
+    qp.d[k].setConstant(Ipm::kNoBound);
+    qp.H[k].bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity();  // slacks now free: give them curvature
+  }
+  qp.ubN.setConstant(Ipm::kNoBound);
+  Ipm ipm;
+  Ipm::Solution sol;
+  ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &sol), Ipm::Status::kConverged);
+  EXPECT_EQ(sol.iterations, 1);
+  const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(Dense(qp), {});
+  EXPECT_LE((Stack(sol) - ref.d).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace teleopsim::teleop
