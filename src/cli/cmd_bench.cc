@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -30,7 +31,8 @@ struct BenchNmpcOptions {
   std::string problems;
   std::string hessian = "euler-exact";
   std::string kkt = "riccati";
-  double deadline_ms = 0.0;  // 0: measure the natural solve time
+  std::string solver = "ipopt";  // comma-separated list: each replays every problem
+  double deadline_ms = 0.0;      // 0: measure the natural solve time
   int repeat = 1;
   std::vector<std::string> ipopt_options;  // "name value", applied after the NMPC's own
   std::string per_solve;                   // JSON lines, one per solve ("" = none)
@@ -54,43 +56,61 @@ teleop::NmpcKkt ParseKkt(const std::string& s) {
   throw InputError(kCmdLine, "--kkt", "'" + s + "' is not one of " + ChoiceList(kKktSolverNames));
 }
 
-void RunBenchNmpc(const BenchNmpcOptions& o) {
-  if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
-  if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
-  const std::vector<teleop::NmpcProblem> problems = teleop::ReadNmpcProblems(o.problems);
-  if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
-  teleop::NmpcConfig cfg;
-  cfg.hessian = ParseHessian(o.hessian);
-  cfg.kkt = ParseKkt(o.kkt);
-  cfg.deadline_ms = o.deadline_ms;
-  for (const std::string& line : o.ipopt_options) cfg.ipopt_extra_options += line + "\n";
+std::vector<teleop::NmpcSolver> ParseSolvers(const std::string& list) {
+  std::vector<teleop::NmpcSolver> out;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', pos), list.size());
+    const std::string name = list.substr(pos, comma - pos);
+    const auto k = ParseChoice(kNmpcSolverNames, name);
+    if (!k)
+      throw InputError(kCmdLine, "--solver", "'" + name + "' is not one of " + ChoiceList(kNmpcSolverNames));
+    if (std::find(out.begin(), out.end(), *k) != out.end())
+      throw InputError(kCmdLine, "--solver", "'" + name + "' given twice");
+    out.push_back(*k);
+    pos = comma + 1;
+  }
+  return out;
+}
+
+// One solver's replay of every problem (repeat times, cold at each repeat's start).
+struct Replay {
+  nlohmann::json json;
+  std::vector<std::array<double, 2>> u0;  // first repeat's (steer rate, accel) per problem
+};
+
+Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop::NmpcSolver solver,
+                      const std::vector<teleop::NmpcProblem>& problems, std::ofstream* per_solve) {
+  cfg.solver = solver;
+  const char* solver_name = ChoiceName(kNmpcSolverNames, solver);
   teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
+  long qp_iterations = 0;
   double eval_ms = 0, kkt_ms = 0;
   teleop::KktSolverStats kkt;
   bool riccati = false;
-  std::ofstream per_solve;
-  if (!o.per_solve.empty()) {
-    per_solve.open(o.per_solve);
-    if (!per_solve) throw InputError(o.per_solve, "", "cannot write --per-solve file");
-  }
+  Replay out;
   for (int rep = 0; rep < o.repeat; ++rep) {
     teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
     riccati = nmpc.uses_riccati_kkt();
     for (std::size_t i = 0; i < problems.size(); ++i) {
       const teleop::NmpcProblem& p = problems[i];
       const teleop::NmpcResult r = nmpc.Solve(p);
-      if (per_solve.is_open())
-        per_solve << nlohmann::json{{"repeat", rep},
-                                    {"problem", i},
-                                    {"status", teleop::ToString(r.status)},
-                                    {"iterations", r.iterations},
-                                    {"cpu_ms", r.cpu_ms},
-                                    {"speed_mps", p.x0[vehicle::kSpeed]}}
-                         .dump()
-                  << '\n';
+      if (per_solve->is_open())
+        *per_solve << nlohmann::json{{"solver", solver_name},
+                                     {"repeat", rep},
+                                     {"problem", i},
+                                     {"status", teleop::ToString(r.status)},
+                                     {"iterations", r.iterations},
+                                     {"qp_iterations", r.qp_iterations},
+                                     {"cpu_ms", r.cpu_ms},
+                                     {"speed_mps", p.x0[vehicle::kSpeed]}}
+                          .dump()
+                   << '\n';
+      if (rep == 0) out.u0.push_back({r.steer_rate_radps, r.accel_mps2});
       ++st.solves;
       st.total_iterations += r.iterations;
+      qp_iterations += r.qp_iterations;
       ++st.status_counts[static_cast<int>(r.status)];
       st.solve_ms.push_back(r.wall_ms);
       cpu.solve_ms.push_back(r.cpu_ms);
@@ -115,32 +135,88 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   nlohmann::json status;
   for (int s = 0; s < static_cast<int>(st.status_counts.size()); ++s)
     status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
-  const nlohmann::json out = {{"problems", o.problems},
-                              {"hessian", o.hessian},
-                              {"kkt", riccati ? "riccati" : "mumps"},
-                              {"kkt_riccati_factorizations", kkt.riccati_factorizations},
-                              {"kkt_riccati_not_positive_definite", kkt.riccati_not_positive_definite},
-                              {"kkt_general_factorizations", kkt.general_factorizations},
-                              {"ipopt_options", o.ipopt_options},
-                              {"deadline_ms", o.deadline_ms},
-                              {"solves", st.solves},
-                              {"mean_ms", st.MeanMs()},
-                              {"p50_ms", st.PercentileMs(50)},
-                              {"p99_ms", st.PercentileMs(99)},
-                              {"max_ms", st.MaxMs()},
-                              {"cpu_mean_ms", cpu.MeanMs()},
-                              {"cpu_p50_ms", cpu.PercentileMs(50)},
-                              {"cpu_p99_ms", cpu.PercentileMs(99)},
-                              {"cpu_max_ms", cpu.MaxMs()},
-                              {"max_warm_ms", max_warm(st.solve_ms)},
-                              {"cpu_max_warm_ms", max_warm(cpu.solve_ms)},
-                              {"first_ms", st.solve_ms.front()},
-                              {"mean_iterations", st.MeanIterations()},
-                              {"max_iterations", max_it},
-                              {"failures", st.failures},
-                              {"status", status},
-                              {"mean_eval_ms", eval_ms / st.solves},
-                              {"mean_kkt_cpu_ms", kkt_ms / st.solves}};
+  out.json = {{"solver", solver_name},
+              {"hessian", solver == teleop::NmpcSolver::kRti ? "gauss-newton + ellipse GGN" : o.hessian},
+              {"kkt", riccati ? "riccati" : "mumps"},
+              {"kkt_riccati_factorizations", kkt.riccati_factorizations},
+              {"kkt_riccati_not_positive_definite", kkt.riccati_not_positive_definite},
+              {"kkt_general_factorizations", kkt.general_factorizations},
+              {"solves", st.solves},
+              {"mean_ms", st.MeanMs()},
+              {"p50_ms", st.PercentileMs(50)},
+              {"p99_ms", st.PercentileMs(99)},
+              {"max_ms", st.MaxMs()},
+              {"cpu_mean_ms", cpu.MeanMs()},
+              {"cpu_p50_ms", cpu.PercentileMs(50)},
+              {"cpu_p99_ms", cpu.PercentileMs(99)},
+              {"cpu_max_ms", cpu.MaxMs()},
+              {"max_warm_ms", max_warm(st.solve_ms)},
+              {"cpu_max_warm_ms", max_warm(cpu.solve_ms)},
+              {"first_ms", st.solve_ms.front()},
+              {"cpu_first_ms", cpu.solve_ms.front()},
+              {"mean_iterations", st.MeanIterations()},
+              {"max_iterations", max_it},
+              {"mean_qp_iterations", static_cast<double>(qp_iterations) / st.solves},
+              {"failures", st.failures},
+              {"status", status},
+              {"mean_eval_ms", eval_ms / st.solves},
+              {"mean_kkt_cpu_ms", kkt_ms / st.solves}};
+  return out;
+}
+
+void RunBenchNmpc(const BenchNmpcOptions& o) {
+  if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
+  if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
+  const std::vector<teleop::NmpcSolver> solvers = ParseSolvers(o.solver);
+  const std::vector<teleop::NmpcProblem> problems = teleop::ReadNmpcProblems(o.problems);
+  if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
+  teleop::NmpcConfig cfg;
+  cfg.hessian = ParseHessian(o.hessian);
+  cfg.kkt = ParseKkt(o.kkt);
+  cfg.deadline_ms = o.deadline_ms;
+  for (const std::string& line : o.ipopt_options) cfg.ipopt_extra_options += line + "\n";
+  std::ofstream per_solve;
+  if (!o.per_solve.empty()) {
+    per_solve.open(o.per_solve);
+    if (!per_solve) throw InputError(o.per_solve, "", "cannot write --per-solve file");
+  }
+  std::vector<Replay> replays;
+  for (const teleop::NmpcSolver s : solvers)
+    replays.push_back(ReplayProblems(o, cfg, s, problems, &per_solve));
+  nlohmann::json out;
+  if (replays.size() == 1) {
+    out = replays[0].json;  // one solver: its figures at the top level, as before --solver
+  } else {
+    for (const Replay& r : replays) out["solvers"][r.json["solver"].get<std::string>()] = r.json;
+    // Ratios first solver / each other one, and how far apart their applied inputs u_0 are
+    // on the same problems (each replay warm-starts from its own previous solutions).
+    const Replay& a = replays[0];
+    for (std::size_t i = 1; i < replays.size(); ++i) {
+      const Replay& b = replays[i];
+      nlohmann::json ratio;
+      for (const char* key : {"mean_ms", "p50_ms", "p99_ms", "max_warm_ms", "first_ms", "cpu_mean_ms",
+                              "cpu_p50_ms", "cpu_p99_ms", "cpu_max_warm_ms", "cpu_first_ms"}) {
+        const double den = b.json[key].get<double>();
+        ratio[key] = den > 0 ? a.json[key].get<double>() / den : 0.0;
+      }
+      double max_dd = 0, max_a = 0, sum_dd = 0;
+      for (std::size_t p = 0; p < a.u0.size(); ++p) {
+        const double dd = std::abs(a.u0[p][0] - b.u0[p][0]);
+        max_dd = std::max(max_dd, dd);
+        sum_dd += dd;
+        max_a = std::max(max_a, std::abs(a.u0[p][1] - b.u0[p][1]));
+      }
+      const std::string name =
+          a.json["solver"].get<std::string>() + "_over_" + b.json["solver"].get<std::string>();
+      out["ratio_" + name] = ratio;
+      out["u0_difference_" + name] = {{"steer_rate_max_radps", max_dd},
+                                      {"steer_rate_mean_radps", sum_dd / static_cast<double>(a.u0.size())},
+                                      {"accel_max_mps2", max_a}};
+    }
+  }
+  out["problems"] = o.problems;
+  out["ipopt_options"] = o.ipopt_options;
+  out["deadline_ms"] = o.deadline_ms;
   std::printf("%s\n", out.dump(2).c_str());
 }
 
@@ -167,6 +243,9 @@ void AddBenchCommand(CLI::App& app) {
   nmpc->add_option("--kkt", o->kkt,
                    "KKT solver inside Ipopt: riccati (default; stage-wise, needs Ipopt 3.11.9) "
                    "or mumps (Ipopt's own sparse path)");
+  nmpc->add_option("--solver", o->solver,
+                   "NMPC solver(s), comma-separated: ipopt (default), rti, or ipopt,rti to replay the same "
+                   "problems through both and print both distributions and their ratio");
   nmpc->add_option("--deadline-ms", o->deadline_ms, "wall-clock stop per solve [ms], 0 = none (default)");
   nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");
   nmpc->add_option("--ipopt-option", o->ipopt_options,

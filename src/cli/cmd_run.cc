@@ -29,6 +29,7 @@ struct RunArgs {
   std::string record_nmpc;
   std::string srpt_cost_scaling;  // empty: the scenario's
   std::string srpt_kkt_solver;    // empty: the scenario's
+  std::string srpt_solver;        // empty: the scenario's
   std::string longitudinal;       // empty: the scenario's operator.longitudinal
   double srpt_horizon_s = -1;     // < 0: the scenario's
   double srpt_decel = -1;         // < 0: the scenario's srpt.decel_max_per_mu
@@ -71,6 +72,7 @@ void Run(const RunArgs& a) {
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
   OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
+  OverrideEnum(a.srpt_solver, kNmpcSolverNames, "--srpt-solver", &sc.srpt_solver);
   OverrideEnum(a.longitudinal, kLongitudinalNames, "--operator-longitudinal", &sc.longitudinal.law);
   if (a.srpt_decel != -1) {
     if (!(a.srpt_decel >= 0.5 && a.srpt_decel <= 12.0))
@@ -203,6 +205,10 @@ void AddRunCommand(CLI::App& app) {
                   "srpt: who solves Ipopt's KKT systems, riccati (stage-wise, default) or mumps "
                   "(Ipopt's own sparse path, same iterations, ~2.4x slower); overrides the scenario's "
                   "srpt.kkt_solver (docs/nmpc.md)");
+  run->add_option(
+      "--srpt-solver", args->srpt_solver,
+      "srpt: who solves the NMPC, ipopt (default) or rti (one Gauss-Newton SQP step per update "
+      "on a stage-structured interior-point QP); overrides the scenario's srpt.solver (docs/nmpc.md)");
   run->add_option("--srpt-horizon-s", args->srpt_horizon_s,
                   "srpt: NMPC horizon [s], a multiple of 0.02 s; overrides the scenario's srpt.horizon_s "
                   "(the pose selector looks ahead by the same horizon)");

@@ -62,6 +62,7 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
   nc.num_intervals = static_cast<int>(std::lround(sc.srpt_horizon_s / teleop::kNmpcPeriodS));
   nc.stage_cost_times_dt = sc.srpt_cost_scaling == CostScaling::kAcados;
   nc.kkt = sc.srpt_kkt_solver;
+  nc.solver = sc.srpt_solver;
   nc.steer_rate_max_deg_s = vp.steer_rate_max_deg_s;
   nc.steer_max_deg = vp.steer_max_deg;
   nc.decel_max_per_mu = sc.srpt_decel_max_per_mu;

@@ -192,7 +192,8 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                {"commands_received", r.commands_received}};
   if (r.nmpc) {
     const auto& n = *r.nmpc;
-    j["nmpc"] = {{"cost_scaling", ChoiceName(kCostScalingNames, r.nmpc_cost_scaling)},
+    j["nmpc"] = {{"solver", ChoiceName(kNmpcSolverNames, r.nmpc_solver)},
+                 {"cost_scaling", ChoiceName(kCostScalingNames, r.nmpc_cost_scaling)},
                  {"kkt_solver", r.nmpc_kkt_solver},
                  {"solves", n.solves},
                  {"mean_ms", Round(n.MeanMs(), 3)},
@@ -273,9 +274,10 @@ std::string SummaryMarkdown(const World& world, const std::vector<RunResult>& ru
     const auto& n = *r.nmpc;
     std::snprintf(buf, sizeof buf, "%.2f / %.2f / %.2f / %.2f", n.MeanMs(), n.PercentileMs(50),
                   n.PercentileMs(99), n.MaxMs());
-    md << "\nNMPC (" << ModeName(r.mode) << ", cost " << ChoiceName(kCostScalingNames, r.nmpc_cost_scaling)
-       << "): " << n.solves << " solves, mean/p50/p99/max " << buf << " ms, failures " << n.failures
-       << ", fallbacks " << n.fallbacks << "\n";
+    md << "\nNMPC (" << ModeName(r.mode) << ", " << ChoiceName(kNmpcSolverNames, r.nmpc_solver) << ", cost "
+       << ChoiceName(kCostScalingNames, r.nmpc_cost_scaling) << "): " << n.solves
+       << " solves, mean/p50/p99/max " << buf << " ms, failures " << n.failures << ", fallbacks "
+       << n.fallbacks << "\n";
   }
   return md.str();
 }

@@ -497,13 +497,14 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (root.Has("srpt")) {
     const YamlReader sr = root.Child("srpt");
-    sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling", "kkt_solver", "decel_max_per_mu"});
+    sr.AllowOnly({"horizon_s", "pose_timeout_s", "cost_scaling", "kkt_solver", "decel_max_per_mu", "solver"});
     sc.srpt_horizon_s = sr.Number("horizon_s", 1.0);
     if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty())
       sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
     sc.srpt_cost_scaling = sr.Choose("cost_scaling", kCostScalingNames, CostScaling::kSum);
     sc.srpt_kkt_solver = sr.Choose("kkt_solver", kKktSolverNames, KktSolver::kRiccati);
+    sc.srpt_solver = sr.Choose("solver", kNmpcSolverNames, NmpcSolverKind::kIpopt);
     sc.srpt_decel_max_per_mu = sr.InRange("decel_max_per_mu", 0.5, 12.0, 4.0);
   }
   if (root.Has("end")) {

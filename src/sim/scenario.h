@@ -144,6 +144,9 @@ struct Scenario {
   // Who solves Ipopt's KKT systems (teleop::NmpcKkt = KktSolver): "riccati" (stage-wise, the default;
   // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
   KktSolver srpt_kkt_solver = KktSolver::kRiccati;
+  // Who solves the NMPC (teleop::NmpcSolver): "ipopt" (the default) or "rti", one Gauss-Newton SQP
+  // step per update (docs/nmpc.md, "Real-time iteration solver"); srpt.solver.
+  NmpcSolverKind srpt_solver = NmpcSolverKind::kIpopt;
   // The NMPC's deceleration bound a_min = -decel_max_per_mu * mu_cons (paper: 4, i.e.
   // a in [-4 mu, mu] m/s^2); srpt.decel_max_per_mu.
   double srpt_decel_max_per_mu = 4.0;

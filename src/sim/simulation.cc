@@ -142,6 +142,7 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     res.nmpc = nmpc->stats;
     res.nmpc_cost_scaling = sc.srpt_cost_scaling;
     res.nmpc_kkt_solver = nmpc->kkt_solver;
+    res.nmpc_solver = sc.srpt_solver;
   }
   res.wall_s = Seconds(Clock::now() - wall_start);
   res.time.other_s = std::max(0.0, res.wall_s - res.time.start_s - res.time.plant_s - res.time.sumo_s -

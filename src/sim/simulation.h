@@ -83,9 +83,10 @@ struct RunResult {
   SafetyMetrics safety;  // from the trajectory and events (src/sim/safety.h)
   std::optional<teleop::NmpcStats> nmpc;
   CostScaling nmpc_cost_scaling = CostScaling::kSum;  // srpt: Scenario::srpt_cost_scaling
-  std::string nmpc_kkt_solver;           // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
-  std::vector<TrafficSnapshot> traffic;  // a few instants, for the overlays
-  std::vector<ViewSample> views;         // run --video only (RunOptions::record_views)
+  std::string nmpc_kkt_solver;  // srpt: "riccati" or "mumps", the path that ran (docs/nmpc.md)
+  NmpcSolverKind nmpc_solver = NmpcSolverKind::kIpopt;  // srpt: Scenario::srpt_solver
+  std::vector<TrafficSnapshot> traffic;                 // a few instants, for the overlays
+  std::vector<ViewSample> views;                        // run --video only (RunOptions::record_views)
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;
   int sumo_warnings = 0;  // SUMO's warnings in this run's session (its messages: OUT/sumo.log)

@@ -392,6 +392,11 @@ TEST_F(CliErrors, UnknownSrptKktSolver) {
   ExpectOneLineError(r, {"--srpt-kkt-solver", "'ma27' is not one of: riccati, mumps"});
 }
 
+TEST_F(CliErrors, UnknownSrptSolver) {
+  const auto r = RunScenario(base_, "--srpt-solver acados");
+  ExpectOneLineError(r, {"--srpt-solver", "'acados' is not one of: ipopt, rti"});
+}
+
 TEST_F(CliErrors, MissingScenarioOption) {
   const auto r = RunCli("run --mode nodelay --no-images -q");
   ExpectOneLineError(r, {"--scenario", "required"});

@@ -54,6 +54,7 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
   EXPECT_EQ(sc.srpt_cost_scaling, CostScaling::kSum);  // eq. (cost0) as written (docs/nmpc.md)
   EXPECT_EQ(sc.srpt_kkt_solver, KktSolver::kRiccati);
+  EXPECT_EQ(sc.srpt_solver, NmpcSolverKind::kIpopt);  // Ipopt stays the default
 }
 
 TEST(Scenario, ControllerModelIsTableIUnlessTheScenarioNamesAFile) {
@@ -128,6 +129,7 @@ TEST(Scenario, RejectsBadInputNamingTheField) {
   ExpectError(Base() + "srpt: {cost_scaling: scaled}\n",
               "srpt.cost_scaling: 'scaled' is not one of: sum, acados");
   ExpectError(Base() + "srpt: {kkt_solver: ma27}\n", "srpt.kkt_solver: 'ma27' is not one of: riccati, mumps");
+  ExpectError(Base() + "srpt: {solver: acados}\n", "srpt.solver: 'acados' is not one of: ipopt, rti");
   ExpectError(Base() + "sumo2: 1\n", "sumo2");
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
 }
