@@ -69,7 +69,8 @@ class NmpcRtiSolver {
   // The QP's solution as an NLP step (layout of w) and its multipliers into `point`.
   void ScatterStep(const Ipm::Solution& sol, double* step) const;
 
-  const Ipm::Options& ipm_options() const { return opts_; }
+  // The QP solver's settings (tests tighten its tolerances).
+  Ipm::Options& ipm_options() { return opts_; }
 
  private:
   void GatherMultipliers(const NmpcWarmStart& point, Ipm::Multipliers* m) const;

@@ -20,8 +20,13 @@ namespace teleopsim::teleop {
 
 template <int NX, int NW>
 bool StageRiccati<NX, NW>::Block::Compute(const MatX& M) {
-  const MatX off = M - MatX(M.diagonal().asDiagonal());
-  diagonal = off.isZero(0.0);
+  diagonal = true;
+  for (int j = 0; j < NX && diagonal; ++j)
+    for (int i = 0; i < NX; ++i)
+      if (i != j && M(i, j) != 0.0) {
+        diagonal = false;
+        break;
+      }
   if (diagonal) {
     const double big = M.diagonal().cwiseAbs().maxCoeff();
     if (!(big > 0.0) || M.diagonal().cwiseAbs().minCoeff() <= 1e-14 * big) return false;
@@ -31,6 +36,28 @@ bool StageRiccati<NX, NW>::Block::Compute(const MatX& M) {
   lu.compute(M);
   return lu.isInvertible();
 }
+
+namespace {
+
+// X <- (L L')^-1 X for the lower Cholesky factor stored in the lower triangle of LL.
+template <class M, class X>
+void CholeskySolveInPlace(const M& LL, X* x) {
+  const int n = static_cast<int>(LL.rows());
+  for (int c = 0; c < x->cols(); ++c) {
+    for (int i = 0; i < n; ++i) {
+      double v = (*x)(i, c);
+      for (int j = 0; j < i; ++j) v -= LL(i, j) * (*x)(j, c);
+      (*x)(i, c) = v / LL(i, i);
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      double v = (*x)(i, c);
+      for (int j = i + 1; j < n; ++j) v -= LL(j, i) * (*x)(j, c);
+      (*x)(i, c) = v / LL(i, i);
+    }
+  }
+}
+
+}  // namespace
 
 template <int NX, int NW>
 bool StageRiccati<NX, NW>::Factorize(const System& s) {
@@ -59,18 +86,21 @@ bool StageRiccati<NX, NW>::Factorize(const System& s) {
     const MatX Q = H.template topLeftCorner<NX, NX>();
     const MatWX S = H.template bottomLeftCorner<NW, NX>();
     const MatW R = H.template bottomRightCorner<NW, NW>();
-    const MatX PA = P * A_[k];
-    const MatXW PB = P * B_[k];
-    MatW Rt = R + B_[k].transpose() * PB;
+    // Fixed-size blocks: coefficient-based products (lazyProduct) and substitution loops,
+    // not Eigen's blocked GEMM / TRSM kernels, whose packing dominates at these sizes.
+    const MatX PA = P.lazyProduct(A_[k]);
+    const MatXW PB = P.lazyProduct(B_[k]);
+    MatW Rt = R + B_[k].transpose().lazyProduct(PB);
     Rt = 0.5 * (Rt + Rt.transpose()).eval();
     rt_llt_[k].compute(Rt);
     if (rt_llt_[k].info() != Eigen::Success) return false;
     // LLT accepts tiny positive pivots; a pivot below this relative size is a singular block.
     const double scale = std::max(1.0, Rt.diagonal().cwiseAbs().maxCoeff());
     if (rt_llt_[k].matrixLLT().diagonal().minCoeff() <= 1e-10 * std::sqrt(scale)) return false;
-    Mt_[k] = S + B_[k].transpose() * PA;
-    K_[k] = rt_llt_[k].solve(Mt_[k]);
-    P = Q + A_[k].transpose() * PA - Mt_[k].transpose() * K_[k];
+    Mt_[k] = S + B_[k].transpose().lazyProduct(PA);
+    K_[k] = Mt_[k];
+    CholeskySolveInPlace(rt_llt_[k].matrixLLT(), &K_[k]);
+    P = Q + A_[k].transpose().lazyProduct(PA) - Mt_[k].transpose().lazyProduct(K_[k]);
     P = 0.5 * (P + P.transpose()).eval();
     if (!P.allFinite()) return false;
     P_[k] = P;
@@ -86,19 +116,20 @@ void StageRiccati<NX, NW>::Solve(const double* r, const double* b, double* z, do
   for (int k = 0; k < N; ++k) c_[k] = f_[k].Solve(VecX(MapX(b + (k + 1) * NX)));
   p_[N] = MapX(r + N * kNz);
   for (int k = N - 1; k >= 0; --k) {
-    const VecX q = p_[k + 1] - P_[k + 1] * c_[k];
-    kff_[k] = rt_llt_[k].solve(VecW(MapW(r + k * kNz + NX) + B_[k].transpose() * q));
-    p_[k] = MapX(r + k * kNz) + A_[k].transpose() * q - Mt_[k].transpose() * kff_[k];
+    const VecX q = p_[k + 1] - P_[k + 1].lazyProduct(c_[k]);
+    kff_[k] = MapW(r + k * kNz + NX) + B_[k].transpose().lazyProduct(q);
+    CholeskySolveInPlace(rt_llt_[k].matrixLLT(), &kff_[k]);
+    p_[k] = MapX(r + k * kNz) + A_[k].transpose().lazyProduct(q) - Mt_[k].transpose().lazyProduct(kff_[k]);
   }
   x_[0] = c0_.Solve(VecX(MapX(b)));
   for (int k = 0; k < N; ++k) {
-    w_[k] = kff_[k] - K_[k] * x_[k];
-    x_[k + 1] = A_[k] * x_[k] + B_[k] * w_[k] + c_[k];
+    w_[k] = kff_[k] - K_[k].lazyProduct(x_[k]);
+    x_[k + 1] = A_[k].lazyProduct(x_[k]) + B_[k].lazyProduct(w_[k]) + c_[k];
   }
   for (int k = 0; k <= N; ++k) {
     Eigen::Map<VecX>(z + k * kNz) = x_[k];
     if (k < N) Eigen::Map<VecW>(z + k * kNz + NX) = w_[k];
-    const VecX pi = p_[k] - P_[k] * x_[k];
+    const VecX pi = p_[k] - P_[k].lazyProduct(x_[k]);
     // y_k = F_k^-T pi_k (C0^-T for k = 0); F of row block k is F[k - 1].
     Eigen::Map<VecX>(y + k * NX) = k == 0 ? c0_.SolveTransposed(pi) : f_[k - 1].SolveTransposed(pi);
   }

@@ -49,23 +49,24 @@ void StageQpIpm<NX, NW, NG>::Residuals(const Qp& qp, const Solution& s) {
   for (int k = 0; k < N; ++k) {
     const VecZ& z = s.z[k];
     const Ineq& in = in_[k];
-    VecZ r = qp.H[k] * z + qp.q[k];
+    VecZ r = qp.H[k].lazyProduct(z) + qp.q[k];
     r -= in.ml.cwiseProduct(in.ll);
     r += in.mu.cwiseProduct(in.lu);
-    r += qp.D[k].transpose() * in.mg.cwiseProduct(in.lg);
-    r.template head<NX>() += s.y[k] - qp.A[k].transpose() * s.y[k + 1];
-    r.template tail<NW>() -= qp.B[k].transpose() * s.y[k + 1];
+    r += qp.D[k].transpose().lazyProduct(in.mg.cwiseProduct(in.lg));
+    r.template head<NX>() += s.y[k] - qp.A[k].transpose().lazyProduct(s.y[k + 1]);
+    r.template tail<NW>() -= qp.B[k].transpose().lazyProduct(s.y[k + 1]);
     rd_[k] = r;
     ri_l_[k] = in.ml.cwiseProduct(z - qp.lb[k] - in.tl);
     ri_u_[k] = in.mu.cwiseProduct(qp.ub[k] - z - in.tu);
-    ri_g_[k] = in.mg.cwiseProduct(qp.d[k] - qp.D[k] * z - in.tg);
+    ri_g_[k] = in.mg.cwiseProduct(qp.d[k] - qp.D[k].lazyProduct(z) - in.tg);
     const VecX xn = k + 1 < N ? VecX(s.z[k + 1].template head<NX>()) : s.xN;
-    re_[k + 1] = xn - qp.A[k] * z.template head<NX>() - qp.B[k] * z.template tail<NW>() - qp.c[k];
+    re_[k + 1] = xn - qp.A[k].lazyProduct(z.template head<NX>()) -
+                 qp.B[k].lazyProduct(z.template tail<NW>()) - qp.c[k];
   }
   const VecX x0 = N > 0 ? VecX(s.z[0].template head<NX>()) : s.xN;
   re_[0] = x0 - qp.x0;
   const auto mlN = inN_.ml.template head<NX>(), muN = inN_.mu.template head<NX>();
-  rdN_ = qp.HN * s.xN + qp.qN + s.y[N] - mlN.cwiseProduct(inN_.ll.template head<NX>()) +
+  rdN_ = qp.HN.lazyProduct(s.xN) + qp.qN + s.y[N] - mlN.cwiseProduct(inN_.ll.template head<NX>()) +
          muN.cwiseProduct(inN_.lu.template head<NX>());
   ri_lN_ = mlN.cwiseProduct(s.xN - qp.lbN - inN_.tl.template head<NX>());
   ri_uN_ = muN.cwiseProduct(qp.ubN - s.xN - inN_.tu.template head<NX>());
@@ -80,10 +81,8 @@ bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp) {
     H.diagonal() +=
         in.ml.cwiseProduct(in.ll).cwiseQuotient(in.tl) + in.mu.cwiseProduct(in.lu).cwiseQuotient(in.tu);
     const VecG wg = in.mg.cwiseProduct(in.lg).cwiseQuotient(in.tg);
-    H.noalias() += qp.D[k].transpose() * wg.asDiagonal() * qp.D[k];
+    H += qp.D[k].transpose().lazyProduct(wg.asDiagonal() * qp.D[k]);
     sys_.H[k] = H;
-    sys_.G[k] = -qp.A[k];
-    sys_.L[k] = -qp.B[k];
   }
   MatX HN = qp.HN;
   HN.diagonal() += (inN_.ml.cwiseProduct(inN_.ll).cwiseQuotient(inN_.tl) +
@@ -102,7 +101,8 @@ void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc
     VecZ r = -rd_[k];
     r -= in.ml.cwiseProduct(c.tl + in.ll.cwiseProduct(ri_l_[k])).cwiseQuotient(in.tl);
     r += in.mu.cwiseProduct(c.tu + in.lu.cwiseProduct(ri_u_[k])).cwiseQuotient(in.tu);
-    r += qp.D[k].transpose() * in.mg.cwiseProduct(c.tg + in.lg.cwiseProduct(ri_g_[k])).cwiseQuotient(in.tg);
+    r += qp.D[k].transpose().lazyProduct(
+        VecG(in.mg.cwiseProduct(c.tg + in.lg.cwiseProduct(ri_g_[k])).cwiseQuotient(in.tg)));
     Eigen::Map<VecZ>{&rhs_r_[k * kNz]} = r;
   }
   {
@@ -124,7 +124,7 @@ void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc
     st->dz[k] = dz;
     d.tl = in.ml.cwiseProduct(dz + ri_l_[k]);
     d.tu = in.mu.cwiseProduct(-dz + ri_u_[k]);
-    d.tg = in.mg.cwiseProduct(-qp.D[k] * dz + ri_g_[k]);
+    d.tg = in.mg.cwiseProduct(ri_g_[k] - qp.D[k].lazyProduct(dz));
     d.ll = -in.ml.cwiseProduct(c.tl + in.ll.cwiseProduct(d.tl)).cwiseQuotient(in.tl);
     d.lu = -in.mu.cwiseProduct(c.tu + in.lu.cwiseProduct(d.tu)).cwiseQuotient(in.tu);
     d.lg = -in.mg.cwiseProduct(c.tg + in.lg.cwiseProduct(d.tg)).cwiseQuotient(in.tg);
@@ -185,6 +185,10 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     st->dz.resize(N);
     st->dy.resize(N + 1);
     st->d.resize(N);
+  }
+  for (int k = 0; k < N; ++k) {  // the dynamics rows stay the same through the iterations
+    sys_.G[k] = -qp.A[k];
+    sys_.L[k] = -qp.B[k];
   }
   s->z.assign(N, VecZ::Zero());
   s->xN.setZero();

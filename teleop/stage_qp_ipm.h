@@ -29,7 +29,8 @@
 //   sigma = (mu_aff / mu)^3 (Mehrotra), one common step length alpha <= 0.995 of the
 //   distance to the boundary. Two Riccati back-solves per factorisation.
 // Convergence: ||r_d||_inf <= tol_stationarity, ||r_e||_inf, ||r_i||_inf <= tol_feasibility,
-//   mu = t' l / m <= tol_complementarity.
+//   max_i t_i l_i <= tol_complementarity (the largest product, not the mean mu = t' l / m:
+//   a mean let one inequality end far from complementary, 1e-2 off in a steer rate).
 #include <Eigen/Core>
 #include <vector>
 
@@ -78,16 +79,20 @@ class StageQpIpm {
   };
 
   struct Options {
+    // Stopping test (absolute; the NMPC's variables are O(1), its multipliers up to ~1e3):
+    // measured on the paper track's recorded problems, 1e-6 / 1e-7 / 1e-6 takes 3 warm
+    // iterations instead of 4 at 1e-7 / 1e-8 / 1e-8 with the same applied inputs to 1e-9
+    // (docs/nmpc.md, "Real-time iteration solver").
     int max_iter = 50;
-    double tol_stationarity = 1e-7;
-    double tol_feasibility = 1e-8;
-    double tol_complementarity = 1e-8;
+    double tol_stationarity = 1e-6;
+    double tol_feasibility = 1e-7;
+    double tol_complementarity = 1e-6;  // on the largest single product t_i l_i
     double fraction_to_boundary = 0.995;
     // Warm start: slacks t_i = max(a_i' z + b_i, warm_min_slack), multipliers
-    // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: t_i = max(a_i' z + b_i, 1),
-    // l_i = 1.
-    double warm_min_slack = 1e-3;
-    double warm_min_complementarity = 1e-4;
+    // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: Mehrotra's starting-point
+    // heuristic from t = l = 1 (see Solve).
+    double warm_min_slack = 1e-4;
+    double warm_min_complementarity = 1e-6;
   };
 
   enum class Status { kConverged, kIterationLimit, kFactorizationFailed, kNonFinite };

@@ -69,8 +69,8 @@ testing_qp::DenseQp DenseSqpQp(const DenseNlp& nlp, const Eigen::VectorXd& w) {
 // One RTI step (cold QP, one SQP step) from a perturbed rollout (non-zero defects, a
 // non-trivial linearisation) equals the dense SQP step: on the active set where the RTI's
 // step ends, the dense KKT solve is feasible with non-negative multipliers (so it is the
-// QP's optimum) and within 1e-6 of the RTI's step (scaled NLP variables; the IPM stops at
-// complementarity 1e-8). Two problems: a 1 m lateral target at 20 km/h (steer-rate bound
+// QP's optimum) and within 1e-6 of the RTI's step (scaled NLP variables; the IPM is run to
+// complementarity 1e-10 here). Two problems: a 1 m lateral target at 20 km/h (steer-rate bound
 // active) and a low-friction one (mu_cons 0.25) where the linearised ellipse binds.
 TEST(NmpcRti, OneStepEqualsTheDenseSqpStep) {
   const NmpcProblem problems[] = {Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56),
@@ -86,6 +86,12 @@ TEST(NmpcRti, OneStepEqualsTheDenseSqpStep) {
     for (int k = 0; k < ly.N; ++k)
       for (int a = 0; a < NmpcLayout::kAxles; ++a) w[ly.S(k, a)] = 0.01;
     NmpcRtiSolver rti(&nlp.ocp());
+    // Tight QP tolerances: at the defaults (largest t_i l_i <= 1e-6, chosen for speed) an
+    // almost-active steer-rate bound late in the horizon (slack 1e-4, multiplier 1e-2) moves
+    // that input by ~7e-3 rad/s from the QP's exact optimum; u_0 is unaffected (docs/nmpc.md).
+    rti.ipm_options().tol_complementarity = 1e-10;
+    rti.ipm_options().tol_stationarity = 1e-9;
+    rti.ipm_options().tol_feasibility = 1e-10;
     NmpcWarmStart point = NmpcWarmStart::Zeros(ly);
     point.primal.assign(w.data(), w.data() + w.size());
     const NmpcRtiRun run = rti.Solve(&point, /*warm=*/false, /*max_steps=*/1);

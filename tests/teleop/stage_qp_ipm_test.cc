@@ -119,18 +119,29 @@ Eigen::VectorXd Stack(const Ipm::Solution& s) {
   return z;
 }
 
+// Tolerances of these tests: every product t_i l_i <= 1e-10, stationarity 1e-9 (the NMPC's
+// defaults, 1e-6 on the products, leave an almost-active bound up to ~1e-2 off on these
+// random QPs, whose curvature is O(1): a multiplier of 1e-2 at a slack of 1e-4 passes).
+Ipm::Options Tight() {
+  Ipm::Options o;
+  o.tol_complementarity = 1e-10;
+  o.tol_stationarity = 1e-9;
+  o.tol_feasibility = 1e-10;
+  return o;
+}
+
 // The IPM's solution is the dense QP's: the active set it ends on, solved densely as
 // equalities, gives a feasible point with non-negative multipliers (so the optimum of this
-// convex QP), equal to the IPM's within 1e-6 (the IPM stops at complementarity 1e-8 and
-// stationarity 1e-7, which moves the solution by ~1e-7 on this conditioning; 1e-6 leaves a
-// factor 10). Seeds 1-5, N = 6; at least 10 inequalities active in each.
+// convex QP), equal to the IPM's within 1e-6 (at the tight tolerances above the solution
+// is ~1e-9 from the optimum; 1e-6 leaves room for the conditioning). Seeds 1-5, N = 6; at
+// least 10 inequalities active in each.
 TEST(StageQpIpm, SolvesARandomStageQpWithActiveBoundsLikeADenseKktSolve) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     std::mt19937 rng(seed);
     const Ipm::Qp qp = RandomQp(6, rng);
     Ipm ipm;
     Ipm::Solution sol;
-    ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &sol), Ipm::Status::kConverged) << "seed " << seed;
+    ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &sol), Ipm::Status::kConverged) << "seed " << seed;
     EXPECT_LT(sol.iterations, 30) << "seed " << seed;
     const testing_qp::DenseQp dense = Dense(qp);
     const Eigen::VectorXd z = Stack(sol);
@@ -150,8 +161,8 @@ TEST(StageQpIpm, WarmStartFromTheSolutionsMultipliersTakesFewerIterations) {
   const Ipm::Qp qp = RandomQp(6, rng);
   Ipm ipm;
   Ipm::Solution cold, warm;
-  ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &cold), Ipm::Status::kConverged);
-  ASSERT_EQ(ipm.Solve(qp, &cold.lam, Ipm::Options{}, &warm), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &cold), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, &cold.lam, Tight(), &warm), Ipm::Status::kConverged);
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_LE((Stack(warm) - Stack(cold)).cwiseAbs().maxCoeff(), 1e-6);
 }
@@ -169,7 +180,7 @@ TEST(StageQpIpm, WithoutInequalitiesOneNewtonStepSolves) {
   qp.ubN.setConstant(Ipm::kNoBound);
   Ipm ipm;
   Ipm::Solution sol;
-  ASSERT_EQ(ipm.Solve(qp, nullptr, Ipm::Options{}, &sol), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &sol), Ipm::Status::kConverged);
   EXPECT_EQ(sol.iterations, 1);
   const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(Dense(qp), {});
   EXPECT_LE((Stack(sol) - ref.d).cwiseAbs().maxCoeff(), 1e-9);
