@@ -72,6 +72,20 @@ runs:
     measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.092, overall: 0.0596}
     max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
     min_speed_ratio: {A: 0.9993, B: 0.9991, C: 0.9997, D: 1.0007, E: 0.9898, F: 1.0005}
+  - key: paper_srpt_rti
+    scenario: scenarios/paper_track.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    srpt_solver: rti
+    check_rms: true
+    reason: >
+      docs/nmpc.md "Real-time iteration solver": srpt with the RTI solver (one Gauss-Newton
+      SQP step per update) completes every section under bounds, per section within 1 mm of
+      Ipopt's paper_srpt.
+    outcome: finished
+    measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.0921, overall: 0.0596}
+    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.126, overall: 0.085}
   - key: paper_srpt_acados
     scenario: scenarios/paper_track.yaml
     mode: srpt

@@ -52,6 +52,22 @@ void ExpectSrptFinishedCleanly(const std::string& key, int max_failures = 0) {
   ExpectUnderBounds(key);
 }
 
+// Issue 16: srpt with the real-time-iteration solver (srpt.solver: rti, one Gauss-Newton SQP
+// step per 20 ms update, docs/nmpc.md "Real-time iteration solver") drives the paper track
+// like Ipopt: finished cleanly (no failed update) and, per section, the RMS lateral deviation
+// within 1 mm of Ipopt's run. Measured (seed 1): equal to the digest's 0.1 mm resolution in
+// A-E, +0.1 mm in F (0.0921 against 0.0920 m); 1 mm leaves room for rounding and is half of
+// the issue's 2 mm target.
+TEST(PaperTrackSrpt, RealTimeIterationTracksLikeIpoptPerSection) {
+  ExpectSrptFinishedCleanly("paper_srpt_rti");
+  const RunDigest& ipopt = GetRun(B(), "paper_srpt");
+  const RunDigest& rti = GetRun(B(), "paper_srpt_rti");
+  ASSERT_EQ(rti.sections.size(), ipopt.sections.size());
+  for (std::size_t i = 0; i < rti.sections.size(); ++i)
+    EXPECT_NEAR(rti.sections[i].rms_m, ipopt.sections[i].rms_m, 0.001) << "section " << rti.sections[i].id;
+  EXPECT_NEAR(rti.overall_rms_m, ipopt.overall_rms_m, 0.001);
+}
+
 TEST(PaperTrackNoDelay, CompletesEverySectionWithoutCollisionUnderBounds) {
   const RunDigest& d = GetRun(B(), "paper_nodelay");
   EXPECT_EQ(d.outcome, "finished");

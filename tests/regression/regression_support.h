@@ -54,6 +54,7 @@ struct RunSpec {
   std::optional<double> srpt_horizon_s;          // overrides the scenario's srpt.horizon_s
   std::optional<std::string> longitudinal;       // overrides the scenario's operator.longitudinal
   std::optional<double> srpt_decel_max_per_mu;   // overrides the scenario's srpt.decel_max_per_mu
+  std::optional<std::string> srpt_solver;        // overrides the scenario's srpt.solver
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -233,6 +234,7 @@ inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   if (spec.srpt_horizon_s) sc.srpt_horizon_s = *spec.srpt_horizon_s;
   if (spec.longitudinal) sc.longitudinal.law = *ParseChoice(kLongitudinalNames, *spec.longitudinal);
   if (spec.srpt_decel_max_per_mu) sc.srpt_decel_max_per_mu = *spec.srpt_decel_max_per_mu;
+  if (spec.srpt_solver) sc.srpt_solver = *ParseChoice(kNmpcSolverNames, *spec.srpt_solver);
   return sc;
 }
 
@@ -249,7 +251,8 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
               std::to_string(spec.seed) + "|" + spec.srpt_cost_scaling.value_or("scenario") + "|" +
               (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario") + "|" +
               spec.longitudinal.value_or("scenario") + "|" +
-              (spec.srpt_decel_max_per_mu ? std::to_string(*spec.srpt_decel_max_per_mu) : "scenario");
+              (spec.srpt_decel_max_per_mu ? std::to_string(*spec.srpt_decel_max_per_mu) : "scenario") + "|" +
+              spec.srpt_solver.value_or("scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -332,6 +335,7 @@ inline Bounds LoadBounds() {
     if (n["srpt_horizon_s"]) rb.spec.srpt_horizon_s = n["srpt_horizon_s"].as<double>();
     if (n["longitudinal"]) rb.spec.longitudinal = n["longitudinal"].as<std::string>();
     if (n["srpt_decel_max_per_mu"]) rb.spec.srpt_decel_max_per_mu = n["srpt_decel_max_per_mu"].as<double>();
+    if (n["srpt_solver"]) rb.spec.srpt_solver = n["srpt_solver"].as<std::string>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");
