@@ -91,8 +91,10 @@ class StageQpIpm {
     // Warm start: slacks t_i = max(a_i' z + b_i, warm_min_slack), multipliers
     // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: Mehrotra's starting-point
     // heuristic from t = l = 1 (see Solve).
-    double warm_min_slack = 1e-4;
-    double warm_min_complementarity = 1e-6;
+    // Measured on the paper track's problems (mean warm IPM iterations): 1e-3 / 1e-4: 3.01,
+    // 1e-4 / 1e-6: 3.01, 1e-5 / 1e-7: 2.37, 1e-7 / 1e-9: 2.19 but a slower worst case.
+    double warm_min_slack = 1e-5;
+    double warm_min_complementarity = 1e-7;
   };
 
   enum class Status { kConverged, kIterationLimit, kFactorizationFailed, kNonFinite };
