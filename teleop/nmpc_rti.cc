@@ -34,6 +34,7 @@ NmpcRtiSolver::NmpcRtiSolver(const NmpcOcp* ocp) : ocp_(ocp) {
   gl_.resize(ly.m());
   gu_.resize(ly.m());
   grad_.resize(ly.n());
+  g_.resize(ly.m());
   step_.resize(ly.n());
 }
 
@@ -155,7 +156,41 @@ void NmpcRtiSolver::ScatterMultipliers(const Ipm::Solution& sol, NmpcWarmStart* 
     for (int i = 0; i < kNx; ++i) p->lambda[ly.RowNode(k, i)] = sol.y[k][i];
 }
 
+double NmpcRtiSolver::Merit(const double* w, double nu) const {
+  const NmpcLayout& ly = ocp_->layout();
+  ocp_->Constraints(w, g_.data());
+  ocp_->Bounds(xl_.data(), xu_.data(), gl_.data(), gu_.data());
+  double viol = 0;
+  for (int r = 0; r < ly.m(); ++r) viol += std::max(0.0, g_[r] - gu_[r]) + std::max(0.0, gl_[r] - g_[r]);
+  return ocp_->Objective(w) + nu * viol;
+}
+
+double NmpcRtiSolver::MeritStep(const double* w, const double* d) {
+  const NmpcLayout& ly = ocp_->layout();
+  // Penalty above the QP's multipliers (equality and ellipse rows), so that the SQP step
+  // (Gauss-Newton Hessian: PSD) is a descent direction of the L1 merit.
+  double ymax = 0;
+  for (const auto& y : sol_.y) ymax = std::max(ymax, y.cwiseAbs().maxCoeff());
+  for (const auto& l : sol_.lam.g) ymax = std::max(ymax, l.cwiseAbs().maxCoeff());
+  merit_nu_ = std::max(merit_nu_, 1.5 * ymax + 1.0);
+  const double phi0 = Merit(w, merit_nu_);
+  double viol0 = 0;
+  for (int r = 0; r < ly.m(); ++r) viol0 += std::max(0.0, g_[r] - gu_[r]) + std::max(0.0, gl_[r] - g_[r]);
+  ocp_->Gradient(w, grad_.data());
+  double slope = -merit_nu_ * viol0;
+  for (int i = 0; i < ly.n(); ++i) slope += grad_[i] * d[i];
+  if (!(slope < 0)) return 1.0;  // not a descent direction of the merit: take the full step
+  trial_.resize(ly.n());
+  double alpha = 1.0;
+  for (int t = 0; t < 5; ++t, alpha *= 0.5) {  // 1, 1/2, ..., 1/16, then 1/32 accepted
+    for (int i = 0; i < ly.n(); ++i) trial_[i] = w[i] + alpha * d[i];
+    if (Merit(trial_.data(), merit_nu_) <= phi0 + 1e-4 * alpha * slope) return alpha;
+  }
+  return alpha;
+}
+
 NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) {
+  merit_nu_ = 0;
   NmpcRtiRun run;
   const NmpcLayout& ly = ocp_->layout();
   const double tol = ocp_->config().rti_step_tol;
@@ -167,6 +202,7 @@ NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) 
     // Multipliers for the QP's warm start: the point's on a warm update and on every SQP
     // step after the first; a cold start's first QP starts from the IPM's cold point.
     bool have_multipliers = warm;
+    double prev_norm = 0;
     for (int it = 0; it < max_steps; ++it) {
       const auto t0 = std::chrono::steady_clock::now();
       BuildQp(point->primal.data(), have_multipliers ? point->lambda.data() : nullptr, &qp_);
@@ -185,10 +221,15 @@ NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) 
       }
       ScatterStep(sol_, step_.data());
       double norm = 0;
-      for (int i = 0; i < ly.n(); ++i) {
-        point->primal[i] += step_[i];
-        norm = std::max(norm, std::abs(step_[i]));
-      }
+      for (int i = 0; i < ly.n(); ++i) norm = std::max(norm, std::abs(step_[i]));
+      // Warm updates take the full step (the real-time iteration); a cold solve's SQP
+      // iterations are damped by the L1 merit line search, but only once they stop
+      // contracting (||d|| > ||d_prev|| / 2): near a solution the full steps converge and a
+      // merit test could reject them (Maratos effect).
+      const bool damp = !warm && it > 0 && std::isfinite(norm) && norm > 0.5 * prev_norm;
+      const double alpha = damp ? MeritStep(point->primal.data(), step_.data()) : 1.0;
+      prev_norm = norm;
+      for (int i = 0; i < ly.n(); ++i) point->primal[i] += alpha * step_[i];
       ScatterMultipliers(sol_, point);
       have_multipliers = true;
       run.sqp_iterations = it + 1;

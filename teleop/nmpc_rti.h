@@ -27,7 +27,9 @@
 //                                 delta and V >= 0 at nodes 1..N)
 //        e_A(z_k) + de_A dz_k - (s_A,k + ds_A,k) <= mu_cons^2   (the ellipse, linearised;
 //                                 one general inequality per axle and stage)
-//   then w <- w + d (full step), multipliers <- the QP's.
+//   then w <- w + alpha d, multipliers <- the QP's; alpha = 1 on warm updates (the
+//   real-time iteration), on cold SQP iterations the Armijo step (halving, at least 1/32) on
+//   the L1 merit f + nu (||c_eq||_1 + sum max(0, g_ell - mu^2)), nu >= 1.5 max |QP multiplier|.
 // Status: a cold solve is kConverged when ||d||_inf <= rti_step_tol within
 //   rti_cold_max_iterations steps, else kIterationLimit; a warm update (rti_warm_iterations
 //   steps) is kConverged if its last step met that tolerance, else kAcceptable (the RTI
@@ -73,6 +75,9 @@ class NmpcRtiSolver {
   Ipm::Options& ipm_options() { return opts_; }
 
  private:
+  // L1 merit f + nu (constraint violation) and the Armijo step length along d (cold SQP).
+  double Merit(const double* w, double nu) const;
+  double MeritStep(const double* w, const double* d);
   void GatherMultipliers(const NmpcWarmStart& point, Ipm::Multipliers* m) const;
   void ScatterMultipliers(const Ipm::Solution& sol, NmpcWarmStart* point) const;
 
@@ -82,7 +87,9 @@ class NmpcRtiSolver {
   Ipm::Qp qp_;
   Ipm::Solution sol_;
   Ipm::Multipliers warm_;
-  mutable std::vector<double> xl_, xu_, gl_, gu_, grad_;  // BuildQp's work space
+  mutable std::vector<double> xl_, xu_, gl_, gu_, grad_, g_;  // BuildQp's and Merit's work space
+  std::vector<double> trial_;
+  double merit_nu_ = 0;
   std::vector<double> step_;
 };
 

@@ -155,6 +155,32 @@ TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
   }
 }
 
+// A target beyond reach on low friction (1 m offset in 8.8 m at 8 m/s, mu 0.25; Ipopt's own
+// Gauss-Newton mode fails here, docs/nmpc.md): full Gauss-Newton steps oscillate with a
+// growing amplitude (measured: 40 undamped single steps end 0.11 rad/s from Ipopt's inputs,
+// 30 full steps from the rollout never meet rti_step_tol), so the cold solve damps its SQP
+// iterations by the L1 merit line search once they stop contracting; it then converges to
+// Ipopt's optimum (tol 1e-9), every input within 1e-4.
+TEST(NmpcRti, ColdSolveConvergesWhereFullGaussNewtonStepsOscillate) {
+  const NmpcProblem prob = Straight(8.0, Pose2{8.8, 1.0, 2 * std::atan(1.0 / 8.8)}, 8.0, 0.25);
+  NmpcConfig ci = TestConfig();
+  ci.tol = 1e-9;
+  ci.max_iter = 300;
+  Nmpc ipopt(SingleTrackParams::Paper(), ci);
+  const NmpcResult ref = ipopt.Solve(prob);
+  ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
+  NmpcConfig cr = TestConfig();
+  cr.solver = NmpcSolver::kRti;
+  Nmpc rti(SingleTrackParams::Paper(), cr);
+  const NmpcResult cold = rti.Solve(prob);
+  ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
+  EXPECT_LE(cold.iterations, cr.rti_cold_max_iterations);
+  double err = 0;
+  for (std::size_t k = 0; k < ref.inputs.size(); ++k)
+    for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(cold.inputs[k][j] - ref.inputs[k][j]));
+  EXPECT_LE(err, 1e-4) << cold.iterations << " SQP steps";
+}
+
 // Failures are statuses: a target behind the car and NaN data, as with Ipopt.
 TEST(NmpcRti, FailuresAreStatusesNotExceptions) {
   NmpcConfig c = TestConfig();
