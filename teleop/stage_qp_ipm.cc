@@ -366,7 +366,12 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     rcN_.tl += aff_.dN.tl.cwiseProduct(aff_.dN.ll) - VecZ::Constant(target);
     rcN_.tu += aff_.dN.tu.cwiseProduct(aff_.dN.lu) - VecZ::Constant(target);
     SolveStep(qp, rc_, rcN_, &cor_);
-    const double alpha = std::min(1.0, o.fraction_to_boundary * MaxStep(cor_));
+    // Fraction to the boundary max(tau_min, 1 - mu) (as Ipopt), at most tau_max: close to 1
+    // near the solution, so the last steps are almost full and the linear residuals vanish
+    // with them (2.0 instead of 2.6 warm iterations); the cap keeps the slacks from
+    // collapsing onto the bounds, where l / t overflows the Riccati blocks' pivot test.
+    const double tau = std::max(o.fraction_to_boundary, std::min(1.0 - mu, o.max_fraction_to_boundary));
+    const double alpha = std::min(1.0, tau * MaxStep(cor_));
     if (!std::isfinite(alpha)) return finish(Status::kNonFinite);
     for (int k = 0; k < N; ++k) {
       s->z[k] += alpha * cor_.dz[k];

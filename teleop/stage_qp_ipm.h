@@ -26,8 +26,9 @@
 //     [ J            0  ] [dy] = [ -r_e                          ]
 //     dt = C dz + r_i,   dl = -T^-1 (r_c + L dt),
 //   with r_c = t l (predictor) and r_c = t l + dt_aff dl_aff - sigma mu (corrector),
-//   sigma = (mu_aff / mu)^3 (Mehrotra), one common step length alpha <= 0.995 of the
-//   distance to the boundary. Two Riccati back-solves per factorisation.
+//   sigma = (mu_aff / mu)^3 (Mehrotra), one common step length alpha <= tau_b of the
+//   distance to the boundary, tau_b = max(0.995, min(1 - mu, 0.9999)). Two Riccati
+//   back-solves per factorisation.
 // Convergence: ||r_d||_inf <= tol_stationarity, ||r_e||_inf, ||r_i||_inf <= tol_feasibility,
 //   max_i t_i l_i <= tol_complementarity (the largest product, not the mean mu = t' l / m:
 //   a mean let one inequality end far from complementary, 1e-2 off in a steer rate).
@@ -86,8 +87,9 @@ class StageQpIpm {
     int max_iter = 50;
     double tol_stationarity = 1e-6;
     double tol_feasibility = 1e-7;
-    double tol_complementarity = 1e-6;  // on the largest single product t_i l_i
-    double fraction_to_boundary = 0.995;
+    double tol_complementarity = 1e-6;         // on the largest single product t_i l_i
+    double fraction_to_boundary = 0.995;       // tau_b's floor
+    double max_fraction_to_boundary = 0.9999;  // tau_b's cap (see Solve)
     // Warm start: slacks t_i = max(a_i' z + b_i, warm_min_slack), multipliers
     // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: Mehrotra's starting-point
     // heuristic from t = l = 1 (see Solve).
