@@ -77,17 +77,21 @@ bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp) {
   const int N = qp.N;
   for (int k = 0; k < N; ++k) {
     const Ineq& in = in_[k];
+    Inv& iv = inv_[k];  // masked 1 / t, shared with the two back-substitutions
+    iv.il = in.ml.cwiseQuotient(in.tl);
+    iv.iu = in.mu.cwiseQuotient(in.tu);
+    iv.ig = in.mg.cwiseQuotient(in.tg);
     MatZ H = qp.H[k];
-    H.diagonal() +=
-        in.ml.cwiseProduct(in.ll).cwiseQuotient(in.tl) + in.mu.cwiseProduct(in.lu).cwiseQuotient(in.tu);
-    const VecG wg = in.mg.cwiseProduct(in.lg).cwiseQuotient(in.tg);
+    H.diagonal() += in.ll.cwiseProduct(iv.il) + in.lu.cwiseProduct(iv.iu);
+    const VecG wg = in.lg.cwiseProduct(iv.ig);
     H += qp.D[k].transpose().lazyProduct(wg.asDiagonal() * qp.D[k]);
     sys_.H[k] = H;
   }
   MatX HN = qp.HN;
-  HN.diagonal() += (inN_.ml.cwiseProduct(inN_.ll).cwiseQuotient(inN_.tl) +
-                    inN_.mu.cwiseProduct(inN_.lu).cwiseQuotient(inN_.tu))
-                       .template head<NX>();
+  invN_.il = inN_.ml.cwiseQuotient(inN_.tl);
+  invN_.iu = inN_.mu.cwiseQuotient(inN_.tu);
+  invN_.ig.setZero();
+  HN.diagonal() += (inN_.ll.cwiseProduct(invN_.il) + inN_.lu.cwiseProduct(invN_.iu)).template head<NX>();
   sys_.HN = HN;
   return riccati_.Factorize(sys_);
 }
@@ -99,10 +103,10 @@ void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc
     const Ineq& in = in_[k];
     const Ineq& c = rc[k];
     VecZ r = -rd_[k];
-    r -= in.ml.cwiseProduct(c.tl + in.ll.cwiseProduct(ri_l_[k])).cwiseQuotient(in.tl);
-    r += in.mu.cwiseProduct(c.tu + in.lu.cwiseProduct(ri_u_[k])).cwiseQuotient(in.tu);
-    r += qp.D[k].transpose().lazyProduct(
-        VecG(in.mg.cwiseProduct(c.tg + in.lg.cwiseProduct(ri_g_[k])).cwiseQuotient(in.tg)));
+    const Inv& iv = inv_[k];
+    r -= iv.il.cwiseProduct(c.tl + in.ll.cwiseProduct(ri_l_[k]));
+    r += iv.iu.cwiseProduct(c.tu + in.lu.cwiseProduct(ri_u_[k]));
+    r += qp.D[k].transpose().lazyProduct(VecG(iv.ig.cwiseProduct(c.tg + in.lg.cwiseProduct(ri_g_[k]))));
     Eigen::Map<VecZ>{&rhs_r_[k * kNz]} = r;
   }
   {
@@ -125,9 +129,10 @@ void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc
     d.tl = in.ml.cwiseProduct(dz + ri_l_[k]);
     d.tu = in.mu.cwiseProduct(-dz + ri_u_[k]);
     d.tg = in.mg.cwiseProduct(ri_g_[k] - qp.D[k].lazyProduct(dz));
-    d.ll = -in.ml.cwiseProduct(c.tl + in.ll.cwiseProduct(d.tl)).cwiseQuotient(in.tl);
-    d.lu = -in.mu.cwiseProduct(c.tu + in.lu.cwiseProduct(d.tu)).cwiseQuotient(in.tu);
-    d.lg = -in.mg.cwiseProduct(c.tg + in.lg.cwiseProduct(d.tg)).cwiseQuotient(in.tg);
+    const Inv& iv = inv_[k];
+    d.ll = -iv.il.cwiseProduct(c.tl + in.ll.cwiseProduct(d.tl));
+    d.lu = -iv.iu.cwiseProduct(c.tu + in.lu.cwiseProduct(d.tu));
+    d.lg = -iv.ig.cwiseProduct(c.tg + in.lg.cwiseProduct(d.tg));
   }
   st->dzN = Eigen::Map<const VecX>(&sol_z_[N * kNz]);
   for (int k = 0; k <= N; ++k) st->dy[k] = Eigen::Map<const VecX>(&sol_y_[k * NX]);
@@ -139,8 +144,8 @@ void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc
   Ineq& d = st->dN;
   d.tl = inN_.ml.cwiseProduct(dzN + ri_lN);
   d.tu = inN_.mu.cwiseProduct(-dzN + ri_uN);
-  d.ll = -inN_.ml.cwiseProduct(rcN.tl + inN_.ll.cwiseProduct(d.tl)).cwiseQuotient(inN_.tl);
-  d.lu = -inN_.mu.cwiseProduct(rcN.tu + inN_.lu.cwiseProduct(d.tu)).cwiseQuotient(inN_.tu);
+  d.ll = -invN_.il.cwiseProduct(rcN.tl + inN_.ll.cwiseProduct(d.tl));
+  d.lu = -invN_.iu.cwiseProduct(rcN.tu + inN_.lu.cwiseProduct(d.tu));
   d.tg.setZero();
   d.lg.setZero();
 }
@@ -171,6 +176,7 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
   const int N = qp.N;
   if (static_cast<int>(sys_.H.size()) != N) sys_.Resize(N);
   in_.resize(N);
+  inv_.resize(N);
   rc_.resize(N);
   rd_.resize(N);
   ri_l_.resize(N);

@@ -138,6 +138,12 @@ class StageQpIpm {
   typename Riccati::System sys_;
   std::vector<Ineq> in_;  // current slacks and multipliers (stage k < N)
   Ineq inN_;              // node N (only the x part is used)
+  struct Inv {            // mask / t per inequality, set by Factorize
+    VecZ il, iu;
+    VecG ig;
+  };
+  std::vector<Inv> inv_;
+  Inv invN_;
   // Residuals at the current iterate.
   std::vector<VecZ> rd_, ri_l_, ri_u_;
   VecX rdN_, ri_lN_, ri_uN_;
