@@ -7,8 +7,9 @@
 // Reported per sequence (Google Benchmark counters): solves, mean/p50/p99/max solve ms,
 // mean and max iterations, failures, fallbacks, the shares of the solve time spent in our
 // function evaluations and in Ipopt's KKT solves (MUMPS), and the RMS lateral deviation.
-// BM_Replay re-solves the recorded double-lane-change problems with each Hessian mode, so
-// the modes are compared on identical problems.
+// BM_Replay re-solves the recorded double-lane-change problems with each Hessian mode and
+// with the real-time iteration (arg 4, teleop/nmpc_rti.h), so they are compared on identical
+// problems; BM_ClosedLoopRti drives the sequences with the RTI solver.
 //
 // Run one core: taskset -c 1 build/bench/teleop_nmpc_bench
 #include <benchmark/benchmark.h>
@@ -217,8 +218,24 @@ BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_30kmh, DoubleLaneChange(30))
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
+void BM_ClosedLoopRti(benchmark::State& state, Scenario sc) {
+  NmpcConfig cfg = BenchConfig(NmpcHessian::kEulerExact);
+  cfg.solver = NmpcSolver::kRti;
+  LoopResult r;
+  for (auto _ : state) r = RunClosedLoop(sc, cfg);
+  Report(state, r.stats, r.cpu_ms, r.eval_ms, r.linear_ms, r.wall_ms, r.max_iterations);
+  state.counters["rms_lat_m"] = r.rms_lateral_m;
+  state.counters["max_lat_m"] = r.max_lateral_m;
+  state.counters["min_v_mps"] = r.min_speed_mps;
+}
+BENCHMARK_CAPTURE(BM_ClosedLoopRti, dlc_20kmh, DoubleLaneChange(20))
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopRti, slalom_20kmh, Slalom())->Iterations(1)->Unit(benchmark::kMillisecond);
+
 // Replays the problems a closed-loop run recorded (as `teleopsim bench nmpc` does from a file)
-// with each Hessian mode: 0 Gauss-Newton, 1 + kinematic, 2 Euler-exact, 3 limited-memory.
+// with each Hessian mode: 0 Gauss-Newton, 1 + kinematic, 2 Euler-exact, 3 limited-memory,
+// and 4: the real-time iteration (its own Gauss-Newton QP; no Ipopt).
 const std::vector<NmpcProblem>& RecordedDlc() {
   static const std::vector<NmpcProblem> problems = [] {
     const std::string file = "/tmp/teleopsim_nmpc_bench_dlc20.jsonl";
@@ -230,13 +247,15 @@ const std::vector<NmpcProblem>& RecordedDlc() {
 
 void BM_Replay(benchmark::State& state) {
   const std::vector<NmpcProblem>& problems = RecordedDlc();
-  const auto mode = static_cast<NmpcHessian>(state.range(0));
+  const bool rti = state.range(0) == 4;
+  NmpcConfig cfg = BenchConfig(rti ? NmpcHessian::kGaussNewton : static_cast<NmpcHessian>(state.range(0)));
+  if (rti) cfg.solver = NmpcSolver::kRti;
   NmpcStats st;
   std::vector<double> cpu;
   double eval = 0, lin = 0, wall = 0;
   int max_it = 0;
   for (auto _ : state) {
-    Nmpc nmpc(vs::SingleTrackParams::Paper(), BenchConfig(mode));
+    Nmpc nmpc(vs::SingleTrackParams::Paper(), cfg);
     for (const NmpcProblem& p : problems) {
       const NmpcResult r = nmpc.Solve(p);
       ++st.solves;
@@ -250,7 +269,7 @@ void BM_Replay(benchmark::State& state) {
   }
   Report(state, st, cpu, eval, lin, wall, max_it);
 }
-BENCHMARK(BM_Replay)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Replay)->DenseRange(0, 4)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // One evaluation of the Euler-exact Hessian of the Lagrangian (all N = 50 stages) at a
 // rolled-out point with unit multipliers: arg 0 = the split tyre evaluation (used), 1 = the
