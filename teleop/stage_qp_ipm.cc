@@ -290,8 +290,13 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     return st;
   };
 
+  // The KKT conditions are linear but for t l: a Newton step of length alpha (primal and dual
+  // alike) scales r_d, r_e and r_i by exactly (1 - alpha), so they are recomputed only at
+  // the start (and after the cold start's heuristic changes t and l).
+  bool residuals_current = false;
   for (int it = 0;; ++it) {
-    Residuals(qp, *s);
+    if (!residuals_current) Residuals(qp, *s);
+    residuals_current = false;
     double stat = InfNorm(rdN_), feas = std::max({InfNorm(ri_lN_), InfNorm(ri_uN_), InfNorm(re_[0])});
     for (int k = 0; k < N; ++k) {
       stat = std::max(stat, InfNorm(rd_[k]));
@@ -397,6 +402,18 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     inN_.ll += alpha * cor_.dN.ll;
     inN_.lu += alpha * cor_.dN.lu;
     s->iterations = it + 1;
+    const double keep = 1.0 - alpha;
+    for (int k = 0; k < N; ++k) {
+      rd_[k] *= keep;
+      ri_l_[k] *= keep;
+      ri_u_[k] *= keep;
+      ri_g_[k] *= keep;
+    }
+    for (VecX& r : re_) r *= keep;
+    rdN_ *= keep;
+    ri_lN_ *= keep;
+    ri_uN_ *= keep;
+    residuals_current = true;
   }
 }
 
