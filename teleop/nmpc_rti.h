@@ -28,8 +28,9 @@
 //        e_A(z_k) + de_A dz_k - (s_A,k + ds_A,k) <= mu_cons^2   (the ellipse, linearised;
 //                                 one general inequality per axle and stage)
 //   then w <- w + alpha d, multipliers <- the QP's; alpha = 1 on warm updates (the
-//   real-time iteration), on cold SQP iterations the Armijo step (halving, at least 1/32) on
-//   the L1 merit f + nu (||c_eq||_1 + sum max(0, g_ell - mu^2)), nu >= 1.5 max |QP multiplier|.
+//   real-time iteration) and on cold SQP iterations while ||d|| <= ||d_prev|| / 2; else the
+//   Armijo step (halving, at least 1/32) on the L1 merit f + nu (||c_eq||_1 +
+//   sum max(0, g_ell - mu^2)), nu >= 1.5 max |QP multiplier| + 1.
 // Status: a cold solve is kConverged when ||d||_inf <= rti_step_tol within
 //   rti_cold_max_iterations steps, else kIterationLimit; a warm update (rti_warm_iterations
 //   steps) is kConverged if its last step met that tolerance, else kAcceptable (the RTI
