@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-17 19:56 UTC at commit d7741a1.
+# Last re-baselined 2026-12-17 22:49 UTC at commit 922abb9.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -551,7 +551,7 @@ runs:
     outcome: timeout
     measured_rms_m: {J1: 0.1908, J2: 0.1974, J3: 0.0059, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0979}
     max_rms_m: {J1: 0.249, J2: 0.257, J3: 0.018, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.133}
-    min_speed_ratio: {J1: 0.1471, J2: 0.1478, J3: 0.0819}
+    min_speed_ratio: {J1: 0.1471, J2: 0.1478, J3: 0.0818}
   - key: city_adlershof_a_smith_s3
     scenario: scenarios/osm/adlershof_a.yaml
     mode: smith
@@ -574,9 +574,9 @@ runs:
     reason: >
       issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
       change; written by scenario init; 30 km/h with the curve speed.
-    outcome: left_road
-    measured_rms_m: {J1: 0.0647, J2: 0.0871, J3: 0.0395, J4: 0.0329, J5: 0.0634, J6: 0.6373, overall: 0.2286}
-    max_rms_m: {J1: 0.091, J2: 0.119, J3: 0.06, J4: 0.052, J5: 0.09, J6: 0.807, overall: 0.296}
+    outcome: finished
+    measured_rms_m: {J1: 0.0647, J2: 0.0871, J3: 0.0395, J4: 0.0329, J5: 0.0634, J6: 0.6218, overall: 0.1489}
+    max_rms_m: {J1: 0.091, J2: 0.119, J3: 0.06, J4: 0.052, J5: 0.09, J6: 0.788, overall: 0.197}
     min_speed_ratio: {J1: 0.1089, J2: 0.1285, J3: 0.0, J4: 0.0, J5: 0.1098, J6: 0.0206}
   - key: city_adlershof_a_srpt_s2
     scenario: scenarios/osm/adlershof_a.yaml
@@ -600,9 +600,9 @@ runs:
     reason: >
       issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
       change; written by scenario init; 30 km/h with the curve speed.
-    outcome: left_road
-    measured_rms_m: {J1: 0.0611, J2: 0.0887, J3: 0.0321, J4: 0.0327, J5: 0.0618, J6: 0.6, overall: 0.2787}
-    max_rms_m: {J1: 0.087, J2: 0.121, J3: 0.051, J4: 0.051, J5: 0.088, J6: 0.76, overall: 0.359}
+    outcome: finished
+    measured_rms_m: {J1: 0.0611, J2: 0.0887, J3: 0.0321, J4: 0.0327, J5: 0.0618, J6: 0.5863, overall: 0.1427}
+    max_rms_m: {J1: 0.087, J2: 0.121, J3: 0.051, J4: 0.051, J5: 0.088, J6: 0.743, overall: 0.189}
     min_speed_ratio: {J1: 0.1103, J2: 0.1283, J3: 0.0, J4: 0.0, J5: 0.1096, J6: 0.0203}
   - key: city_adlershof_a_delayed
     scenario: scenarios/osm/adlershof_a.yaml
@@ -613,8 +613,8 @@ runs:
     reason: >
       issue 13: delayed at the scenario's 30 km/h, as measured.
     outcome: finished
-    measured_rms_m: {J1: 0.1881, J2: 0.1931, J3: 0.0806, J4: 0.111, J5: 0.1785, J6: 0.2178, overall: 0.0904}
-    max_rms_m: {J1: 0.246, J2: 0.252, J3: 0.111, J4: 0.149, J5: 0.234, J6: 0.283, overall: 0.123}
+    measured_rms_m: {J1: 0.188, J2: 0.1931, J3: 0.0806, J4: 0.111, J5: 0.1785, J6: 0.2178, overall: 0.0904}
+    max_rms_m: {J1: 0.245, J2: 0.252, J3: 0.111, J4: 0.149, J5: 0.234, J6: 0.283, overall: 0.123}
     min_speed_ratio: {J1: 0.1447, J2: 0.1354, J3: 0.0, J4: 0.0001, J5: 0.1283, J6: 0.0005}
   - key: city_adlershof_b_nodelay
     scenario: scenarios/osm/adlershof_b.yaml
@@ -625,10 +625,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0019, J5: 0.0, overall: 0.0813}
-    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.013, J5: 0.01, overall: 0.112}
-    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0961, J5: 0.0027, overall: 0.0684}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.131, J5: 0.014, overall: 0.096}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0, J5: 0.0}
   - key: city_adlershof_b_nodelay_s2
     scenario: scenarios/osm/adlershof_b.yaml
     mode: nodelay
@@ -638,10 +638,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0019, J5: 0.0, overall: 0.0813}
-    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.013, J5: 0.01, overall: 0.112}
-    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0961, J5: 0.0027, overall: 0.0684}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.131, J5: 0.014, overall: 0.096}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0, J5: 0.0}
   - key: city_adlershof_b_nodelay_s3
     scenario: scenarios/osm/adlershof_b.yaml
     mode: nodelay
@@ -651,10 +651,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0014, J5: 0.0, overall: 0.0814}
-    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.012, J5: 0.01, overall: 0.112}
-    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1895, J2: 0.162, J3: 0.1985, J4: 0.0955, J5: 0.0022, overall: 0.0684}
+    max_rms_m: {J1: 0.247, J2: 0.213, J3: 0.259, J4: 0.13, J5: 0.013, overall: 0.096}
+    min_speed_ratio: {J1: 0.15, J2: 0.2259, J3: 0.1402, J4: 0.0, J5: 0.0671}
   - key: city_adlershof_b_smith
     scenario: scenarios/osm/adlershof_b.yaml
     mode: smith
@@ -664,10 +664,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1847, J2: 0.158, J3: 0.1932, J4: 0.0021, J5: 0.0, overall: 0.0792}
-    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.013, J5: 0.01, overall: 0.109}
-    min_speed_ratio: {J1: 0.1507, J2: 0.2228, J3: 0.1371, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1847, J2: 0.158, J3: 0.1932, J4: 0.0947, J5: 0.0023, overall: 0.0667}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.129, J5: 0.013, overall: 0.094}
+    min_speed_ratio: {J1: 0.1507, J2: 0.2228, J3: 0.1371, J4: 0.0002, J5: 0.0}
   - key: city_adlershof_b_smith_s2
     scenario: scenarios/osm/adlershof_b.yaml
     mode: smith
@@ -677,10 +677,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1846, J2: 0.158, J3: 0.1934, J4: 0.0018, J5: 0.0, overall: 0.0793}
-    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.013, J5: 0.01, overall: 0.11}
-    min_speed_ratio: {J1: 0.15, J2: 0.2199, J3: 0.1387, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1846, J2: 0.158, J3: 0.1934, J4: 0.0944, J5: 0.0023, overall: 0.0667}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.128, J5: 0.013, overall: 0.094}
+    min_speed_ratio: {J1: 0.15, J2: 0.2199, J3: 0.1387, J4: 0.0, J5: 0.0}
   - key: city_adlershof_b_smith_s3
     scenario: scenarios/osm/adlershof_b.yaml
     mode: smith
@@ -690,10 +690,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1847, J2: 0.1578, J3: 0.1932, J4: 0.0008, J5: 0.0, overall: 0.0793}
-    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.011, J5: 0.01, overall: 0.11}
-    min_speed_ratio: {J1: 0.152, J2: 0.2136, J3: 0.1364, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1847, J2: 0.1578, J3: 0.1932, J4: 0.0978, J5: 0.0018, overall: 0.067}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.133, J5: 0.013, overall: 0.094}
+    min_speed_ratio: {J1: 0.152, J2: 0.2136, J3: 0.1364, J4: 0.0, J5: 0.9152}
   - key: city_adlershof_b_srpt
     scenario: scenarios/osm/adlershof_b.yaml
     mode: srpt
@@ -703,10 +703,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.0617, J2: 0.0331, J3: 0.1117, J4: 0.0009, J5: 0.0, overall: 0.0334}
-    max_rms_m: {J1: 0.088, J2: 0.052, J3: 0.15, J4: 0.012, J5: 0.01, overall: 0.052}
-    min_speed_ratio: {J1: 0.0895, J2: 0.0949, J3: 0.0841, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.0617, J2: 0.0331, J3: 0.1117, J4: 0.0199, J5: 0.0283, overall: 0.0287}
+    max_rms_m: {J1: 0.088, J2: 0.052, J3: 0.15, J4: 0.035, J5: 0.046, overall: 0.046}
+    min_speed_ratio: {J1: 0.0895, J2: 0.0949, J3: 0.0841, J4: 0.0188, J5: 0.0}
   - key: city_adlershof_b_srpt_s2
     scenario: scenarios/osm/adlershof_b.yaml
     mode: srpt
@@ -716,10 +716,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.0604, J2: 0.0333, J3: 0.1093, J4: 0.0009, J5: 0.0, overall: 0.0327}
-    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.147, J4: 0.012, J5: 0.01, overall: 0.051}
-    min_speed_ratio: {J1: 0.0894, J2: 0.0977, J3: 0.084, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.0604, J2: 0.0333, J3: 0.1093, J4: 0.0219, J5: 0.0283, overall: 0.0283}
+    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.147, J4: 0.038, J5: 0.046, overall: 0.046}
+    min_speed_ratio: {J1: 0.0894, J2: 0.0977, J3: 0.084, J4: 0.0, J5: 0.0}
   - key: city_adlershof_b_srpt_s3
     scenario: scenarios/osm/adlershof_b.yaml
     mode: srpt
@@ -729,10 +729,10 @@ runs:
     reason: >
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.0605, J2: 0.0331, J3: 0.1228, J4: 0.0011, J5: 0.0, overall: 0.0356}
-    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.164, J4: 0.012, J5: 0.01, overall: 0.055}
-    min_speed_ratio: {J1: 0.0895, J2: 0.0962, J3: 0.0848, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.0605, J2: 0.0331, J3: 0.1228, J4: 0.0221, J5: 0.0275, overall: 0.0303}
+    max_rms_m: {J1: 0.086, J2: 0.052, J3: 0.164, J4: 0.038, J5: 0.045, overall: 0.048}
+    min_speed_ratio: {J1: 0.0895, J2: 0.0962, J3: 0.0848, J4: 0.0, J5: 0.0718}
   - key: city_adlershof_b_delayed
     scenario: scenarios/osm/adlershof_b.yaml
     mode: delayed
@@ -741,21 +741,155 @@ runs:
     check_rms: true
     reason: >
       issue 13: delayed at the scenario's 30 km/h, as measured.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1807, J2: 0.1545, J3: 0.1891, J4: 0.0062, J5: 0.0, overall: 0.0779}
-    max_rms_m: {J1: 0.236, J2: 0.204, J3: 0.247, J4: 0.018, J5: 0.01, overall: 0.108}
-    min_speed_ratio: {J1: 0.1147, J2: 0.1927, J3: 0.1045, J4: 0.0}
+    outcome: finished
+    measured_rms_m: {J1: 0.1807, J2: 0.1545, J3: 0.1891, J4: 0.0867, J5: 0.1009, overall: 0.0747}
+    max_rms_m: {J1: 0.236, J2: 0.204, J3: 0.247, J4: 0.119, J5: 0.137, overall: 0.104}
+    min_speed_ratio: {J1: 0.1147, J2: 0.1927, J3: 0.1045, J4: 0.0, J5: 0.0}
   - key: city_a10kw_nodelay
     scenario: scenarios/osm/a10kw.yaml
     mode: nodelay
     speed_kmh: null
     seed: 1
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1253, J2: 0.0684, J3: 0.2238, overall: 0.0631}
+    max_rms_m: {J1: 0.167, J2: 0.096, J3: 0.29, overall: 0.089}
+    min_speed_ratio: {J1: 0.3494, J2: 0.0, J3: 0.1302}
+  - key: city_a10kw_nodelay_s2
+    scenario: scenarios/osm/a10kw.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1253, J2: 0.0684, J3: 0.2237, overall: 0.0631}
+    max_rms_m: {J1: 0.167, J2: 0.096, J3: 0.29, overall: 0.089}
+    min_speed_ratio: {J1: 0.3494, J2: 0.0, J3: 0.1302}
+  - key: city_a10kw_nodelay_s3
+    scenario: scenarios/osm/a10kw.yaml
+    mode: nodelay
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1253, J2: 0.0684, J3: 0.2238, overall: 0.0631}
+    max_rms_m: {J1: 0.167, J2: 0.096, J3: 0.29, overall: 0.089}
+    min_speed_ratio: {J1: 0.3494, J2: 0.0, J3: 0.1302}
+  - key: city_a10kw_smith
+    scenario: scenarios/osm/a10kw.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1315, J2: 0.0713, J3: 0.2181, overall: 0.0697}
+    max_rms_m: {J1: 0.175, J2: 0.1, J3: 0.283, overall: 0.098}
+    min_speed_ratio: {J1: 0.3378, J2: 0.0, J3: 0.1221}
+  - key: city_a10kw_smith_s2
+    scenario: scenarios/osm/a10kw.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1312, J2: 0.0713, J3: 0.2181, overall: 0.0696}
+    max_rms_m: {J1: 0.174, J2: 0.1, J3: 0.283, overall: 0.097}
+    min_speed_ratio: {J1: 0.3399, J2: 0.0, J3: 0.1225}
+  - key: city_a10kw_smith_s3
+    scenario: scenarios/osm/a10kw.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.1317, J2: 0.0716, J3: 0.2178, overall: 0.0684}
+    max_rms_m: {J1: 0.175, J2: 0.1, J3: 0.283, overall: 0.096}
+    min_speed_ratio: {J1: 0.3351, J2: 0.0, J3: 0.1224}
+  - key: city_a10kw_srpt
+    scenario: scenarios/osm/a10kw.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.0327, J2: 0.0296, J3: 0.0867, overall: 0.0441}
+    max_rms_m: {J1: 0.051, J2: 0.047, J3: 0.119, overall: 0.066}
+    min_speed_ratio: {J1: 0.2769, J2: 0.0, J3: 0.1152}
+  - key: city_a10kw_srpt_s2
+    scenario: scenarios/osm/a10kw.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 2
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.0327, J2: 0.0296, J3: 0.0892, overall: 0.0444}
+    max_rms_m: {J1: 0.051, J2: 0.047, J3: 0.122, overall: 0.066}
+    min_speed_ratio: {J1: 0.276, J2: 0.0, J3: 0.1155}
+  - key: city_a10kw_srpt_s3
+    scenario: scenarios/osm/a10kw.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 3
+    check_rms: true
+    reason: >
+      issue 13: the A10KW motorway junction (OSM import, randomTrips demand), 0.94 km, 2
+      signals (the game's programs as a fixed-time cycle), 2 lane changes, a 5 m corner the
+      reference takes in a 1.0 m tube; written by scenario init; 30 km/h with the curve
+      speed.
+    outcome: finished
+    measured_rms_m: {J1: 0.0327, J2: 0.0293, J3: 0.0948, overall: 0.043}
+    max_rms_m: {J1: 0.051, J2: 0.047, J3: 0.129, overall: 0.064}
+    min_speed_ratio: {J1: 0.2766, J2: 0.0, J3: 0.1153}
+  - key: city_a10kw_delayed
+    scenario: scenarios/osm/a10kw.yaml
+    mode: delayed
+    speed_kmh: null
+    seed: 1
     check_rms: false
     reason: >
-      issue 13, a finding: the A10KW motorway junction (OSM import, randomTrips demand),
-      0.94 km, 2 signals, 2 lane changes. The ego stops in a queue behind a car that stands
-      at a red signal 16 m ahead for the rest of the run (from ~150 s on), and a SUMO car
-      brushes its side there; measured, not bounded.
-    outcome: stopped
-    measured_rms_m: {J1: 0.1253, J2: 0.0, J3: 0.0, overall: 0.0477}
-    min_speed_ratio: {J1: 0.3494}
+      issue 13: delayed at the scenario's 30 km/h, as measured: it finishes (with the curve
+      speed and the unwind cap it takes the bends slowly), 0.58 m RMS overall, and runs the
+      second signal's red once (its amber decision comes 260 ms late); not bounded.
+    outcome: finished
+    measured_rms_m: {J1: 1.5045, J2: 0.0895, J3: 0.2159, overall: 0.5817}
+    min_speed_ratio: {J1: 0.0002, J2: 0.6169, J3: 0.1216}
