@@ -26,6 +26,29 @@ NmpcConfig GaussNewtonConfig() {
   return c;
 }
 
+NmpcConfig RtiConfig() {
+  NmpcConfig c = TestConfig();
+  c.solver = NmpcSolver::kRti;
+  return c;
+}
+
+// Ipopt's optimum of `prob` to tol 1e-9 (the reference the RTI must reach).
+NmpcResult IpoptOptimum(const NmpcProblem& prob) {
+  NmpcConfig c = TestConfig();
+  c.tol = 1e-9;
+  c.max_iter = 300;
+  Nmpc ipopt(SingleTrackParams::Paper(), c);
+  return ipopt.Solve(prob);
+}
+
+// The largest difference of any input at any interval [rad/s or m/s^2].
+double MaxInputError(const NmpcResult& a, const NmpcResult& b) {
+  double err = 0;
+  for (std::size_t k = 0; k < b.inputs.size(); ++k)
+    for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(a.inputs[k][j] - b.inputs[k][j]));
+  return err;
+}
+
 // The SQP subproblem at w, built densely from NmpcOcp's cost gradient, constraint values,
 // Jacobian triplets and bounds and NmpcLagrangianHessian's Gauss-Newton Hessian: everything
 // the RTI assembles per stage, without its stage code.
@@ -118,21 +141,14 @@ TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
                                   Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56), testing_problems::Cornering(),
                                   Straight(8.0, Pose2{8.8, 0.5, 2 * std::atan(0.5 / 8.8)}, 8.0, 0.25)};
   for (const NmpcProblem& prob : problems) {
-    NmpcConfig ci = TestConfig();
-    ci.tol = 1e-9;
-    ci.max_iter = 300;
-    Nmpc ipopt(SingleTrackParams::Paper(), ci);
-    const NmpcResult ref = ipopt.Solve(prob);
+    const NmpcResult ref = IpoptOptimum(prob);
     ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
 
-    NmpcConfig cr = TestConfig();
-    cr.solver = NmpcSolver::kRti;
+    const NmpcConfig cr = RtiConfig();
     Nmpc rti(SingleTrackParams::Paper(), cr);
     const NmpcResult cold = rti.Solve(prob);
     ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
-    double err = 0;
-    for (std::size_t k = 0; k < ref.inputs.size(); ++k)
-      for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(cold.inputs[k][j] - ref.inputs[k][j]));
+    double err = MaxInputError(cold, ref);
     EXPECT_LE(err, 1e-4) << "cold RTI, x_ref " << prob.target_V.x << ", " << cold.iterations << " SQP steps";
     // Ipopt relaxes bounds by its bound_relax_factor (1e-8): its 100 slacks may end at -1e-8,
     // worth rho 100 1e-8 = 1e-3 of cost.
@@ -163,29 +179,19 @@ TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
 // Ipopt's optimum (tol 1e-9), every input within 1e-4.
 TEST(NmpcRti, ColdSolveConvergesWhereFullGaussNewtonStepsOscillate) {
   const NmpcProblem prob = Straight(8.0, Pose2{8.8, 1.0, 2 * std::atan(1.0 / 8.8)}, 8.0, 0.25);
-  NmpcConfig ci = TestConfig();
-  ci.tol = 1e-9;
-  ci.max_iter = 300;
-  Nmpc ipopt(SingleTrackParams::Paper(), ci);
-  const NmpcResult ref = ipopt.Solve(prob);
+  const NmpcResult ref = IpoptOptimum(prob);
   ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
-  NmpcConfig cr = TestConfig();
-  cr.solver = NmpcSolver::kRti;
+  const NmpcConfig cr = RtiConfig();
   Nmpc rti(SingleTrackParams::Paper(), cr);
   const NmpcResult cold = rti.Solve(prob);
   ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
   EXPECT_LE(cold.iterations, cr.rti_cold_max_iterations);
-  double err = 0;
-  for (std::size_t k = 0; k < ref.inputs.size(); ++k)
-    for (int j = 0; j < 2; ++j) err = std::max(err, std::abs(cold.inputs[k][j] - ref.inputs[k][j]));
-  EXPECT_LE(err, 1e-4) << cold.iterations << " SQP steps";
+  EXPECT_LE(MaxInputError(cold, ref), 1e-4) << cold.iterations << " SQP steps";
 }
 
 // Failures are statuses: a target behind the car and NaN data, as with Ipopt.
 TEST(NmpcRti, FailuresAreStatusesNotExceptions) {
-  NmpcConfig c = TestConfig();
-  c.solver = NmpcSolver::kRti;
-  Nmpc nmpc(SingleTrackParams::Paper(), c);
+  Nmpc nmpc(SingleTrackParams::Paper(), RtiConfig());
   EXPECT_EQ(nmpc.Solve(Straight(5.0, Pose2{-1.0, 0.0, 0.0}, 5.0)).status, SolveStatus::kInfeasible);
   NmpcProblem nan = Straight(5.0, Pose2{5.0, 0.0, 0.0}, 5.0);
   nan.x0[vehicle::kBeta] = std::nan("");

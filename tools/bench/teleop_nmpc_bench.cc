@@ -9,7 +9,7 @@
 // function evaluations and in Ipopt's KKT solves (MUMPS), and the RMS lateral deviation.
 // BM_Replay re-solves the recorded double-lane-change problems with each Hessian mode and
 // with the real-time iteration (arg 4, teleop/nmpc_rti.h), so they are compared on identical
-// problems; BM_ClosedLoopRti drives the sequences with the RTI solver.
+// problems; BM_ClosedLoop/Rti_* drives the sequences with the RTI solver.
 //
 // Run one core: taskset -c 1 build/bench/teleop_nmpc_bench
 #include <benchmark/benchmark.h>
@@ -201,26 +201,9 @@ void Report(benchmark::State& state, const NmpcStats& st, const std::vector<doub
   state.counters["kkt_share"] = wall_ms > 0 ? linear_ms / wall_ms : 0;
 }
 
-void BM_ClosedLoop(benchmark::State& state, Scenario sc) {
-  const NmpcConfig cfg = BenchConfig(NmpcHessian::kEulerExact);
-  LoopResult r;
-  for (auto _ : state) r = RunClosedLoop(sc, cfg);
-  Report(state, r.stats, r.cpu_ms, r.eval_ms, r.linear_ms, r.wall_ms, r.max_iterations);
-  state.counters["rms_lat_m"] = r.rms_lateral_m;
-  state.counters["max_lat_m"] = r.max_lateral_m;
-  state.counters["min_v_mps"] = r.min_speed_mps;
-}
-BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_20kmh, DoubleLaneChange(20))
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ClosedLoop, slalom_20kmh, Slalom())->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_30kmh, DoubleLaneChange(30))
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond);
-
-void BM_ClosedLoopRti(benchmark::State& state, Scenario sc) {
+void BM_ClosedLoop(benchmark::State& state, Scenario sc, NmpcSolver solver) {
   NmpcConfig cfg = BenchConfig(NmpcHessian::kEulerExact);
-  cfg.solver = NmpcSolver::kRti;
+  cfg.solver = solver;
   LoopResult r;
   for (auto _ : state) r = RunClosedLoop(sc, cfg);
   Report(state, r.stats, r.cpu_ms, r.eval_ms, r.linear_ms, r.wall_ms, r.max_iterations);
@@ -228,10 +211,22 @@ void BM_ClosedLoopRti(benchmark::State& state, Scenario sc) {
   state.counters["max_lat_m"] = r.max_lateral_m;
   state.counters["min_v_mps"] = r.min_speed_mps;
 }
-BENCHMARK_CAPTURE(BM_ClosedLoopRti, dlc_20kmh, DoubleLaneChange(20))
+BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_20kmh, DoubleLaneChange(20), NmpcSolver::kIpopt)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ClosedLoopRti, slalom_20kmh, Slalom())->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, slalom_20kmh, Slalom(), NmpcSolver::kIpopt)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, dlc_30kmh, DoubleLaneChange(30), NmpcSolver::kIpopt)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The same closed loops with the real-time-iteration solver (BM_ClosedLoop/Rti_...).
+BENCHMARK_CAPTURE(BM_ClosedLoop, Rti_dlc_20kmh, DoubleLaneChange(20), NmpcSolver::kRti)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, Rti_slalom_20kmh, Slalom(), NmpcSolver::kRti)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 // Replays the problems a closed-loop run recorded (as `teleopsim bench nmpc` does from a file)
 // with each Hessian mode: 0 Gauss-Newton, 1 + kinematic, 2 Euler-exact, 3 limited-memory,
