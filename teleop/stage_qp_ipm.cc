@@ -97,6 +97,17 @@ bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp) {
 }
 
 template <int NX, int NW, int NG>
+void StageQpIpm<NX, NW, NG>::AffineRhs() {
+  for (std::size_t k = 0; k < in_.size(); ++k) {
+    rc_[k].tl = in_[k].tl.cwiseProduct(in_[k].ll);
+    rc_[k].tu = in_[k].tu.cwiseProduct(in_[k].lu);
+    rc_[k].tg = in_[k].tg.cwiseProduct(in_[k].lg);
+  }
+  rcN_.tl = inN_.tl.cwiseProduct(inN_.ll);
+  rcN_.tu = inN_.tu.cwiseProduct(inN_.lu);
+}
+
+template <int NX, int NW, int NG>
 void StageQpIpm<NX, NW, NG>::SolveStep(const Qp& qp, const std::vector<Ineq>& rc, const Ineq& rcN, Step* st) {
   const int N = qp.N;
   for (int k = 0; k < N; ++k) {
@@ -313,13 +324,7 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
       // Cold start (after Mehrotra's starting-point heuristic, as in Gertz and Wright's OOQP):
       // the affine step from t = l = 1 predicts where the slacks and multipliers go; start
       // from its magnitudes, at least 1, and re-factorise.
-      for (int k = 0; k < N; ++k) {
-        rc_[k].tl = in_[k].tl.cwiseProduct(in_[k].ll);
-        rc_[k].tu = in_[k].tu.cwiseProduct(in_[k].lu);
-        rc_[k].tg = in_[k].tg.cwiseProduct(in_[k].lg);
-      }
-      rcN_.tl = inN_.tl.cwiseProduct(inN_.ll);
-      rcN_.tu = inN_.tu.cwiseProduct(inN_.lu);
+      AffineRhs();
       SolveStep(qp, rc_, rcN_, &aff_);
       const auto push = [](auto& v, const auto& dv, const auto& m) {
         for (int i = 0; i < v.size(); ++i)
@@ -339,13 +344,7 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
       if (!Factorize(qp)) return finish(Status::kFactorizationFailed);
     }
     // Predictor (affine scaling): r_c = t l.
-    for (int k = 0; k < N; ++k) {
-      rc_[k].tl = in_[k].tl.cwiseProduct(in_[k].ll);
-      rc_[k].tu = in_[k].tu.cwiseProduct(in_[k].lu);
-      rc_[k].tg = in_[k].tg.cwiseProduct(in_[k].lg);
-    }
-    rcN_.tl = inN_.tl.cwiseProduct(inN_.ll);
-    rcN_.tu = inN_.tu.cwiseProduct(inN_.lu);
+    AffineRhs();
     SolveStep(qp, rc_, rcN_, &aff_);
     const double a_aff = std::min(1.0, MaxStep(aff_));
     double mu_aff = 0;

@@ -130,6 +130,8 @@ class StageQpIpm {
   void Residuals(const Qp& qp, const Solution& s);
   // Assemble and factorise the condensed system at the current iterate; false on failure.
   bool Factorize(const Qp& qp);
+  // The predictor's (affine-scaling) complementarity right-hand side r_c = t l into rc_, rcN_.
+  void AffineRhs();
   // One back-solve for the complementarity right-hand side r_c (per inequality) into *st.
   void SolveStep(const Qp& qp, const std::vector<Ineq>& rc, const Ineq& rcN, Step* st);
   double MaxStep(const Step& st) const;
