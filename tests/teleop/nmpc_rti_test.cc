@@ -41,6 +41,12 @@ NmpcResult IpoptOptimum(const NmpcProblem& prob) {
   return ipopt.Solve(prob);
 }
 
+// A cold RTI solve of `prob` (SQP to rti_step_tol) with a fresh solver.
+NmpcResult ColdRti(const NmpcProblem& prob) {
+  Nmpc rti(SingleTrackParams::Paper(), RtiConfig());
+  return rti.Solve(prob);
+}
+
 // The largest difference of any input at any interval [rad/s or m/s^2].
 double MaxInputError(const NmpcResult& a, const NmpcResult& b) {
   double err = 0;
@@ -145,8 +151,7 @@ TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
     ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
 
     const NmpcConfig cr = RtiConfig();
-    Nmpc rti(SingleTrackParams::Paper(), cr);
-    const NmpcResult cold = rti.Solve(prob);
+    const NmpcResult cold = ColdRti(prob);
     ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
     double err = MaxInputError(cold, ref);
     EXPECT_LE(err, 1e-4) << "cold RTI, x_ref " << prob.target_V.x << ", " << cold.iterations << " SQP steps";
@@ -181,11 +186,9 @@ TEST(NmpcRti, ColdSolveConvergesWhereFullGaussNewtonStepsOscillate) {
   const NmpcProblem prob = Straight(8.0, Pose2{8.8, 1.0, 2 * std::atan(1.0 / 8.8)}, 8.0, 0.25);
   const NmpcResult ref = IpoptOptimum(prob);
   ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
-  const NmpcConfig cr = RtiConfig();
-  Nmpc rti(SingleTrackParams::Paper(), cr);
-  const NmpcResult cold = rti.Solve(prob);
+  const NmpcResult cold = ColdRti(prob);
   ASSERT_EQ(cold.status, SolveStatus::kConverged) << cold.reason;
-  EXPECT_LE(cold.iterations, cr.rti_cold_max_iterations);
+  EXPECT_LE(cold.iterations, RtiConfig().rti_cold_max_iterations);
   EXPECT_LE(MaxInputError(cold, ref), 1e-4) << cold.iterations << " SQP steps";
 }
 
