@@ -6,6 +6,7 @@ teleopsim_library(teleopsim_teleop
     corridor.cc
     delay.cc
     gev.cc
+    link_impairments.cc
     nmpc.cc
     nmpc_hessian.cc
     nmpc_io.cc

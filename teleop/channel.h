@@ -1,7 +1,8 @@
 #pragma once
 // FifoChannel: one direction of the 4G link as the paper observed it on a stable connection
 // (Section II-A): every packet is delayed by a draw of its DelayModel, and packets arrive in
-// the order they were sent (FIFO queue, no overtaking, no loss). docs/delay.md.
+// the order they were sent (FIFO queue, no overtaking). Beyond the paper: random loss
+// (SetLoss, teleop/link_impairments.h), lost records of a trace, outages. docs/delay.md.
 //
 // Inputs:  Send(now, packet) at the sender's ticks, `now` non-decreasing.
 // Outputs: Receive(now) -> every packet with arrival <= now, in send order (the receiver
@@ -11,10 +12,11 @@
 // Equations, for packet k sent at s_k:
 //   d_k = model.Sample(s_k) + sum of the extra delays of the windows containing s_k
 //   a_k = max(s_k + d_k, a_{k-1})                         (FIFO: no overtaking)
-//   a packet sent inside an outage window is dropped (never delivered).
+//   a packet sent inside an outage window is dropped (never delivered);
+//   otherwise a packet the loss model or the trace loses is lost (never delivered).
 // Windows are half-open [from, to) in send time. The delay model is sampled for every
 // packet, dropped ones included, so adding an outage does not change the delays of the
-// other packets (same seed, same delays).
+// other packets (same seed, same delays); the loss model likewise decides for every packet.
 // The packet carries its own time stamp (StateFrame::capture_time, SteerCommand::send_time,
 // PoseCommand::send_time, set by the sender): the receiver knows each packet's delay as
 // receive_time - stamp, as in the paper.
@@ -29,6 +31,7 @@
 #include "common/errors.h"
 #include "common/sim_time.h"
 #include "teleop/delay.h"
+#include "teleop/link_impairments.h"
 
 namespace teleopsim::teleop {
 
@@ -56,12 +59,17 @@ class FifoChannel {
     extra_.push_back({from, to, extra});
   }
 
-  // Returns false if the packet was dropped by an outage.
+  // Random loss of packets outside outages (nullptr: none).
+  void SetLoss(std::unique_ptr<LossModel> loss) { loss_ = std::move(loss); }
+
+  // Returns false if the packet was dropped by an outage or lost.
   bool Send(SimTime now, Packet packet) {
     TELEOPSIM_CHECK(now >= last_send_, "FifoChannel::Send: time went backwards");
     last_send_ = now;
     ++sent_;
-    SimTime delay = model_->Sample(now);
+    const DelayDraw draw = model_->Draw(now);
+    const bool randomly_lost = loss_ != nullptr && loss_->NextLost();
+    SimTime delay = draw.delay;
     for (const auto& w : extra_)
       if (now >= w.from && now < w.to) delay += w.extra;
     for (const auto& [from, to] : outages_) {
@@ -69,6 +77,10 @@ class FifoChannel {
         ++dropped_;
         return false;
       }
+    }
+    if (draw.lost || randomly_lost) {
+      ++lost_;
+      return false;
     }
     const SimTime arrival = std::max(now + delay, last_arrival_);
     last_arrival_ = arrival;
@@ -95,7 +107,8 @@ class FifoChannel {
 
   std::size_t InFlight() const { return queue_.size(); }
   std::uint64_t Sent() const { return sent_; }
-  std::uint64_t Dropped() const { return dropped_; }
+  std::uint64_t Dropped() const { return dropped_; }  // in outages
+  std::uint64_t Lost() const { return lost_; }        // by the loss model or the trace
   std::uint64_t Delivered() const { return delivered_; }
 
  private:
@@ -103,12 +116,13 @@ class FifoChannel {
     SimTime from, to, extra;
   };
   std::unique_ptr<DelayModel> model_;
+  std::unique_ptr<LossModel> loss_;
   std::deque<Delivery> queue_;
   std::vector<std::pair<SimTime, SimTime>> outages_;
   std::vector<ExtraWindow> extra_;
   SimTime last_send_ = std::numeric_limits<SimTime>::min();
   SimTime last_arrival_ = std::numeric_limits<SimTime>::min();
-  std::uint64_t sent_ = 0, dropped_ = 0, delivered_ = 0;
+  std::uint64_t sent_ = 0, dropped_ = 0, lost_ = 0, delivered_ = 0;
 };
 
 }  // namespace teleopsim::teleop

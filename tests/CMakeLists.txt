@@ -65,6 +65,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/cubic_spline_test.cc
     teleop/delay_test.cc
     teleop/gev_test.cc
+    teleop/link_impairments_test.cc
     teleop/nmpc_hessian_test.cc
     teleop/nmpc_io_test.cc
     teleop/nmpc_ocp_test.cc

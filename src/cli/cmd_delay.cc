@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,13 @@ void RunStatistics(const DelayOptions& o) {
 void RunFit(const DelayOptions& o) {
   const std::vector<teleop::TracePoint> trace = teleop::LoadDelayTrace(o.fit_file);
   std::vector<double> ms;
-  for (const auto& p : trace) ms.push_back(p.delay_ms);
+  std::size_t lost = 0;
+  for (const auto& p : trace) {
+    if (p.lost)
+      ++lost;
+    else
+      ms.push_back(p.delay_ms);
+  }
   if (ms.size() < 10)
     throw InputError(o.fit_file, "delay_ms",
                      "need at least 10 delays to fit a GEV, found " + std::to_string(ms.size()));
@@ -131,6 +138,7 @@ void RunFit(const DelayOptions& o) {
     nlohmann::json j;
     j["file"] = o.fit_file;
     j["n"] = fit.n;
+    j["lost"] = lost;
     j["method"] = "maximum likelihood (Nelder-Mead from probability-weighted moments)";
     j["xi"] = fit.params.xi;
     j["mu_ms"] = fit.params.mu;
@@ -147,7 +155,11 @@ void RunFit(const DelayOptions& o) {
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("%s: %zu delays, GEV maximum-likelihood fit\n", o.fit_file.c_str(), fit.n);
+  std::printf("%s: %zu delays, GEV maximum-likelihood fit", o.fit_file.c_str(), fit.n);
+  if (lost > 0)
+    std::printf(" (%zu lost packets left out: %.2f %% loss)", lost,
+                100.0 * static_cast<double>(lost) / static_cast<double>(trace.size()));
+  std::printf("\n");
   std::printf("  xi       = %9.4f  (se %.4f)\n", fit.params.xi, fit.se_xi);
   std::printf("  mu_ms    = %9.3f  (se %.3f)\n", fit.params.mu, fit.se_mu);
   std::printf("  sigma_ms = %9.3f  (se %.3f)\n", fit.params.sigma, fit.se_sigma);
@@ -155,6 +167,64 @@ void RunFit(const DelayOptions& o) {
               fit.ks_statistic, fit.ks_sqrt_n);
   std::printf("  Anderson-Darling A^2 = %.3f (5%% level 2.49 for known parameters)\n", fit.anderson_darling);
   PrintTable("data", sample, "fitted GEV", analytic);
+}
+
+struct ImportOptions {
+  std::string log, out, unit = "s";
+  std::optional<double> offset_ms, min_delay_ms;
+  bool json = false;
+};
+
+void RunImport(const ImportOptions& o) {
+  teleop::SendReceiveImport opt;
+  opt.unit_s = o.unit == "s" ? 1.0 : o.unit == "ms" ? 1e-3 : o.unit == "us" ? 1e-6 : 1e-9;
+  if (o.offset_ms) {
+    if (!std::isfinite(*o.offset_ms)) throw InputError(kCmdLine, "--offset-ms", "must be finite");
+    opt.offset_ms = *o.offset_ms;
+  }
+  if (o.min_delay_ms) {
+    if (!(*o.min_delay_ms >= 0 && *o.min_delay_ms < 60'000))
+      throw InputError(kCmdLine, "--min-delay-ms", "must be in [0, 60000)");
+    opt.min_delay_ms = o.min_delay_ms;
+  }
+  const teleop::ImportedTrace t = teleop::ImportSendReceiveLog(o.log, opt);
+  std::vector<double> ms;
+  for (const auto& p : t.points)
+    if (!p.lost) ms.push_back(p.delay_ms);
+  const double n = static_cast<double>(t.points.size());
+  const double span_s = t.points.back().send_time_s;
+  const double interval_ms = t.points.size() > 1 ? 1e3 * span_s / (n - 1.0) : 0.0;
+  char comment[256];
+  std::snprintf(comment, sizeof comment,
+                "teleopsim delay import: %zu packets, %zu lost, clock offset %.3f ms (unit %s)",
+                t.points.size(), t.lost, t.offset_ms, o.unit.c_str());
+  teleop::WriteDelayTrace(o.out, t.points, comment);
+  if (o.json) {
+    nlohmann::json j;
+    j["log"] = o.log;
+    j["out"] = o.out;
+    j["packets"] = t.points.size();
+    j["lost"] = t.lost;
+    j["loss_rate"] = static_cast<double>(t.lost) / n;
+    j["offset_ms"] = t.offset_ms;
+    j["duration_s"] = span_s;
+    j["mean_send_interval_ms"] = interval_ms;
+    if (!ms.empty()) j["delays"] = ToJson(teleop::EmpiricalStatistics(ms));
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf(
+      "%s -> %s: %zu packets over %.3f s (mean send interval %.2f ms), %zu lost (%.2f %%), clock offset "
+      "%.3f ms\n",
+      o.log.c_str(), o.out.c_str(), t.points.size(), span_s, interval_ms, t.lost,
+      100.0 * static_cast<double>(t.lost) / n, t.offset_ms);
+  if (!ms.empty()) {
+    const auto s = teleop::EmpiricalStatistics(ms);
+    std::printf("  delay [ms]: min %.3f, mean %.3f, median %.3f, p99 %.3f, p99.9 %.3f\n", s.min_ms, s.mean_ms,
+                s.median_ms, s.p99_ms, s.p999_ms);
+  }
+  std::printf("  use it: network.downlink: {model: trace, file: %s}; fit it: teleopsim delay --fit %s\n",
+              o.out.c_str(), o.out.c_str());
 }
 
 }  // namespace
@@ -176,7 +246,31 @@ void AddDelayCommand(CLI::App& app) {
                                      "(send_time_s,delay_ms)");
   fit->excludes(sub->get_option("--model"));
   sub->add_flag("--json", opts->json, "print JSON instead of a table");
-  sub->callback([opts] {
+  auto imp = std::make_shared<ImportOptions>();
+  CLI::App* im = sub->add_subcommand("import",
+                                     "Convert a measured one-way delay log (one packet per line: send "
+                                     "timestamp, receive timestamp; a missing, "
+                                     "'-', 'nan' or 'lost' receive time is a lost packet) into a delay trace "
+                                     "CSV (send_time_s,delay_ms, 'lost' "
+                                     "for lost packets) that scenarios replay with network.<direction>: "
+                                     "{model: trace, file: ...} (docs/delay.md)");
+  im->add_option("log", imp->log, "the send/receive log (fields separated by commas, spaces, tabs or ';')")
+      ->required();
+  im->add_option("--out,-o", imp->out, "the trace CSV to write")->required();
+  im->add_option("--unit", imp->unit, "unit of both timestamps: s (default), ms, us or ns")
+      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
+  CLI::Option* off =
+      im->add_option("--offset-ms", imp->offset_ms,
+                     "add this to every delay: the receiver's clock minus the sender's, when known");
+  im->add_option(
+        "--min-delay-ms", imp->min_delay_ms,
+        "unsynchronised clocks: shift all delays so that the smallest equals this (e.g. half the minimum "
+        "round-trip time)")
+      ->excludes(off);
+  im->add_flag("--json", imp->json, "print the summary as JSON");
+  im->callback([imp] { RunImport(*imp); });
+  sub->callback([opts, sub] {
+    if (sub->got_subcommand("import")) return;
     if (!opts->fit_file.empty())
       RunFit(*opts);
     else

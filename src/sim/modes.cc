@@ -19,11 +19,19 @@ using teleop::StateFrame;
 using teleop::UplinkMessage;
 
 // A link direction of the scenario's 4G link, with the outages that apply to it.
+// Its random streams: delays, loss and jitter from three stream seeds (StreamSeed) so each
+// can be switched on without changing the others' draws.
 template <class Packet>
-std::unique_ptr<FifoChannel<Packet>> FourGDirection(const teleop::DelaySpec& spec, std::uint64_t seed,
+std::unique_ptr<FifoChannel<Packet>> FourGDirection(const teleop::DelaySpec& spec,
+                                                    const teleop::LossSpec& loss,
+                                                    const teleop::JitterSpec& jitter, std::uint64_t run_seed,
+                                                    std::uint64_t delay_stream,
                                                     const std::vector<LinkConfig::Outage>& outages,
                                                     LinkDirection direction) {
-  auto ch = std::make_unique<FifoChannel<Packet>>(teleop::MakeDelayModel(spec, seed));
+  auto model = teleop::WithJitter(teleop::MakeDelayModel(spec, StreamSeed(run_seed, delay_stream)), jitter,
+                                  StreamSeed(run_seed, delay_stream + 4));
+  auto ch = std::make_unique<FifoChannel<Packet>>(std::move(model));
+  ch->SetLoss(teleop::MakeLossModel(loss, StreamSeed(run_seed, delay_stream + 2)));
   for (const auto& o : outages)
     if (o.direction == LinkDirection::kBoth || o.direction == direction)
       ch->AddOutage(FromSeconds(o.from_s), FromSeconds(o.to_s));
@@ -168,10 +176,10 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
     d.downlink = ZeroDelayDirection<StateFrame>();
     d.uplink = ZeroDelayDirection<UplinkMessage>();
   } else {
-    d.downlink = FourGDirection<StateFrame>(sc.link.downlink, StreamSeed(sc.seed, 1), sc.link.outages,
-                                            LinkDirection::kDownlink);
-    d.uplink = FourGDirection<UplinkMessage>(sc.link.uplink, StreamSeed(sc.seed, 2), sc.link.outages,
-                                             LinkDirection::kUplink);
+    d.downlink = FourGDirection<StateFrame>(sc.link.downlink, sc.link.downlink_loss, sc.link.downlink_jitter,
+                                            sc.seed, 1, sc.link.outages, LinkDirection::kDownlink);
+    d.uplink = FourGDirection<UplinkMessage>(sc.link.uplink, sc.link.uplink_loss, sc.link.uplink_jitter,
+                                             sc.seed, 2, sc.link.outages, LinkDirection::kUplink);
   }
 
   const SimTime tau1 = NominalUplinkDelay(sc.link);

@@ -44,7 +44,8 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
 std::string DescribeModeDiagram(const World& world, Mode mode, double v_ref_mps, const ModeDiagram& diagram);
 
 // Stream seeds of the run's random sources: SplitMix64 of (seed, stream), independent and
-// reproducible. Streams: 1 downlink delays, 2 uplink delays.
+// reproducible. Streams: 1 downlink delays, 2 uplink delays, 3 downlink loss, 4 uplink loss,
+// 5 downlink jitter, 6 uplink jitter.
 std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream);
 
 }  // namespace teleopsim::sim

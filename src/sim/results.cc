@@ -186,10 +186,9 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   }
   j["events"] = ev;
   j["safety"] = SafetyJson(r.safety);
-  j["link"] = {{"frames_sent", r.frames_sent},
-               {"frames_received", r.frames_received},
-               {"commands_sent", r.commands_sent},
-               {"commands_received", r.commands_received}};
+  j["link"] = {{"frames_sent", r.frames_sent},     {"frames_received", r.frames_received},
+               {"commands_sent", r.commands_sent}, {"commands_received", r.commands_received},
+               {"frames_lost", r.frames_lost},     {"commands_lost", r.commands_lost}};
   if (r.nmpc) {
     const auto& n = *r.nmpc;
     j["nmpc"] = {{"solver", ChoiceName(kNmpcSolverNames, r.nmpc_solver)},

@@ -143,8 +143,41 @@ void ParseSumoInputs(const YamlReader& sumo, Scenario& sc) {
   sc.sumo_notes.insert(sc.sumo_notes.end(), check.notes.begin(), check.notes.end());
 }
 
+// network.<direction>.loss: {model: bernoulli, rate} or {model: gilbert_elliott, rate,
+// burst_packets, loss_good (0), loss_bad (1)}.
+teleop::LossSpec ParseLoss(const YamlReader& r) {
+  teleop::LossSpec l;
+  const std::string model = r.Enum("model", {"bernoulli", "gilbert_elliott"}, "bernoulli");
+  if (model == "bernoulli") {
+    r.AllowOnly({"model", "rate"});
+    l.kind = teleop::LossSpec::Kind::kBernoulli;
+    l.rate = r.InRange("rate", 0.0, 0.999);
+  } else {
+    r.AllowOnly({"model", "rate", "burst_packets", "loss_good", "loss_bad"});
+    l.kind = teleop::LossSpec::Kind::kGilbertElliott;
+    l.rate = r.InRange("rate", 0.0, 0.999);
+    l.burst_packets = r.InRange("burst_packets", 1.0, 1e6, 5.0);
+    l.loss_good = r.InRange("loss_good", 0.0, 0.999, 0.0);
+    l.loss_bad = r.InRange("loss_bad", 0.001, 1.0, 1.0);
+  }
+  l.Validate(r.file(), r.path());
+  return l;
+}
+
+// network.<direction>.jitter: {model: ar1, sigma_ms, correlation (0)}.
+teleop::JitterSpec ParseJitter(const YamlReader& r) {
+  r.AllowOnly({"model", "sigma_ms", "correlation"});
+  (void)r.Enum("model", {"ar1"}, "ar1");
+  teleop::JitterSpec j;
+  j.kind = teleop::JitterSpec::Kind::kAr1;
+  j.sigma_ms = r.InRange("sigma_ms", 0.0, 10'000.0);
+  j.correlation = r.InRange("correlation", 0.0, 0.999, 0.0);
+  j.Validate(r.file(), r.path());
+  return j;
+}
+
 teleop::DelaySpec ParseDelay(const YamlReader& r) {
-  r.AllowOnly({"model", "ms", "xi", "mu_ms", "sigma_ms", "file", "at_end"});
+  r.AllowOnly({"model", "ms", "xi", "mu_ms", "sigma_ms", "file", "at_end", "loss", "jitter"});
   teleop::DelaySpec d;
   const std::string model = r.Enum("model", {"constant", "gev", "trace"}, "constant");
   if (model == "constant") {
@@ -450,8 +483,15 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("network")) {
     const YamlReader net = root.Child("network");
     net.AllowOnly({"uplink", "downlink", "frame_rate_hz", "command_rate_hz", "outages"});
-    if (net.Has("uplink")) sc.link.uplink = ParseDelay(net.Child("uplink"));
-    if (net.Has("downlink")) sc.link.downlink = ParseDelay(net.Child("downlink"));
+    for (const char* dir : {"uplink", "downlink"}) {
+      if (!net.Has(dir)) continue;
+      const YamlReader d = net.Child(dir);
+      const bool up = std::string(dir) == "uplink";
+      (up ? sc.link.uplink : sc.link.downlink) = ParseDelay(d);
+      if (d.Has("loss")) (up ? sc.link.uplink_loss : sc.link.downlink_loss) = ParseLoss(d.Child("loss"));
+      if (d.Has("jitter"))
+        (up ? sc.link.uplink_jitter : sc.link.downlink_jitter) = ParseJitter(d.Child("jitter"));
+    }
     sc.link.frame_rate_hz = net.InRange("frame_rate_hz", 1.0, 1000.0, 30.0);
     sc.link.command_rate_hz = net.InRange("command_rate_hz", 1.0, 1000.0, 30.0);
     if (net.Has("outages")) {

@@ -17,6 +17,7 @@
 #include "src/sumo/network.h"
 #include "src/sumo/scripted_events.h"
 #include "teleop/delay.h"
+#include "teleop/link_impairments.h"
 #include "teleop/srpt_defaults.h"
 #include "teleop/traffic_operator.h"
 
@@ -66,6 +67,10 @@ struct WindZone {
 
 struct LinkConfig {
   teleop::DelaySpec uplink, downlink;
+  // network.<direction>.loss and .jitter (teleop/link_impairments.h); none by default, as the
+  // paper observed on its stable link.
+  teleop::LossSpec uplink_loss, downlink_loss;
+  teleop::JitterSpec uplink_jitter, downlink_jitter;
   double frame_rate_hz = 30.0;    // downlink state frames
   double command_rate_hz = 30.0;  // uplink commands / poses
   struct Outage {

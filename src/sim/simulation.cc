@@ -134,6 +134,8 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   res.frames_received = diagram.downlink->Delivered();
   res.commands_sent = diagram.uplink->Sent() - diagram.uplink->Dropped();
   res.commands_received = diagram.uplink->Delivered();
+  res.frames_lost = diagram.downlink->Lost();
+  res.commands_lost = diagram.uplink->Lost();
   for (const auto& r : world.sections)
     res.sections.push_back({r, ComputeRangeMetrics(res.trajectory, r.start_m, r.end_m)});
   res.overall = ComputeRangeMetrics(res.trajectory, world.start_s, world.end_s);

@@ -91,6 +91,7 @@ struct RunResult {
   std::vector<ViewSample> views;                        // run --video only (RunOptions::record_views)
   TimeBreakdown time;
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;
+  std::uint64_t frames_lost = 0, commands_lost = 0;  // of those sent: lost (loss model, trace)
   int sumo_warnings = 0;  // SUMO's warnings in this run's session (its messages: OUT/sumo.log)
 };
 

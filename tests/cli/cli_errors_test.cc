@@ -368,6 +368,24 @@ TEST_F(CliTraceErrors, EmptyTrace) {
   ExpectOneLineError(r, {Path("trace.csv"), "no data rows"});
 }
 
+TEST_F(CliTraceErrors, DelayImportWritesLostRecordsAndNamesTheLine) {
+  // A measured send/receive log (ms, unsynchronised clocks, one lost packet) -> trace CSV;
+  // read as seconds (the default unit) the same log's delays are 3000 s: one line, exit 2.
+  std::string log = "tx_ms rx_ms\n";
+  for (int k = 0; k < 5; ++k)
+    log += std::to_string(1000 + 20 * k) + " " +
+           (k == 2 ? std::string("-") : std::to_string(4000 + 20 * k + k)) + "\n";
+  WriteFile(Path("log.txt"), log);
+  const auto conv =
+      RunCli("delay import " + Path("log.txt") + " --unit ms --min-delay-ms 60 --out " + Path("trace.csv"));
+  EXPECT_EQ(conv.exit_code, 0) << conv.err;
+  const std::string trace = ReadFile(Path("trace.csv"));
+  EXPECT_NE(trace.find("0.040000,lost\n"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("0.080000,64.000\n"), std::string::npos) << trace;  // 3060 - 3000 + 4 ms
+  const auto bad = RunCli("delay import " + Path("log.txt") + " --out " + Path("trace.csv"));
+  ExpectOneLineError(bad, {Path("log.txt"), "line 2", "delay above 60000 ms"});  // seconds assumed
+}
+
 // --- command-line arguments ------------------------------------------------------------------
 
 TEST_F(CliErrors, UnknownMode) {

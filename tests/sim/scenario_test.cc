@@ -134,6 +134,35 @@ TEST(Scenario, RejectsBadInputNamingTheField) {
   ExpectError(Base() + "sumo_extra: {step_s: 0.0105}\n", "unknown field");
 }
 
+TEST(Scenario, LossAndJitterPerDirection) {
+  const std::string f =
+      Write(Base() +
+            "network:\n"
+            "  downlink: {model: gev, loss: {model: gilbert_elliott, rate: 0.02, burst_packets: 6},\n"
+            "             jitter: {model: ar1, sigma_ms: 12, correlation: 0.9}}\n"
+            "  uplink: {model: constant, ms: 60, loss: {model: bernoulli, rate: 0.01}}\n");
+  const Scenario sc = LoadScenario(f);
+  EXPECT_EQ(sc.link.downlink_loss.kind, teleop::LossSpec::Kind::kGilbertElliott);
+  EXPECT_DOUBLE_EQ(sc.link.downlink_loss.rate, 0.02);
+  EXPECT_DOUBLE_EQ(sc.link.downlink_loss.burst_packets, 6.0);
+  EXPECT_DOUBLE_EQ(sc.link.downlink_loss.loss_bad, 1.0);
+  EXPECT_EQ(sc.link.downlink_jitter.kind, teleop::JitterSpec::Kind::kAr1);
+  EXPECT_DOUBLE_EQ(sc.link.downlink_jitter.correlation, 0.9);
+  EXPECT_EQ(sc.link.uplink_loss.kind, teleop::LossSpec::Kind::kBernoulli);
+  EXPECT_EQ(sc.link.uplink_jitter.kind, teleop::JitterSpec::Kind::kNone);
+  ExpectError(Base() + "network:\n  downlink: {model: gev, loss: {model: bernoulli, rate: 1.5}}\n",
+              "network.downlink.loss.rate: must be in");
+  ExpectError(Base() + "network:\n  downlink: {model: gev, loss: {model: bernoulli, burst_packets: 3}}\n",
+              "network.downlink.loss.burst_packets: unknown field");
+  ExpectError(Base() +
+                  "network:\n  uplink: {model: constant, ms: 60, loss: {model: gilbert_elliott, rate: 0.9, "
+                  "burst_packets: 1}}\n",
+              "network.uplink.loss.burst_packets: too short");
+  ExpectError(
+      Base() + "network:\n  downlink: {model: gev, jitter: {model: ar1, sigma_ms: 5, correlation: 1}}\n",
+      "network.downlink.jitter.correlation: must be in");
+}
+
 TEST(Scenario, StepMustBeWholeTicks) {
   std::string y = Base();
   y.replace(y.find("ego:"), 0, "  step_s: 0.0105\n");
