@@ -47,6 +47,7 @@ teleopsim_library(teleopsim_sim
     sim/results.cc
     sim/safety.cc
     sim/scenario.cc
+    sim/scenario_override.cc
     sim/scenario_init.cc
     sim/simulation.cc
     sim/sweep.cc

@@ -11,6 +11,7 @@
 #include "src/sim/modes.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
+#include "src/sim/scenario_override.h"
 #include "src/sim/simulation.h"
 #include "src/sumo/session.h"
 
@@ -23,6 +24,7 @@ struct RunArgs {
   std::string out = "out";
   long long seed = -1;
   double speed_kmh = -1;
+  std::vector<std::string> sets;  // --set KEY=VALUE, in order
   bool quiet = false;
   bool no_images = false;
   bool gui = false;
@@ -68,7 +70,9 @@ void OverrideEnum(const std::string& value, const std::array<Choice<E>, N>& tabl
 
 void Run(const RunArgs& a) {
   const auto modes = ParseModes(a.modes);
-  sim::Scenario sc = sim::LoadScenario(a.scenario);
+  std::vector<sim::ScenarioOverride> overrides;
+  for (const auto& spec : a.sets) overrides.push_back(sim::ParseOverride(spec));
+  sim::Scenario sc = sim::LoadScenario(a.scenario, overrides);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
   OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
@@ -184,7 +188,13 @@ void AddRunCommand(CLI::App& app) {
                   "comma-separated modes: nodelay, delayed, smith, srpt, or all (default: all)");
   run->add_option("--out,-o", args->out, "output directory (default: out)");
   run->add_option("--seed", args->seed, "override the scenario's seed (delay draws, SUMO)");
-  run->add_option("--speed-kmh", args->speed_kmh, "override the reference speed of every mode [km/h]");
+  run->add_option("--speed-kmh", args->speed_kmh,
+                  "override the reference speed of every mode [km/h] (also a mode_speed_kmh entry)");
+  run->add_option("--set", args->sets,
+                  "KEY=VALUE, repeatable: put VALUE into the scenario's YAML at KEY before it is read and "
+                  "checked, e.g. network.downlink.mu_ms=150, sections[F].maneuver.wavelength_m=32 (a list "
+                  "item by index or id), end.max_time_s=60; a KEY the scenario would not read is an error. "
+                  "Recorded in summary.json \"overrides\" (docs/results.md)");
   run->add_flag("--quiet,-q", args->quiet, "no progress or summary output");
   run->add_flag("--no-images", args->no_images, "skip rendering the PNG images");
   run->add_flag("--print-diagram", args->print_diagram,

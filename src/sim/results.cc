@@ -219,6 +219,11 @@ ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs)
   ordered_json j;
   j["scenario"] = world.scenario.name;
   j["seed"] = world.scenario.seed;
+  if (!world.scenario.overrides.empty()) {  // run --set, in the order given
+    ordered_json o = ordered_json::object();
+    for (const auto& [key, value] : world.scenario.overrides) o[key] = value;
+    j["overrides"] = o;
+  }
   j["reference_length_m"] = Round(world.reference.Length(), 2);
   ordered_json modes = ordered_json::object();
   for (const auto& r : runs) modes[ModeName(r.mode)] = ModeMetricsJson(world, r);

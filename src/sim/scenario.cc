@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/units.h"
+#include "src/sim/scenario_override.h"
 #include "src/sim/yaml_reader.h"
 #include "src/sumo/sumo_inputs.h"
 
@@ -306,8 +307,9 @@ std::string SrptHorizonProblem(double horizon_s) {
   return "";
 }
 
-Scenario LoadScenario(const std::string& path) {
-  const YamlReader root = YamlReader::FromFile(path);
+namespace {
+
+Scenario ParseScenario(const YamlReader& root, const std::string& path) {
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections",
                   "road", "friction", "wind", "network", "operator", "vehicle_side", "srpt", "end"});
   Scenario sc;
@@ -339,6 +341,7 @@ Scenario LoadScenario(const std::string& path) {
   // lane: an index on every edge (0 = rightmost), a list of one index per edge, or a vehicle
   // class whose rightmost allowed lane is taken on each edge (sumo::LaneChoice).
   if (route.Has("lane")) {
+    route.MarkRead("lane");
     const YAML::Node lane = route.node()["lane"];
     if (lane.IsSequence()) {
       std::vector<int> per_edge;
@@ -514,6 +517,26 @@ Scenario LoadScenario(const std::string& path) {
     sc.stop_on_collision = end.Bool("stop_on_collision", true);
     sc.max_time_s = end.InRange("max_time_s", 0.0, 1e6, 0.0);
   }
+  return sc;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  const YamlReader root = YamlReader::FromFile(path);
+  std::vector<std::string> fields;
+  for (const auto& o : overrides) {
+    fields.push_back(ApplyOverride(root.node(), path, o));
+    root.MarkSetBy(fields.back(), "--set " + o.key + "=" + o.value);
+  }
+  Scenario sc = ParseScenario(root, path);
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    if (!root.log().read.count(fields[i]))
+      throw InputError(path, "--set " + overrides[i].key,
+                       "the scenario does not read " + fields[i] +
+                           " (not a field of the schema here, scenarios/README.md; e.g. a parameter of "
+                           "another delay model or manoeuvre type)");
+  sc.overrides = overrides;
   return sc;
 }
 

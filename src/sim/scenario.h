@@ -82,8 +82,16 @@ inline teleop::TrafficOperatorParams TrafficOperatorDefaults() {
   return p;
 }
 
+// One `teleopsim run --set KEY=VALUE`: KEY a path into the scenario YAML
+// ("network.downlink.mu_ms", "sections[F].maneuver.wavelength_m"), VALUE a YAML scalar put
+// there before the scenario is read (src/sim/scenario_override.h).
+struct ScenarioOverride {
+  std::string key, value;
+};
+
 struct Scenario {
-  std::string file;  // the YAML it came from
+  std::string file;                         // the YAML it came from
+  std::vector<ScenarioOverride> overrides;  // applied to it, in order (summary.json "overrides")
   std::string name;
   std::uint64_t seed = 1;
   // SUMO
@@ -159,7 +167,10 @@ struct Scenario {
 };
 
 // Throws InputError(file, field, message) on any problem; never returns a half-read scenario.
-Scenario LoadScenario(const std::string& path);
+// The overrides are applied to the YAML tree first (ApplyOverride), so a bad value fails the
+// same checks as in the file; a KEY whose field the scenario then does not read (another
+// delay model's parameter, a key of no block) is an InputError too.
+Scenario LoadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
 // SRPT settings shared by the scenario loader and `teleopsim run`'s overrides. The NMPC runs
 // every teleop::kNmpcPeriodS (teleop/srpt_defaults.h, 50 Hz), which is also its interval,

@@ -14,8 +14,11 @@ std::string LineOf(const YAML::Node& n) {
 }
 }  // namespace
 
-YamlReader::YamlReader(std::string file, YAML::Node node, std::string path)
-    : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)) {}
+YamlReader::YamlReader(std::string file, YAML::Node node, std::string path, std::shared_ptr<YamlReadLog> log)
+    : file_(std::move(file)),
+      node_(std::move(node)),
+      path_(std::move(path)),
+      log_(log ? std::move(log) : std::make_shared<YamlReadLog>()) {}
 
 YamlReader YamlReader::FromFile(const std::string& file) {
   std::ifstream in(file);
@@ -36,7 +39,10 @@ YamlReader YamlReader::FromFile(const std::string& file) {
 
 void YamlReader::Fail(const std::string& key, const std::string& message) const {
   const YAML::Node n = (!key.empty() && node_.IsMap() && node_[key]) ? node_[key] : node_;
-  throw InputError(file_, key.empty() ? path_ : Field(key), message + LineOf(n));
+  const std::string field = key.empty() ? path_ : Field(key);
+  const auto set = log_->set_by.find(field);
+  throw InputError(file_, field,
+                   message + (set == log_->set_by.end() ? LineOf(n) : " (from " + set->second + ")"));
 }
 
 bool YamlReader::Has(const std::string& key) const {
@@ -45,21 +51,24 @@ bool YamlReader::Has(const std::string& key) const {
 
 YAML::Node YamlReader::Get(const std::string& key) const {
   if (!Has(key)) Fail(key, "missing required field");
+  MarkRead(key);
   return node_[key];
 }
 
 YamlReader YamlReader::Child(const std::string& key) const {
   YAML::Node n = Get(key);
   if (!n.IsMap()) Fail(key, "expected a mapping");
-  return YamlReader(file_, n, Field(key));
+  return YamlReader(file_, n, Field(key), log_);
 }
 
 std::vector<YamlReader> YamlReader::List(const std::string& key) const {
   YAML::Node n = Get(key);
   if (!n.IsSequence()) Fail(key, "expected a list");
   std::vector<YamlReader> out;
-  for (std::size_t i = 0; i < n.size(); ++i)
-    out.emplace_back(file_, n[i], Field(key) + "[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.emplace_back(file_, n[i], Field(key) + "[" + std::to_string(i) + "]", log_);
+    log_->read.insert(out.back().path());
+  }
   return out;
 }
 
@@ -78,6 +87,7 @@ double YamlReader::Number(const std::string& key, double fallback) const {
 
 int YamlReader::Int(const std::string& key, int fallback) const {
   if (!Has(key)) return fallback;
+  MarkRead(key);
   YAML::Node n = node_[key];
   int v = 0;
   if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) Fail(key, "expected an integer");
@@ -86,6 +96,7 @@ int YamlReader::Int(const std::string& key, int fallback) const {
 
 std::uint64_t YamlReader::UInt64(const std::string& key, std::uint64_t fallback) const {
   if (!Has(key)) return fallback;
+  MarkRead(key);
   YAML::Node n = node_[key];
   long long v = 0;
   if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v) || v < 0)
@@ -95,6 +106,7 @@ std::uint64_t YamlReader::UInt64(const std::string& key, std::uint64_t fallback)
 
 bool YamlReader::Bool(const std::string& key, bool fallback) const {
   if (!Has(key)) return fallback;
+  MarkRead(key);
   YAML::Node n = node_[key];
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) Fail(key, "expected true or false");
@@ -129,6 +141,7 @@ std::vector<std::string> YamlReader::Strings(const std::string& key) const {
     if (!n[i].IsScalar())
       YamlReader(file_, n, Field(key)).Fail("", "item " + std::to_string(i) + " is not a string");
     out.push_back(n[i].Scalar());
+    log_->read.insert(Field(key) + "[" + std::to_string(i) + "]");
   }
   return out;
 }
@@ -142,6 +155,7 @@ std::vector<double> YamlReader::Numbers(const std::string& key) const {
     if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
       Fail(key, "item " + std::to_string(i) + " is not a finite number");
     out.push_back(v);
+    log_->read.insert(Field(key) + "[" + std::to_string(i) + "]");
   }
   return out;
 }
@@ -179,7 +193,13 @@ void YamlReader::AllowOnly(const std::set<std::string>& known) const {
     if (!known.count(k)) {
       std::string list;
       for (const auto& a : known) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(file_, Field(k), "unknown field (known: " + list + ")" + LineOf(kv.first));
+      // A key made by `run --set` (a misspelt path) says so instead of giving a line.
+      std::string from = LineOf(kv.first);
+      for (const auto& [field, source] : log_->set_by)
+        if (field.rfind(Field(k), 0) == 0 && (field.size() == Field(k).size() ||
+                                              field[Field(k).size()] == '.' || field[Field(k).size()] == '['))
+          from = " (from " + source + ")";
+      throw InputError(file_, Field(k), "unknown field (known: " + list + ")" + from);
     }
   }
 }

@@ -5,6 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -15,9 +17,19 @@
 
 namespace teleopsim::sim {
 
+// What a load read, shared by a reader and every Child / List item made from it: the field
+// paths whose values were taken ("sections[2].maneuver.wavelength_m"; list items as
+// "sections[2]"), and the fields whose value came from the command line (`run --set`, named
+// in the error so that a bad value is not blamed on the file).
+struct YamlReadLog {
+  std::set<std::string> read;
+  std::map<std::string, std::string> set_by;  // field path -> "--set KEY=VALUE"
+};
+
 class YamlReader {
  public:
-  YamlReader(std::string file, YAML::Node node, std::string path = "");
+  YamlReader(std::string file, YAML::Node node, std::string path = "",
+             std::shared_ptr<YamlReadLog> log = nullptr);
   // Parses a file; YAML syntax errors become InputError(file, "line L, column C", ...).
   static YamlReader FromFile(const std::string& file);
 
@@ -52,6 +64,13 @@ class YamlReader {
   // Rejects keys not in `known`.
   void AllowOnly(const std::set<std::string>& known) const;
 
+  // Records key as read, for a value taken from node() directly rather than through the
+  // accessors above (which record what they read themselves).
+  void MarkRead(const std::string& key) const { log_->read.insert(Field(key)); }
+  const YamlReadLog& log() const { return *log_; }
+  // Errors about `field` (a full path) add " (from SOURCE)".
+  void MarkSetBy(const std::string& field, const std::string& source) const { log_->set_by[field] = source; }
+
   const YAML::Node& node() const { return node_; }
   const std::string& file() const { return file_; }
   std::string Field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -63,6 +82,7 @@ class YamlReader {
   std::string file_;
   YAML::Node node_;
   std::string path_;
+  std::shared_ptr<YamlReadLog> log_;
 };
 
 }  // namespace teleopsim::sim
