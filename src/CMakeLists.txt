@@ -25,6 +25,7 @@ teleopsim_library(teleopsim_render
     render/bars.cc
     render/canvas.cc
     render/chase_video.cc
+    render/heatmap.cc
     render/label_placer.cc
     render/overlay.cc
     render/plot.cc
@@ -51,6 +52,8 @@ teleopsim_library(teleopsim_sim
     sim/scenario_init.cc
     sim/simulation.cc
     sim/sweep.cc
+    sim/sweep_grid.cc
+    sim/sweep_progress.cc
     sim/sweep_stats.cc
     sim/world.cc
     sim/yaml_reader.cc

@@ -18,7 +18,10 @@
 
 #include "common/errors.h"
 #include "src/cli/commands.h"
+#include "src/sim/scenario_override.h"
 #include "src/sim/sweep.h"
+#include "src/sim/sweep_grid.h"
+#include "src/sim/sweep_progress.h"
 
 extern char** environ;
 
@@ -29,8 +32,9 @@ namespace fs = std::filesystem;
 struct SweepArgs {
   std::string scenario, seeds = "1-10", modes = "all", out = "out/sweep";
   int jobs = 2;
-  std::string vary;
-  bool quiet = false;  // as for `run`: no progress lines and no summary (failures still reported)
+  std::vector<std::string> vary;  // --vary KEY=VALUES, at most two (sim/sweep_grid.h)
+  std::vector<std::string> sets;  // --set KEY=VALUE, for every run
+  bool quiet = false;             // as for `run`: no progress lines and no summary (failures still reported)
 };
 
 std::vector<long long> ParseSeeds(const std::string& spec) {
@@ -57,34 +61,7 @@ std::vector<long long> ParseSeeds(const std::string& spec) {
   return seeds;
 }
 
-// --vary speed_kmh=12,20,30 -> {"speed_kmh=12", ...} with the values.
-std::vector<sim::SweepPoint> ParseVary(const std::string& spec) {
-  std::vector<sim::SweepPoint> grid;
-  if (spec.empty()) return {{"", 0.0}};
-  const auto eq = spec.find('=');
-  if (eq == std::string::npos || spec.substr(0, eq) != "speed_kmh")
-    throw InputError("", "--vary", "expected speed_kmh=V1,V2,... (the parameter that can be varied)");
-  std::stringstream ss(spec.substr(eq + 1));
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double v = 0;
-    try {
-      v = std::stod(item);
-    } catch (const std::exception&) {
-      throw InputError("", "--vary", "not a number: '" + item + "'");
-    }
-    if (!(v > 0 && v <= 150)) throw InputError("", "--vary", "speed_kmh must be in (0, 150]");
-    grid.push_back({"speed_kmh=" + item, v});
-  }
-  if (grid.empty()) throw InputError("", "--vary", "no values given");
-  return grid;
-}
-
-struct Job {
-  std::vector<std::string> argv;
-  fs::path tmp, final_dir;
-  std::string label;
-};
+using Job = sim::SweepTask;
 
 pid_t Spawn(const Job& j) {
   std::vector<char*> argv;
@@ -97,41 +74,46 @@ pid_t Spawn(const Job& j) {
 
 void Sweep(const SweepArgs& a) {
   const auto seeds = ParseSeeds(a.seeds);
-  const auto grid = ParseVary(a.vary);
+  if (a.vary.size() > 2) throw InputError("", "--vary", "at most two --vary options (a 2-D grid)");
+  std::vector<sim::VaryAxis> axes;
+  for (const auto& spec : a.vary) axes.push_back(sim::ParseVaryAxis(spec));
+  const auto grid = sim::MakeGrid(axes);
+  std::vector<sim::ScenarioOverride> sets;
+  for (const auto& spec : a.sets) sets.push_back(sim::ParseOverride(spec));
   if (a.jobs < 1 || a.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
   {
     std::ifstream probe(a.scenario);
     if (!probe) throw InputError(a.scenario, "--scenario", "cannot open file");
   }
+  // Every point's scenario loads before any run starts: a bad key or value fails now.
+  for (const auto& point : grid) sim::CheckGridPoint(a.scenario, sets, point);
   const fs::path out(a.out);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  sim::SweepTaskRequest request;
+  request.program = fs::read_symlink("/proc/self/exe").string();
+  request.scenario = a.scenario;
+  request.modes = a.modes;
+  request.seeds = seeds;
+  request.sets = sets;
+  request.out = out;
+  const std::string& self = request.program;
+  const std::vector<sim::SweepTask> all = sim::MakeSweepTasks(request, grid);
   std::vector<Job> todo;
   int skipped = 0;
-  for (const auto& [label, value] : grid) {
-    for (long long seed : seeds) {
-      const fs::path dir = sim::SweepRunDir(out, label, seed);
-      if (fs::exists(dir / "summary.json")) {
-        ++skipped;
-        continue;
-      }
-      Job j;
-      j.final_dir = dir;
-      j.tmp = dir.string() + ".tmp";
-      fs::remove_all(j.tmp);
-      fs::create_directories(j.tmp.parent_path());
-      j.argv = {self,     "run",          "--scenario", a.scenario,
-                "--mode", a.modes,        "--seed",     std::to_string(seed),
-                "--out",  j.tmp.string(), "--quiet",    "--no-images"};
-      if (!label.empty()) j.argv.insert(j.argv.end(), {"--speed-kmh", std::to_string(value)});
-      j.label = (label.empty() ? "" : label + " ") + "seed " + std::to_string(seed);
-      todo.push_back(std::move(j));
+  for (const auto& task : all) {
+    if (sim::SweepTaskDone(task)) {
+      ++skipped;
+      continue;
     }
+    fs::remove_all(task.out_dir);
+    fs::create_directories(task.out_dir.parent_path());
+    todo.push_back(task);
   }
   if (!a.quiet)
     std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(),
                  skipped, a.jobs);
+  sim::SweepProgress progress(static_cast<int>(all.size()), skipped, a.quiet, isatty(STDERR_FILENO) == 1);
   std::map<pid_t, std::size_t> running;
-  std::size_t next = 0, done = 0;
+  std::size_t next = 0;
   int failed = 0;
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < a.jobs) {
@@ -146,23 +128,24 @@ void Sweep(const SweepArgs& a) {
     if (it == running.end()) continue;
     const Job& j = todo[it->second];
     running.erase(it);
-    ++done;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-      fs::remove_all(j.final_dir);
-      fs::rename(j.tmp, j.final_dir);
-      if (!a.quiet) std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, todo.size(), j.label.c_str());
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (ok) {
+      fs::remove_all(j.dir);
+      fs::rename(j.out_dir, j.dir);
     } else {
       ++failed;
-      std::fprintf(stderr, "  [%zu/%zu] %s FAILED (exit %d)\n", done, todo.size(), j.label.c_str(),
-                   WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-      if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
     }
+    progress.RunFinished(j.label, ok, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
   }
+  progress.End();
   const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
   sim::WriteSweepResults(agg, a.scenario, out);
+  if (!axes.empty()) sim::WriteGridResults(sim::AggregateGrid(axes, grid, seeds, out), out);
   if (!a.quiet)
     std::cout << agg.markdown << "\nresults in " << out.string()
-              << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
+              << "/ (sweep.json, sweep.md, rms_by_section.png"
+              << (axes.empty() ? "" : ", grid.csv, map_*.png") << ")\n";
   if (failed)
     throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
 }
@@ -173,16 +156,27 @@ void AddSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* sw = app.add_subcommand(
       "sweep",
-      "Run a scenario over many seeds (and an optional parameter grid), each run a separate process.\n"
-      "Writes OUT/[vary/]seed_N/ per run and OUT/sweep.json, OUT/sweep.md, OUT/rms_by_section.png.\n"
-      "Interrupting keeps the finished runs; running the same command again skips them.");
+      "Run a scenario over many seeds (and an optional 1-D or 2-D parameter grid), each run a separate "
+      "process.\n"
+      "Writes OUT/[POINT/]seed_N/ per run and OUT/sweep.json, OUT/sweep.md, OUT/rms_by_section.png; with "
+      "--vary\n"
+      "also OUT/grid.csv, OUT/map_rms_<mode>.png, OUT/map_completed_<mode>.png and, with smith and srpt,\n"
+      "OUT/grid_paired.csv and OUT/map_rms_srpt_minus_smith.png (docs/results.md, \"Sweeps\").\n"
+      "Every grid point's scenario is checked before any run starts. Interrupting keeps the finished runs;\n"
+      "running the same command again skips them.");
   sw->add_option("--scenario,-s", args->scenario, "scenario YAML file")->required();
   sw->add_option("--seeds", args->seeds, "seeds: a range 1-20 and/or a list 1,4,7 (default: 1-10)");
   sw->add_option("--mode,-m", args->modes, "comma-separated modes or all (default: all)");
   sw->add_option("--jobs,-j", args->jobs, "runs at a time (default: 2)");
   sw->add_option("--out,-o", args->out, "output directory (default: out/sweep)");
-  sw->add_option("--vary", args->vary, "parameter grid: speed_kmh=V1,V2,... (overrides every mode's speed)");
-  sw->add_flag("--quiet,-q", args->quiet, "no progress or summary output (failed runs are still reported)");
+  sw->add_option(
+      "--vary", args->vary,
+      "KEY=a,b,c or KEY=start:stop:step (stop included), once or twice for a 2-D grid; KEY as for "
+      "run --set (e.g. network.downlink.mu_ms, sections[F].maneuver.wavelength_m); speed_kmh is "
+      "passed as run --speed-kmh (every mode's speed). Each point's runs go to OUT/KEY=V[,KEY2=V2]/");
+  sw->add_option("--set", args->sets, "KEY=VALUE, repeatable: run --set for every run of the sweep");
+  sw->add_flag("--quiet,-q", args->quiet,
+               "no progress bar or lines and no summary output (failed runs are still reported)");
   sw->callback([args] { Sweep(*args); });
 }
 

@@ -20,13 +20,15 @@
 #include <vector>
 
 #include "src/render/bars.h"
+#include "src/sim/scenario.h"
 
 namespace teleopsim::sim {
 
-// One point of the parameter grid. An empty label is the sweep without a grid.
+// One point of the parameter grid (sim/sweep_grid.h MakeGrid). An empty label is the sweep
+// without a grid.
 struct SweepPoint {
-  std::string label;       // "speed_kmh=12": the subdirectory of its runs
-  double speed_kmh = 0.0;  // the value passed to `run --speed-kmh` (with a label)
+  std::string label;                       // "speed_kmh=12": the subdirectory of its runs
+  std::vector<ScenarioOverride> settings;  // the grid's KEY = VALUE at this point, one per --vary
 };
 
 // OUT/seed_N, or OUT/label/seed_N on a grid.

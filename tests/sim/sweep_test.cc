@@ -103,7 +103,7 @@ TEST_F(SweepTest, StatisticsOverSeedsSkippingUnreadableRuns) {
     j["modes"]["smith"].erase("overall_rms_lateral_m");
     std::ofstream(p) << j.dump(2);
   }
-  const SweepAggregate a = AggregateSweep({{"", 0.0}}, {1, 2, 3, 4, 5, 6}, out_);
+  const SweepAggregate a = AggregateSweep({{"", {}}}, {1, 2, 3, 4, 5, 6}, out_);
 
   // smith A {0.10, 0.20, 0.30}: mean 0.2, std 0.1, CI 0.2 -+ t(2) 0.1 / sqrt 3 = 4.303 x 0.05774
   // = 0.2484 -> [-0.048, 0.448]. smith B {0.40, 0.60} (seed 3 did not cover it): mean 0.5,
@@ -154,7 +154,8 @@ TEST_F(SweepTest, GridPointsAreSeparateGroupsAndTheBarsShowTheFirst) {
   WriteSummary(SweepRunDir(out_, "speed_kmh=20", 1),
                {MakeRun(Mode::kSrpt, true, 0.5, {{"A", 0.5, 50, true}}),
                 MakeRun(Mode::kNoDelay, true, 0.1, {{"A", 0.1, 50, true}})});
-  const SweepAggregate a = AggregateSweep({{"speed_kmh=12", 12.0}, {"speed_kmh=20", 20.0}}, {1, 2, 3}, out_);
+  const SweepAggregate a = AggregateSweep(
+      {{"speed_kmh=12", {{"speed_kmh", "12"}}}, {"speed_kmh=20", {{"speed_kmh", "20"}}}}, {1, 2, 3}, out_);
   ASSERT_EQ(a.json["groups"].size(), 2u);
   EXPECT_EQ(a.json["groups"][0]["vary"], "speed_kmh=12");
   EXPECT_EQ(a.json["groups"][0]["runs"], 3);
@@ -175,7 +176,7 @@ TEST_F(SweepTest, GridPointsAreSeparateGroupsAndTheBarsShowTheFirst) {
 
 TEST_F(SweepTest, WritesJsonMarkdownAndChart) {
   WriteThreeSeeds("");
-  const SweepAggregate a = AggregateSweep({{"", 0.0}}, {1, 2, 3}, out_);
+  const SweepAggregate a = AggregateSweep({{"", {}}}, {1, 2, 3}, out_);
   WriteSweepResults(a, "scenarios/x.yaml", out_);
   std::ifstream js(out_ / "sweep.json");
   const ordered_json j = ordered_json::parse(js);
