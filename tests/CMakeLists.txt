@@ -102,6 +102,7 @@ teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
   SOURCES
     render/bars_test.cc
     render/chase_video_test.cc
+    render/heatmap_test.cc
     render/example_images_test.cc
     render/label_placer_test.cc
     render/overlay_test.cc
@@ -118,6 +119,8 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
     sim/results_test.cc
     sim/safety_test.cc
     sim/scenario_test.cc
+    sim/scenario_override_test.cc
+    sim/sweep_grid_test.cc
     sim/sweep_stats_test.cc
     sim/sweep_test.cc
 )
