@@ -144,6 +144,7 @@ teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
     cli/cli_diagram_test.cc
     cli/cli_errors_test.cc
     cli/cli_sumo_log_test.cc
+    cli/cli_sweep_grid_test.cc
     cli/cli_sweep_test.cc
     cli/cli_version_test.cc
 )
