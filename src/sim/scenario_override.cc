@@ -110,7 +110,7 @@ std::string ApplyOverride(YAML::Node root, const std::string& file, const Scenar
                                (ids.empty() ? "" : " (" + part.key + ": " + ids + ")"));
         }
       }
-      path += "[" + std::to_string(index) + "]";
+      path.append("[").append(std::to_string(index)).append("]");
       YAML::Node item = cur[index];
       cur.reset(item);
     }

@@ -6,8 +6,9 @@
 // KEY is a path of mapping keys joined by '.', each optionally followed by [SEL] to pick an
 // item of a list: SEL is an index (0-based) or the item's `id` (or else its `name`), e.g.
 //   speed_kmh   network.downlink.mu_ms   sections[F].maneuver.wavelength_m   friction[0].mu
-// Missing mapping keys along the path are created (network.downlink.mu_ms on a scenario
-// without a network block); list items are never created. VALUE is stored as a YAML scalar
+// Missing mapping keys along the path are created (end.max_time_s on a scenario without an
+// end block; the new block's other fields take the schema's defaults); list items are never
+// created. VALUE is stored as a YAML scalar
 // (the loader then reads it as a number, a boolean or a string, as the field wants).
 #include <yaml-cpp/yaml.h>
 

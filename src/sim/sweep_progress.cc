@@ -25,7 +25,9 @@ double EtaSeconds(int finished, int remaining, double elapsed_s) {
 
 std::string ProgressBar(int done, int total, double elapsed_s, double eta_s, int bar_width) {
   const int filled = total > 0 ? std::clamp(done * bar_width / total, 0, bar_width) : bar_width;
-  std::string s = "[" + std::string(filled, '#') + std::string(bar_width - filled, '-') + "] ";
+  std::string s(1, '[');
+  s.append(static_cast<std::size_t>(filled), '#').append(static_cast<std::size_t>(bar_width - filled), '-');
+  s += "] ";
   s += std::to_string(done) + "/" + std::to_string(total) + " runs  elapsed " + FormatDuration(elapsed_s) +
        "  ETA " + FormatDuration(eta_s);
   return s;
