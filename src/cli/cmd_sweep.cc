@@ -74,7 +74,6 @@ pid_t Spawn(const Job& j) {
 
 void Sweep(const SweepArgs& a) {
   const auto seeds = ParseSeeds(a.seeds);
-  if (a.vary.size() > 2) throw InputError("", "--vary", "at most two --vary options (a 2-D grid)");
   std::vector<sim::VaryAxis> axes;
   for (const auto& spec : a.vary) axes.push_back(sim::ParseVaryAxis(spec));
   const auto grid = sim::MakeGrid(axes);
