@@ -103,6 +103,7 @@ teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
   SOURCES
     render/bars_test.cc
     render/chase_video_test.cc
+    render/heatmap_test.cc
     render/example_images_test.cc
     render/label_placer_test.cc
     render/overlay_test.cc
@@ -119,6 +120,8 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
     sim/results_test.cc
     sim/safety_test.cc
     sim/scenario_test.cc
+    sim/scenario_override_test.cc
+    sim/sweep_grid_test.cc
     sim/sweep_stats_test.cc
     sim/sweep_test.cc
 )
@@ -142,6 +145,7 @@ teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
     cli/cli_diagram_test.cc
     cli/cli_errors_test.cc
     cli/cli_sumo_log_test.cc
+    cli/cli_sweep_grid_test.cc
     cli/cli_sweep_test.cc
     cli/cli_version_test.cc
 )
