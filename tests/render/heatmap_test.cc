@@ -22,10 +22,14 @@ TEST(Heatmap, ScaleEnds) {
 
 Heatmap TwoCells() {
   Heatmap h;
-  h.title = "t";
-  h.x_label = "k";
-  h.x_values = {"1", "2"};
-  h.y_values = {""};
+  // Built by append, not from literals: GCC 12 at -O3 reports a false -Wrestrict on
+  // assigning short string literals here (the same false positive src/ avoids the same way).
+  h.title.append(1, 't');
+  h.x_label.append(1, 'k');
+  h.x_values.assign(2, std::string());
+  h.x_values[0].append(1, '1');
+  h.x_values[1].append(1, '2');
+  h.y_values.assign(1, std::string());
   h.values = {-0.02, 0.01};
   h.signed_values = true;
   h.width_px = 800;
