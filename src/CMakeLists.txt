@@ -50,6 +50,7 @@ teleopsim_library(teleopsim_sim
     sim/scenario_init.cc
     sim/simulation.cc
     sim/sweep.cc
+    sim/sweep_engine.cc
     sim/sweep_stats.cc
     sim/world.cc
     sim/yaml_reader.cc

@@ -3,12 +3,9 @@
 // isolated (libsumo is a process-wide singleton and MUMPS in Ipopt 3.11.9 is not thread-safe,
 // docs/nmpc.md), and a finished run survives an interrupted sweep. A run
 // writes into DIR/.../seed_N.tmp and is renamed to seed_N when complete; re-running the
-// sweep skips every seed_N that has a summary.json.
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// sweep skips every seed_N that has a summary.json. This file builds the list of runs; an
+// engine (sim/sweep_engine.h: local processes or a Slurm job array) executes it.
+// `teleopsim sweep collect DIR` aggregates DIR again from its sweep_spec.json.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +16,7 @@
 #include "common/errors.h"
 #include "src/cli/commands.h"
 #include "src/sim/sweep.h"
-
-extern char** environ;
+#include "src/sim/sweep_engine.h"
 
 namespace teleopsim::cli {
 namespace {
@@ -31,6 +27,12 @@ struct SweepArgs {
   int jobs = 2;
   std::string vary;
   bool quiet = false;  // as for `run`: no progress lines and no summary (failures still reported)
+  std::string engine = "local";
+  std::string slurm_partition, slurm_time;
+  int slurm_array_max = 0;
+  std::vector<std::string> slurm_extra;
+  bool no_wait = false;
+  std::string collect_dir;  // `sweep collect DIR`
 };
 
 std::vector<long long> ParseSeeds(const std::string& spec) {
@@ -80,32 +82,48 @@ std::vector<sim::SweepPoint> ParseVary(const std::string& spec) {
   return grid;
 }
 
-struct Job {
-  std::vector<std::string> argv;
-  fs::path tmp, final_dir;
-  std::string label;
-};
+std::unique_ptr<sim::SweepEngine> MakeEngine(const SweepArgs& a) {
+  if (a.engine == "local") {
+    if (a.no_wait) throw InputError("", "--no-wait", "only with --engine slurm");
+    return sim::MakeLocalEngine(a.jobs, a.quiet);
+  }
+  if (a.engine != "slurm")
+    throw InputError("", "--engine", "expected local or slurm; got '" + a.engine + "'");
+  if (a.slurm_array_max < 0) throw InputError("", "--slurm-array-max", "must be >= 1 (0: no limit)");
+  sim::SlurmOptions o;
+  o.out = a.out;
+  o.workdir = fs::current_path();
+  o.partition = a.slurm_partition;
+  o.time = a.slurm_time;
+  o.array_max = a.slurm_array_max;
+  o.extra = a.slurm_extra;
+  o.wait = !a.no_wait;
+  o.quiet = a.quiet;
+  return sim::MakeSlurmEngine(o);
+}
 
-pid_t Spawn(const Job& j) {
-  std::vector<char*> argv;
-  for (const auto& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
+void Collect(const SweepArgs& a) {
+  const fs::path out(a.collect_dir);
+  const sim::SweepSpec spec = sim::ReadSweepSpec(out);
+  const int missing = sim::CollectSweep(spec, out, a.quiet);
+  if (missing)
+    throw std::runtime_error(std::to_string(missing) +
+                             " run(s) without a result; re-run the same sweep command to run them again");
 }
 
 void Sweep(const SweepArgs& a) {
   const auto seeds = ParseSeeds(a.seeds);
   const auto grid = ParseVary(a.vary);
   if (a.jobs < 1 || a.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
+  if (a.scenario.empty()) throw InputError("", "--scenario", "required (or: teleopsim sweep collect DIR)");
+  const std::unique_ptr<sim::SweepEngine> engine = MakeEngine(a);
   {
     std::ifstream probe(a.scenario);
     if (!probe) throw InputError(a.scenario, "--scenario", "cannot open file");
   }
   const fs::path out(a.out);
   const std::string self = fs::read_symlink("/proc/self/exe").string();
-  std::vector<Job> todo;
+  std::vector<sim::SweepTask> todo;
   int skipped = 0;
   for (const auto& [label, value] : grid) {
     for (long long seed : seeds) {
@@ -114,7 +132,7 @@ void Sweep(const SweepArgs& a) {
         ++skipped;
         continue;
       }
-      Job j;
+      sim::SweepTask j;
       j.final_dir = dir;
       j.tmp = dir.string() + ".tmp";
       fs::remove_all(j.tmp);
@@ -127,44 +145,15 @@ void Sweep(const SweepArgs& a) {
       todo.push_back(std::move(j));
     }
   }
+  sim::WriteSweepSpec({a.scenario, a.modes, seeds, grid, a.engine}, out);
   if (!a.quiet)
-    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(),
-                 skipped, a.jobs);
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0, done = 0;
-  int failed = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < a.jobs) {
-      const pid_t pid = Spawn(todo[next]);
-      if (pid < 0) throw std::runtime_error("cannot start " + self);
-      running[pid] = next++;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Job& j = todo[it->second];
-    running.erase(it);
-    ++done;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-      fs::remove_all(j.final_dir);
-      fs::rename(j.tmp, j.final_dir);
-      if (!a.quiet) std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, todo.size(), j.label.c_str());
-    } else {
-      ++failed;
-      std::fprintf(stderr, "  [%zu/%zu] %s FAILED (exit %d)\n", done, todo.size(), j.label.c_str(),
-                   WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-      if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
-    }
-  }
-  const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
-  sim::WriteSweepResults(agg, a.scenario, out);
-  if (!a.quiet)
-    std::cout << agg.markdown << "\nresults in " << out.string()
-              << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
-  if (failed)
-    throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
+    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %s\n", todo.size(), skipped,
+                 engine->Describe().c_str());
+  const sim::EngineOutcome outcome = engine->Execute(todo);
+  if (!outcome.waited) return;  // submitted; `sweep collect OUT` aggregates later
+  const int missing = sim::CollectSweep({a.scenario, a.modes, seeds, grid, a.engine}, out, a.quiet);
+  if (missing)
+    throw std::runtime_error(std::to_string(missing) + " run(s) failed; re-run the sweep to retry them");
 }
 
 }  // namespace
@@ -176,14 +165,37 @@ void AddSweepCommand(CLI::App& app) {
       "Run a scenario over many seeds (and an optional parameter grid), each run a separate process.\n"
       "Writes OUT/[vary/]seed_N/ per run and OUT/sweep.json, OUT/sweep.md, OUT/rms_by_section.png.\n"
       "Interrupting keeps the finished runs; running the same command again skips them.");
-  sw->add_option("--scenario,-s", args->scenario, "scenario YAML file")->required();
+  sw->add_option("--scenario,-s", args->scenario, "scenario YAML file (required)");
   sw->add_option("--seeds", args->seeds, "seeds: a range 1-20 and/or a list 1,4,7 (default: 1-10)");
   sw->add_option("--mode,-m", args->modes, "comma-separated modes or all (default: all)");
   sw->add_option("--jobs,-j", args->jobs, "runs at a time (default: 2)");
   sw->add_option("--out,-o", args->out, "output directory (default: out/sweep)");
   sw->add_option("--vary", args->vary, "parameter grid: speed_kmh=V1,V2,... (overrides every mode's speed)");
   sw->add_flag("--quiet,-q", args->quiet, "no progress or summary output (failed runs are still reported)");
-  sw->callback([args] { Sweep(*args); });
+  sw->add_option("--engine", args->engine,
+                 "how the runs are executed: local (--jobs processes here, the default) or slurm (one "
+                 "job array through sbatch; docs/results.md)");
+  sw->add_flag("--no-wait", args->no_wait,
+               "slurm: submit, print the job id and return; aggregate later with `sweep collect OUT`");
+  sw->add_option("--slurm-partition", args->slurm_partition, "slurm: the partition (default: the cluster's)");
+  sw->add_option("--slurm-time", args->slurm_time,
+                 "slurm: time limit per run, sbatch --time syntax, e.g. 0:20:00 (default: the partition's)");
+  sw->add_option("--slurm-array-max", args->slurm_array_max,
+                 "slurm: at most N runs at once (the array throttle %N; default: no limit)");
+  sw->add_option("--slurm-extra", args->slurm_extra,
+                 "slurm: one more sbatch option, e.g. --slurm-extra=--mem=2G (repeatable)")
+      ->allow_extra_args(false);
+  CLI::App* collect = sw->add_subcommand(
+      "collect",
+      "Aggregate a sweep directory again (after --no-wait, or with runs still missing): writes "
+      "sweep.json, sweep.md, rms_by_section.png and reports every run without a result.");
+  collect->add_option("dir", args->collect_dir, "the sweep's output directory (--out)")->required();
+  collect->add_flag("--quiet,-q", args->quiet,
+                    "no summary output (runs without a result are still reported)");
+  collect->callback([args] { Collect(*args); });
+  sw->callback([args, collect] {
+    if (!collect->parsed()) Sweep(*args);
+  });
 }
 
 }  // namespace teleopsim::cli
