@@ -118,6 +118,7 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
     sim/results_test.cc
     sim/safety_test.cc
     sim/scenario_test.cc
+    sim/sweep_engine_test.cc
     sim/sweep_stats_test.cc
     sim/sweep_test.cc
 )
