@@ -10,6 +10,7 @@ include(GoogleTest)
 # that a shared, loaded machine does not trip them but a hang fails in minutes, not hours.
 set(TELEOPSIM_UNIT_TEST_TIMEOUT 60 CACHE STRING "ctest TIMEOUT [s] of each unit test")
 set(TELEOPSIM_REGRESSION_TEST_TIMEOUT 600 CACHE STRING "ctest TIMEOUT [s] of each regression test")
+set(TELEOPSIM_SLURM_TEST_TIMEOUT 300 CACHE STRING "ctest TIMEOUT [s] of each slurm test")
 # Under ASan + UBSan the unit suite runs ~5x slower (docs/hardening.md, "Sanitizers").
 set(timeout_factor 1)
 if(TELEOPSIM_SANITIZE)
@@ -20,9 +21,10 @@ endif()
 # the build found (SUMO_DIR is its cmake/ folder). A test sets SUMO_HOME to it if unset.
 get_filename_component(TELEOPSIM_SUMO_HOME "${SUMO_DIR}/.." ABSOLUTE)
 
-# teleopsim_test_suite(NAME LABEL unit|regression LIBS lib ... SOURCES a_test.cc ...)
+# teleopsim_test_suite(NAME LABEL unit|regression|slurm LIBS lib ... SOURCES a_test.cc ...
+#                      [PROPERTIES prop value ...])  (PROPERTIES: more ctest properties)
 function(teleopsim_test_suite name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LIBS;SOURCES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LIBS;SOURCES;PROPERTIES")
   if(arg_UNPARSED_ARGUMENTS OR NOT arg_SOURCES OR NOT arg_LIBS)
     message(FATAL_ERROR "teleopsim_test_suite(${name}): needs LABEL, LIBS and SOURCES")
   endif()
@@ -30,8 +32,10 @@ function(teleopsim_test_suite name)
     math(EXPR timeout "${TELEOPSIM_UNIT_TEST_TIMEOUT} * ${timeout_factor}")
   elseif(arg_LABEL STREQUAL "regression")
     math(EXPR timeout "${TELEOPSIM_REGRESSION_TEST_TIMEOUT} * ${timeout_factor}")
+  elseif(arg_LABEL STREQUAL "slurm")
+    math(EXPR timeout "${TELEOPSIM_SLURM_TEST_TIMEOUT} * ${timeout_factor}")
   else()
-    message(FATAL_ERROR "teleopsim_test_suite(${name}): LABEL must be unit or regression")
+    message(FATAL_ERROR "teleopsim_test_suite(${name}): LABEL must be unit, regression or slurm")
   endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
@@ -39,7 +43,7 @@ function(teleopsim_test_suite name)
   target_compile_definitions(${name} PRIVATE TELEOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TELEOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                              TELEOPSIM_SUMO_HOME="${TELEOPSIM_SUMO_HOME}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${timeout}
+  gtest_discover_tests(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${timeout} ${arg_PROPERTIES}
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -146,3 +150,27 @@ teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
     cli/cli_version_test.cc
 )
 add_dependencies(cli_tests teleopsim)
+
+# The Slurm engine against a one-node cluster on this machine (label `slurm`; tests/slurm/,
+# docs/results.md "Slurm on one machine"). The fixture slurm_cluster starts it with
+# tools/slurm-local before the tests and stops it after them, also when they fail; ctest adds
+# both to any selection that includes a slurm test (`ctest -L slurm`). Needs root, slurm-wlm
+# and munge (tools/setup); without sbatch the suite is not defined. Its own directory and
+# ports, so it does not meet a cluster started by hand (default /tmp/teleopsim-slurm, 6817).
+find_program(TELEOPSIM_SBATCH sbatch)
+if(TELEOPSIM_SBATCH)
+  set(TELEOPSIM_SLURM_TEST_PORT 6917 CACHE STRING "slurmctld port of the slurm tests' cluster (slurmd: +1)")
+  set(slurm_dir "${PROJECT_BINARY_DIR}/slurm-local")
+  add_test(NAME slurm_local_up
+           COMMAND "${PROJECT_SOURCE_DIR}/tools/slurm-local" up --dir "${slurm_dir}" --port ${TELEOPSIM_SLURM_TEST_PORT})
+  add_test(NAME slurm_local_down COMMAND "${PROJECT_SOURCE_DIR}/tools/slurm-local" down --dir "${slurm_dir}")
+  set_tests_properties(slurm_local_up PROPERTIES FIXTURES_SETUP slurm_cluster LABELS slurm TIMEOUT 60)
+  set_tests_properties(slurm_local_down PROPERTIES FIXTURES_CLEANUP slurm_cluster LABELS slurm TIMEOUT 60)
+  teleopsim_test_suite(slurm_tests LABEL slurm LIBS teleopsim_vehicle
+    SOURCES
+      slurm/slurm_sweep_test.cc
+    PROPERTIES FIXTURES_REQUIRED slurm_cluster ENVIRONMENT "SLURM_CONF=${slurm_dir}/slurm.conf")
+  add_dependencies(slurm_tests teleopsim)
+else()
+  message(STATUS "sbatch not found: no slurm tests (tools/setup installs slurm-wlm)")
+endif()
