@@ -99,8 +99,9 @@ struct RunStatus {
   int exit_code = 0;  // kFailed: the recorded exit status
   std::string log;    // slurm: the array task's stderr log of the latest submission, if any
 };
-// done: dir/summary.json; failed: dir.tmp/exit_status; unfinished: dir.tmp without it (still
-// running, or killed: Slurm time limit, node failure, interrupt); missing: neither.
+// done: dir/summary.json; failed: dir.tmp/exit_status (a Slurm time limit or scancel: 143);
+// unfinished: dir.tmp without it (still running, or gone before it could record one: node
+// failure, SIGKILL, an interrupted local sweep); missing: neither.
 std::vector<RunStatus> SweepStatus(const SweepSpec& spec, const std::filesystem::path& out);
 // One line per run that is not done, then a count line; empty when all are done.
 std::string StatusReport(const std::vector<RunStatus>& status);
