@@ -186,10 +186,9 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
   }
   j["events"] = ev;
   j["safety"] = SafetyJson(r.safety);
-  j["link"] = {{"frames_sent", r.frames_sent},
-               {"frames_received", r.frames_received},
-               {"commands_sent", r.commands_sent},
-               {"commands_received", r.commands_received}};
+  j["link"] = {{"frames_sent", r.frames_sent},     {"frames_received", r.frames_received},
+               {"commands_sent", r.commands_sent}, {"commands_received", r.commands_received},
+               {"frames_lost", r.frames_lost},     {"commands_lost", r.commands_lost}};
   if (r.nmpc) {
     const auto& n = *r.nmpc;
     j["nmpc"] = {{"solver", ChoiceName(kNmpcSolverNames, r.nmpc_solver)},
@@ -219,6 +218,11 @@ ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs)
   ordered_json j;
   j["scenario"] = world.scenario.name;
   j["seed"] = world.scenario.seed;
+  if (!world.scenario.overrides.empty()) {  // run --set, in the order given
+    ordered_json o = ordered_json::object();
+    for (const auto& [key, value] : world.scenario.overrides) o[key] = value;
+    j["overrides"] = o;
+  }
   j["reference_length_m"] = Round(world.reference.Length(), 2);
   ordered_json modes = ordered_json::object();
   for (const auto& r : runs) modes[ModeName(r.mode)] = ModeMetricsJson(world, r);

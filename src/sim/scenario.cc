@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/units.h"
+#include "src/sim/scenario_override.h"
 #include "src/sim/yaml_reader.h"
 #include "src/sumo/sumo_inputs.h"
 
@@ -143,8 +144,41 @@ void ParseSumoInputs(const YamlReader& sumo, Scenario& sc) {
   sc.sumo_notes.insert(sc.sumo_notes.end(), check.notes.begin(), check.notes.end());
 }
 
+// network.<direction>.loss: {model: bernoulli, rate} or {model: gilbert_elliott, rate,
+// burst_packets, loss_good (0), loss_bad (1)}.
+teleop::LossSpec ParseLoss(const YamlReader& r) {
+  teleop::LossSpec l;
+  const std::string model = r.Enum("model", {"bernoulli", "gilbert_elliott"}, "bernoulli");
+  if (model == "bernoulli") {
+    r.AllowOnly({"model", "rate"});
+    l.kind = teleop::LossSpec::Kind::kBernoulli;
+    l.rate = r.InRange("rate", 0.0, 0.999);
+  } else {
+    r.AllowOnly({"model", "rate", "burst_packets", "loss_good", "loss_bad"});
+    l.kind = teleop::LossSpec::Kind::kGilbertElliott;
+    l.rate = r.InRange("rate", 0.0, 0.999);
+    l.burst_packets = r.InRange("burst_packets", 1.0, 1e6, 5.0);
+    l.loss_good = r.InRange("loss_good", 0.0, 0.999, 0.0);
+    l.loss_bad = r.InRange("loss_bad", 0.001, 1.0, 1.0);
+  }
+  l.Validate(r.file(), r.path());
+  return l;
+}
+
+// network.<direction>.jitter: {model: ar1, sigma_ms, correlation (0)}.
+teleop::JitterSpec ParseJitter(const YamlReader& r) {
+  r.AllowOnly({"model", "sigma_ms", "correlation"});
+  (void)r.Enum("model", {"ar1"}, "ar1");
+  teleop::JitterSpec j;
+  j.kind = teleop::JitterSpec::Kind::kAr1;
+  j.sigma_ms = r.InRange("sigma_ms", 0.0, 10'000.0);
+  j.correlation = r.InRange("correlation", 0.0, 0.999, 0.0);
+  j.Validate(r.file(), r.path());
+  return j;
+}
+
 teleop::DelaySpec ParseDelay(const YamlReader& r) {
-  r.AllowOnly({"model", "ms", "xi", "mu_ms", "sigma_ms", "file", "at_end"});
+  r.AllowOnly({"model", "ms", "xi", "mu_ms", "sigma_ms", "file", "at_end", "loss", "jitter"});
   teleop::DelaySpec d;
   const std::string model = r.Enum("model", {"constant", "gev", "trace"}, "constant");
   if (model == "constant") {
@@ -306,8 +340,9 @@ std::string SrptHorizonProblem(double horizon_s) {
   return "";
 }
 
-Scenario LoadScenario(const std::string& path) {
-  const YamlReader root = YamlReader::FromFile(path);
+namespace {
+
+Scenario ParseScenario(const YamlReader& root, const std::string& path) {
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections",
                   "road", "friction", "wind", "network", "operator", "vehicle_side", "srpt", "end"});
   Scenario sc;
@@ -339,6 +374,7 @@ Scenario LoadScenario(const std::string& path) {
   // lane: an index on every edge (0 = rightmost), a list of one index per edge, or a vehicle
   // class whose rightmost allowed lane is taken on each edge (sumo::LaneChoice).
   if (route.Has("lane")) {
+    route.MarkRead("lane");
     const YAML::Node lane = route.node()["lane"];
     if (lane.IsSequence()) {
       std::vector<int> per_edge;
@@ -450,8 +486,15 @@ Scenario LoadScenario(const std::string& path) {
   if (root.Has("network")) {
     const YamlReader net = root.Child("network");
     net.AllowOnly({"uplink", "downlink", "frame_rate_hz", "command_rate_hz", "outages"});
-    if (net.Has("uplink")) sc.link.uplink = ParseDelay(net.Child("uplink"));
-    if (net.Has("downlink")) sc.link.downlink = ParseDelay(net.Child("downlink"));
+    for (const char* dir : {"uplink", "downlink"}) {
+      if (!net.Has(dir)) continue;
+      const YamlReader d = net.Child(dir);
+      const bool up = std::string(dir) == "uplink";
+      (up ? sc.link.uplink : sc.link.downlink) = ParseDelay(d);
+      if (d.Has("loss")) (up ? sc.link.uplink_loss : sc.link.downlink_loss) = ParseLoss(d.Child("loss"));
+      if (d.Has("jitter"))
+        (up ? sc.link.uplink_jitter : sc.link.downlink_jitter) = ParseJitter(d.Child("jitter"));
+    }
     sc.link.frame_rate_hz = net.InRange("frame_rate_hz", 1.0, 1000.0, 30.0);
     sc.link.command_rate_hz = net.InRange("command_rate_hz", 1.0, 1000.0, 30.0);
     if (net.Has("outages")) {
@@ -514,6 +557,26 @@ Scenario LoadScenario(const std::string& path) {
     sc.stop_on_collision = end.Bool("stop_on_collision", true);
     sc.max_time_s = end.InRange("max_time_s", 0.0, 1e6, 0.0);
   }
+  return sc;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  const YamlReader root = YamlReader::FromFile(path);
+  std::vector<std::string> fields;
+  for (const auto& o : overrides) {
+    fields.push_back(ApplyOverride(root.node(), path, o));
+    root.MarkSetBy(fields.back(), "--set " + o.key + "=" + o.value);
+  }
+  Scenario sc = ParseScenario(root, path);
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    if (!root.log().read.count(fields[i]))
+      throw InputError(path, "--set " + overrides[i].key,
+                       "the scenario does not read " + fields[i] +
+                           " (not a field of the schema here, scenarios/README.md; e.g. a parameter of "
+                           "another delay model or manoeuvre type)");
+  sc.overrides = overrides;
   return sc;
 }
 

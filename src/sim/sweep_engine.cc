@@ -74,10 +74,10 @@ pid_t Spawn(const SweepTask& t) {
 
 class LocalEngine : public SweepEngine {
  public:
-  LocalEngine(int jobs, bool quiet) : jobs_(jobs), quiet_(quiet) {}
+  explicit LocalEngine(int jobs) : jobs_(jobs) {}
   std::string Describe() const override { return std::to_string(jobs_) + " at a time"; }
 
-  EngineOutcome Execute(const std::vector<SweepTask>& todo) override {
+  EngineOutcome Execute(const std::vector<SweepTask>& todo, SweepProgress& progress) override {
     EngineOutcome outcome;
     std::map<pid_t, std::size_t> running;
     std::size_t next = 0, done = 0;
@@ -95,17 +95,16 @@ class LocalEngine : public SweepEngine {
       const SweepTask& t = todo[it->second];
       running.erase(it);
       ++done;
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        fs::remove_all(t.final_dir);
-        fs::rename(t.tmp, t.final_dir);
-        if (!quiet_) std::fprintf(stderr, "  [%zu/%zu] %s done\n", done, todo.size(), t.label.c_str());
+      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (ok) {
+        fs::remove_all(t.dir);
+        fs::rename(t.out_dir, t.dir);
       } else {
         ++outcome.failed;
-        RecordFailure(t.tmp, ExitCode(status));
-        std::fprintf(stderr, "  [%zu/%zu] %s FAILED (exit %d)\n", done, todo.size(), t.label.c_str(),
-                     ExitCode(status));
-        if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
+        RecordFailure(t.out_dir, ExitCode(status));
       }
+      progress.RunFinished(t.label, ok, ExitCode(status));
+      if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
     }
     outcome.failed += static_cast<int>(todo.size() - done);
     return outcome;
@@ -113,7 +112,6 @@ class LocalEngine : public SweepEngine {
 
  private:
   int jobs_;
-  bool quiet_;
 };
 
 // ---- running a Slurm client command ------------------------------------------------------
@@ -206,8 +204,8 @@ bool IsFile(const fs::path& p) {
 
 // 0: not finished, 1: done, 2: failed (exit status recorded).
 int TaskState(const SweepTask& t) {
-  if (IsFile(t.final_dir / "summary.json")) return 1;
-  if (IsFile(t.tmp / kExitStatusFile)) return 2;
+  if (IsFile(t.dir / "summary.json")) return 1;
+  if (IsFile(t.out_dir / kExitStatusFile)) return 2;
   return 0;
 }
 
@@ -253,15 +251,15 @@ class SlurmEngine : public SweepEngine {
            (o_.array_max > 0 ? " (at most " + std::to_string(o_.array_max) + " at a time)" : std::string());
   }
 
-  EngineOutcome Execute(const std::vector<SweepTask>& todo_in) override {
+  EngineOutcome Execute(const std::vector<SweepTask>& todo_in, SweepProgress& progress) override {
     EngineOutcome outcome;
     outcome.waited = o_.wait;
     if (todo_in.empty()) return outcome;
     // Absolute run directories: collect maps them back to array tasks from any directory.
     std::vector<SweepTask> todo = todo_in;
     for (auto& t : todo) {
-      t.tmp = fs::absolute(t.tmp).lexically_normal();
-      t.final_dir = fs::absolute(t.final_dir).lexically_normal();
+      t.out_dir = fs::absolute(t.out_dir).lexically_normal();
+      t.dir = fs::absolute(t.dir).lexically_normal();
     }
     const fs::path dir = fs::absolute(o_.out) / "slurm";
     fs::remove_all(dir / "logs");
@@ -299,7 +297,7 @@ class SlurmEngine : public SweepEngine {
       std::fprintf(stderr,
                    "  Slurm job %s: %zu array tasks (interrupting here leaves it running; then: %s)\n",
                    id.c_str(), todo.size(), collect.c_str());
-    Wait(todo, id, dir);
+    Wait(todo, id, dir, progress);
     for (const auto& t : todo)
       if (TaskState(t) != 1) ++outcome.failed;
     return outcome;
@@ -315,30 +313,25 @@ class SlurmEngine : public SweepEngine {
   }
 
   // Until every task has a result or a recorded failure, or the job has left the queue.
-  void Wait(const std::vector<SweepTask>& todo, const std::string& id, const fs::path& dir) const {
+  void Wait(const std::vector<SweepTask>& todo, const std::string& id, const fs::path& dir,
+            SweepProgress& progress) const {
     using Clock = std::chrono::steady_clock;
     std::vector<int> state(todo.size(), 0);
-    std::size_t finished = 0, failed = 0;
+    std::size_t finished = 0;
     auto next_squeue = Clock::now() + std::chrono::duration<double>(o_.squeue_s);
     int squeue_errors = 0;
     bool gone = false;
     for (;;) {
-      bool changed = false;
       for (std::size_t i = 0; i < todo.size(); ++i) {
         if (state[i] != 0) continue;
         state[i] = TaskState(todo[i]);
         if (state[i] == 0) continue;
         ++finished;
-        changed = true;
-        if (state[i] == 2) {
-          ++failed;
-          std::fprintf(stderr, "  [%zu/%zu] %s FAILED (exit %d), log %s\n", finished, todo.size(),
-                       todo[i].label.c_str(), RecordedExit(todo[i].tmp),
+        progress.RunFinished(todo[i].label, state[i] == 1, state[i] == 1 ? 0 : RecordedExit(todo[i].out_dir));
+        if (state[i] == 2)
+          std::fprintf(stderr, "    log: %s\n",
                        (dir / "logs" / ("task_" + std::to_string(i + 1) + ".err")).string().c_str());
-        }
       }
-      if (changed && !o_.quiet)
-        std::fprintf(stderr, "  [%zu/%zu] finished, %zu failed\n", finished, todo.size(), failed);
       if (finished == todo.size() || gone) break;
       if (Clock::now() >= next_squeue) {
         next_squeue = Clock::now() + std::chrono::duration<double>(o_.squeue_s);
@@ -366,16 +359,14 @@ class SlurmEngine : public SweepEngine {
 
 }  // namespace
 
-std::unique_ptr<SweepEngine> MakeLocalEngine(int jobs, bool quiet) {
-  return std::make_unique<LocalEngine>(jobs, quiet);
-}
+std::unique_ptr<SweepEngine> MakeLocalEngine(int jobs) { return std::make_unique<LocalEngine>(jobs); }
 
 std::unique_ptr<SweepEngine> MakeSlurmEngine(const SlurmOptions& options) {
   return std::make_unique<SlurmEngine>(options);
 }
 
 std::string SlurmTaskLine(const SweepTask& task) {
-  std::vector<std::string> words = {task.final_dir.string(), task.tmp.string()};
+  std::vector<std::string> words = {task.dir.string(), task.out_dir.string()};
   words.insert(words.end(), task.argv.begin(), task.argv.end());
   std::string line;
   for (const auto& w : words) {
@@ -460,9 +451,12 @@ void WriteSweepSpec(const SweepSpec& spec, const fs::path& out) {
   j["scenario"] = spec.scenario;
   j["modes"] = spec.modes;
   j["seeds"] = spec.seeds;
-  ordered_json grid = ordered_json::array();
-  for (const auto& p : spec.grid) grid.push_back({{"label", p.label}, {"speed_kmh", p.speed_kmh}});
-  j["grid"] = grid;
+  ordered_json vary = ordered_json::array();
+  for (const auto& axis : spec.axes) vary.push_back({{"key", axis.key}, {"values", axis.values}});
+  j["vary"] = vary;
+  ordered_json sets = ordered_json::array();
+  for (const auto& set : spec.sets) sets.push_back({{"key", set.key}, {"value", set.value}});
+  j["set"] = sets;
   j["engine"] = spec.engine;
   fs::create_directories(out);
   std::ofstream(out / "sweep_spec.json") << j.dump(2) << "\n";
@@ -484,15 +478,19 @@ SweepSpec ReadSweepSpec(const fs::path& out) {
     s.modes = j.at("modes").get<std::string>();
     field = "seeds";
     s.seeds = j.at("seeds").get<std::vector<long long>>();
-    field = "grid";
-    for (const auto& p : j.at("grid"))
-      s.grid.push_back({p.at("label").get<std::string>(), p.at("speed_kmh").get<double>()});
+    field = "vary";
+    for (const auto& axis : j.at("vary"))
+      s.axes.push_back(
+          {axis.at("key").get<std::string>(), axis.at("values").get<std::vector<std::string>>()});
+    field = "set";
+    for (const auto& set : j.at("set"))
+      s.sets.push_back({set.at("key").get<std::string>(), set.at("value").get<std::string>()});
     field = "engine";
     s.engine = j.value("engine", std::string("local"));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string(), field, std::string("malformed: ") + e.what());
   }
-  if (s.seeds.empty() || s.grid.empty()) throw InputError(path.string(), "", "no seeds or no grid points");
+  if (s.seeds.empty()) throw InputError(path.string(), "seeds", "no seeds");
   return s;
 }
 
@@ -512,7 +510,7 @@ std::vector<RunStatus> SweepStatus(const SweepSpec& spec, const fs::path& out) {
     }
   }
   std::vector<RunStatus> status;
-  for (const auto& point : spec.grid) {
+  for (const auto& point : MakeGrid(spec.axes)) {
     for (long long seed : spec.seeds) {
       RunStatus r;
       r.index = status.size() + 1;
@@ -570,11 +568,14 @@ std::string StatusReport(const std::vector<RunStatus>& status) {
 }
 
 int CollectSweep(const SweepSpec& spec, const fs::path& out, bool quiet) {
-  const SweepAggregate agg = AggregateSweep(spec.grid, spec.seeds, out);
+  const std::vector<SweepPoint> grid = MakeGrid(spec.axes);
+  const SweepAggregate agg = AggregateSweep(grid, spec.seeds, out);
   WriteSweepResults(agg, spec.scenario, out);
+  if (!spec.axes.empty()) WriteGridResults(AggregateGrid(spec.axes, grid, spec.seeds, out), out);
   if (!quiet)
     std::cout << agg.markdown << "\nresults in " << out.string()
-              << "/ (sweep.json, sweep.md, rms_by_section.png)\n";
+              << "/ (sweep.json, sweep.md, rms_by_section.png"
+              << (spec.axes.empty() ? "" : ", grid.csv, map_*.png") << ")\n";
   std::cout.flush();
   const auto status = SweepStatus(spec, out);
   std::cerr << StatusReport(status);

@@ -1,20 +1,22 @@
 #pragma once
 // Sweep engines: how the runs of a `teleopsim sweep` are executed (docs/results.md, "Sweep
-// engines"). The sweep command builds the list of tasks (src/cli/cmd_sweep.cc); an engine
-// takes that list and runs it, and the aggregation (sim/sweep.h) reads what the runs wrote.
+// engines"). The list of tasks is built by sim/sweep_grid.h (MakeSweepTasks); an engine
+// takes the ones still to do and runs them, and the aggregation (sim/sweep.h,
+// sim/sweep_grid.h) reads what the runs wrote.
 //
-// Contract for every engine: a task's argv writes its results into task.tmp; when the
-// command exits 0, tmp is renamed to task.final_dir (a directory with a summary.json is a
-// finished run); when it fails, tmp stays and gets a file `exit_status` holding the exit
-// code (128 + signal), so `sweep collect` can tell failed runs from runs never started.
+// Contract for every engine: a task's argv writes its results into task.out_dir (DIR.tmp);
+// when the command exits 0, out_dir is renamed to task.dir (a directory with a summary.json
+// is a finished run); when it fails, out_dir stays and gets a file `exit_status` holding the
+// exit code (128 + signal), so `sweep collect` can tell failed runs from runs never started.
+// Every finished task is reported to the sweep's SweepProgress.
 //   local: at most `jobs` child processes at a time on this machine.
 //   slurm: one job array through sbatch: OUT/slurm/tasks.txt (line i = array task i: the
-//          final dir, the tmp dir and the argv, each shell-quoted), OUT/slurm/job.sh (reads
+//          run dir, the tmp dir and the argv, each shell-quoted), OUT/slurm/job.sh (reads
 //          its line, runs, renames or records the exit status), logs in
 //          OUT/slurm/logs/task_<i>.{out,err}, the job id in OUT/slurm/job_id. Then it waits
 //          (polling the run directories and squeue) unless told not to.
 //
-// OUT/sweep_spec.json records the sweep (scenario, modes, seeds, grid) so that
+// OUT/sweep_spec.json records the sweep (scenario, modes, seeds, --vary axes, --set) so that
 // `teleopsim sweep collect OUT` can aggregate and report on OUT without the options.
 #include <cstddef>
 #include <filesystem>
@@ -22,17 +24,12 @@
 #include <string>
 #include <vector>
 
+#include "src/sim/scenario.h"
 #include "src/sim/sweep.h"
+#include "src/sim/sweep_grid.h"
+#include "src/sim/sweep_progress.h"
 
 namespace teleopsim::sim {
-
-// One run of a sweep.
-struct SweepTask {
-  std::vector<std::string> argv;    // the command, argv[0] the binary; writes into tmp
-  std::filesystem::path tmp;        // where the command writes
-  std::filesystem::path final_dir;  // renamed from tmp on success
-  std::string label;                // for messages: "speed_kmh=20 seed 4"
-};
 
 struct EngineOutcome {
   int failed = 0;      // tasks without a result when the engine returned (waited only)
@@ -43,14 +40,14 @@ struct EngineOutcome {
 class SweepEngine {
  public:
   virtual ~SweepEngine() = default;
-  // For the start line: "2 at a time", "as Slurm job array".
+  // For the start line: "2 at a time", "as one Slurm job array".
   virtual std::string Describe() const = 0;
-  virtual EngineOutcome Execute(const std::vector<SweepTask>& tasks) = 0;
+  virtual EngineOutcome Execute(const std::vector<SweepTask>& tasks, SweepProgress& progress) = 0;
 };
 
-// Child processes on this machine, `jobs` at a time. Progress lines on stderr unless quiet;
-// failures are always reported. Stops starting runs when one was killed by SIGINT.
-std::unique_ptr<SweepEngine> MakeLocalEngine(int jobs, bool quiet);
+// Child processes on this machine, `jobs` at a time. Stops starting runs when one was killed
+// by SIGINT.
+std::unique_ptr<SweepEngine> MakeLocalEngine(int jobs);
 
 struct SlurmOptions {
   std::filesystem::path out;       // the sweep's OUT (files go into OUT/slurm/)
@@ -60,15 +57,17 @@ struct SlurmOptions {
   int array_max = 0;               // > 0: at most this many array tasks at once (%N)
   std::vector<std::string> extra;  // further sbatch options, one #SBATCH line each
   bool wait = true;                // false: submit and return
-  bool quiet = false;
-  double poll_s = 2.0;     // how often the run directories are checked while waiting
-  double squeue_s = 10.0;  // how often squeue is asked whether the job is still there
+  bool quiet = false;              // no job line while waiting (--no-wait prints it anyway)
+  double poll_s = 2.0;             // how often the run directories are checked while waiting
+  double squeue_s = 10.0;          // how often squeue is asked whether the job is still there
 };
 
+// Throws InputError when SLURM_CONF names no file, or when the job of an earlier submission
+// into the same OUT is still queued or running (it would run those tasks twice).
 std::unique_ptr<SweepEngine> MakeSlurmEngine(const SlurmOptions& options);
 
 // The files the slurm engine writes, exposed for tests.
-// One line of tasks.txt: final_dir, tmp, argv..., each single-quoted for the shell. Throws
+// One line of tasks.txt: dir, out_dir, argv..., each single-quoted for the shell. Throws
 // InputError for an argument with a newline (it could not be one line).
 std::string SlurmTaskLine(const SweepTask& task);
 // The words of a SlurmTaskLine, unquoted (the inverse; throws std::runtime_error on a line
@@ -77,12 +76,14 @@ std::vector<std::string> ParseSlurmTaskLine(const std::string& line);
 // OUT/slurm/job.sh for n_tasks array tasks.
 std::string SlurmJobScript(const SlurmOptions& options, std::size_t n_tasks);
 
-// What a sweep is: enough to aggregate OUT again without the command line.
+// What a sweep is: enough to aggregate OUT again without the command line. Its grid is
+// MakeGrid(axes), as the sweep made it.
 struct SweepSpec {
   std::string scenario;  // as given (it is written into sweep.json)
   std::string modes;
   std::vector<long long> seeds;
-  std::vector<SweepPoint> grid;
+  std::vector<VaryAxis> axes;          // --vary, in order
+  std::vector<ScenarioOverride> sets;  // --set (recorded; each run's summary.json has them too)
   std::string engine;
 };
 void WriteSweepSpec(const SweepSpec& spec, const std::filesystem::path& out);  // OUT/sweep_spec.json
@@ -110,9 +111,10 @@ std::string StatusReport(const std::vector<RunStatus>& status);
 // or no squeue on PATH).
 std::string QueuedSlurmJob(const std::filesystem::path& out);
 
-// Aggregates OUT (AggregateSweep + WriteSweepResults) as `sweep` does after its runs; the
-// Markdown summary on stdout unless quiet, the report of runs without a result on stderr.
-// Returns the number of runs without a result.
+// Aggregates OUT as `sweep` does after its runs: sweep.json, sweep.md, rms_by_section.png and,
+// with --vary axes, grid.csv, grid_paired.csv and the maps. The Markdown summary on stdout
+// unless quiet, the report of runs without a result on stderr. Returns the number of runs
+// without a result.
 int CollectSweep(const SweepSpec& spec, const std::filesystem::path& out, bool quiet);
 
 }  // namespace teleopsim::sim

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,9 +42,9 @@ class SweepEngineTest : public ::testing::Test {
   // A task whose command is `sh -c SCRIPT TMP` (the script sees the tmp dir as $0).
   SweepTask ShellTask(const std::string& name, const std::string& script) const {
     SweepTask t;
-    t.final_dir = dir_ / name;
-    t.tmp = dir_ / (name + ".tmp");
-    t.argv = {"/bin/sh", "-c", script, t.tmp.string()};
+    t.dir = dir_ / name;
+    t.out_dir = dir_ / (name + ".tmp");
+    t.argv = {"/bin/sh", "-c", script, t.out_dir.string()};
     t.label = name;
     return t;
   }
@@ -55,8 +56,8 @@ const char* const kWritesSummary = "mkdir -p \"$0\" && echo '{}' >\"$0/summary.j
 
 TEST_F(SweepEngineTest, TaskLineQuotesEveryWordAndParsesBack) {
   SweepTask t;
-  t.final_dir = "out/seed_1";
-  t.tmp = "out/seed_1.tmp";
+  t.dir = "out/seed_1";
+  t.out_dir = "out/seed_1.tmp";
   t.argv = {"/bin/teleopsim", "run", "--scenario", "my dir/it's.yaml"};
   const std::string line = SlurmTaskLine(t);
   EXPECT_EQ(line,
@@ -131,31 +132,45 @@ TEST_F(SweepEngineTest, JobScriptRenamesOnSuccessAndRecordsTheExitStatus) {
 TEST_F(SweepEngineTest, LocalEngineRenamesOnSuccessAndRecordsTheExitStatus) {
   const std::vector<SweepTask> tasks = {ShellTask("a", kWritesSummary), ShellTask("b", "exit 4"),
                                         ShellTask("c", kWritesSummary)};
-  testing::internal::CaptureStderr();
-  const EngineOutcome outcome = MakeLocalEngine(2, true)->Execute(tasks);
-  const std::string err = testing::internal::GetCapturedStderr();
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  SweepProgress progress(3, 0, /*quiet=*/true, /*tty=*/false, log);
+  const EngineOutcome outcome = MakeLocalEngine(2)->Execute(tasks, progress);
+  std::rewind(log);
+  std::string err;
+  for (int c; (c = std::fgetc(log)) != EOF;) err += static_cast<char>(c);
+  std::fclose(log);
   EXPECT_EQ(outcome.failed, 1);
   EXPECT_TRUE(outcome.waited);
   EXPECT_TRUE(fs::exists(dir_ / "a" / "summary.json"));
   EXPECT_TRUE(fs::exists(dir_ / "c" / "summary.json"));
   EXPECT_EQ(ReadFile(dir_ / "b.tmp" / "exit_status"), "4\n");
-  EXPECT_NE(err.find("b FAILED (exit 4)"), std::string::npos) << err;  // reported even when quiet
+  EXPECT_NE(err.find("] b FAILED (exit 4)\n"), std::string::npos)
+      << err;  // the progress reports it, quiet or not
 }
 
 TEST_F(SweepEngineTest, SpecRoundTripsAndABadOneNamesTheFile) {
-  const SweepSpec spec{
-      "scenarios/paper_track.yaml", "smith,srpt", {1, 2, 5}, {{"speed_kmh=12", 12.0}}, "slurm"};
+  const SweepSpec spec{"scenarios/paper_track.yaml",
+                       "smith,srpt",
+                       {1, 2, 5},
+                       {{"speed_kmh", {"12", "20.0"}}, {"network.downlink.mu_ms", {"150"}}},
+                       {{"ego.end_m", "150"}},
+                       "slurm"};
   WriteSweepSpec(spec, dir_);
   const SweepSpec back = ReadSweepSpec(dir_);
   EXPECT_EQ(back.scenario, spec.scenario);
   EXPECT_EQ(back.modes, spec.modes);
   EXPECT_EQ(back.seeds, spec.seeds);
-  ASSERT_EQ(back.grid.size(), 1u);
-  EXPECT_EQ(back.grid[0].label, "speed_kmh=12");
-  EXPECT_EQ(back.grid[0].speed_kmh, 12.0);
+  ASSERT_EQ(back.axes.size(), 2u);
+  EXPECT_EQ(back.axes[0].key, "speed_kmh");
+  EXPECT_EQ(back.axes[0].values, (std::vector<std::string>{"12", "20.0"}));  // as typed
+  EXPECT_EQ(back.axes[1].key, "network.downlink.mu_ms");
+  ASSERT_EQ(back.sets.size(), 1u);
+  EXPECT_EQ(back.sets[0].key, "ego.end_m");
+  EXPECT_EQ(back.sets[0].value, "150");
   EXPECT_EQ(back.engine, "slurm");
   std::ofstream(dir_ / "sweep_spec.json")
-      << R"({"scenario": "x", "modes": "all", "seeds": "1-3", "grid": []})";
+      << R"({"scenario": "x", "modes": "all", "seeds": "1-3", "vary": [], "set": []})";
   try {
     ReadSweepSpec(dir_);
     FAIL() << "no InputError";
@@ -169,7 +184,7 @@ TEST_F(SweepEngineTest, SpecRoundTripsAndABadOneNamesTheFile) {
 // Two grid points x two seeds, one run in each state; run 3 was array task 2 of the latest
 // submission and has its log.
 TEST_F(SweepEngineTest, StatusReportsEveryRunWithoutAResultByIndex) {
-  const SweepSpec spec{"s.yaml", "all", {1, 2}, {{"speed_kmh=12", 12.0}, {"speed_kmh=20", 20.0}}, "slurm"};
+  const SweepSpec spec{"s.yaml", "all", {1, 2}, {{"speed_kmh", {"12", "20"}}}, {}, "slurm"};
   auto touch = [](const fs::path& p, const std::string& text) {
     fs::create_directories(p.parent_path());
     std::ofstream(p) << text;
@@ -179,11 +194,11 @@ TEST_F(SweepEngineTest, StatusReportsEveryRunWithoutAResultByIndex) {
   touch(dir_ / "speed_kmh=20" / "seed_1.tmp" / "exit_status", "139\n");  // 3: failed
   // 4 (speed_kmh=20 seed 2): missing
   SweepTask t3;
-  t3.final_dir = fs::absolute(dir_ / "speed_kmh=20" / "seed_1");
-  t3.tmp = t3.final_dir.string() + ".tmp";
+  t3.dir = fs::absolute(dir_ / "speed_kmh=20" / "seed_1");
+  t3.out_dir = t3.dir.string() + ".tmp";
   t3.argv = {"teleopsim", "run"};
   SweepTask t4 = t3;
-  t4.final_dir = fs::absolute(dir_ / "speed_kmh=20" / "seed_2");
+  t4.dir = fs::absolute(dir_ / "speed_kmh=20" / "seed_2");
   touch(dir_ / "slurm" / "tasks.txt", SlurmTaskLine(t4) + "\n" + SlurmTaskLine(t3) + "\n");
   touch(dir_ / "slurm" / "logs" / "task_2.err", "Segmentation fault\n");
 
@@ -207,7 +222,7 @@ TEST_F(SweepEngineTest, StatusReportsEveryRunWithoutAResultByIndex) {
 }
 
 TEST_F(SweepEngineTest, StatusReportIsEmptyWhenEveryRunIsDone) {
-  const SweepSpec spec{"s.yaml", "all", {3}, {{"", 0.0}}, "local"};
+  const SweepSpec spec{"s.yaml", "all", {3}, {}, {}, "local"};
   fs::create_directories(dir_ / "seed_3");
   std::ofstream(dir_ / "seed_3" / "summary.json") << "{}";
   EXPECT_EQ(StatusReport(SweepStatus(spec, dir_)), "");
