@@ -52,6 +52,7 @@ teleopsim_library(teleopsim_sim
     sim/scenario_init.cc
     sim/simulation.cc
     sim/sweep.cc
+    sim/sweep_engine.cc
     sim/sweep_grid.cc
     sim/sweep_progress.cc
     sim/sweep_stats.cc

@@ -3,10 +3,9 @@
 // isolated (libsumo is a process-wide singleton and MUMPS in Ipopt 3.11.9 is not thread-safe,
 // docs/nmpc.md), and a finished run survives an interrupted sweep. A run
 // writes into DIR/.../seed_N.tmp and is renamed to seed_N when complete; re-running the
-// sweep skips every seed_N that has a summary.json.
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
+// sweep skips every seed_N that has a summary.json. The list of runs is built in
+// sim/sweep_grid.h; an engine (sim/sweep_engine.h: local processes or a Slurm job array)
+// executes it. `teleopsim sweep collect DIR` aggregates DIR again from its sweep_spec.json.
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,10 +19,9 @@
 #include "src/cli/commands.h"
 #include "src/sim/scenario_override.h"
 #include "src/sim/sweep.h"
+#include "src/sim/sweep_engine.h"
 #include "src/sim/sweep_grid.h"
 #include "src/sim/sweep_progress.h"
-
-extern char** environ;
 
 namespace teleopsim::cli {
 namespace {
@@ -35,6 +33,12 @@ struct SweepArgs {
   std::vector<std::string> vary;  // --vary KEY=VALUES, at most two (sim/sweep_grid.h)
   std::vector<std::string> sets;  // --set KEY=VALUE, for every run
   bool quiet = false;             // as for `run`: no progress lines and no summary (failures still reported)
+  std::string engine = "local";
+  std::string slurm_partition, slurm_time;
+  int slurm_array_max = 0;
+  std::vector<std::string> slurm_extra;
+  bool no_wait = false;
+  std::string collect_dir;  // `sweep collect DIR`
 };
 
 std::vector<long long> ParseSeeds(const std::string& spec) {
@@ -61,15 +65,32 @@ std::vector<long long> ParseSeeds(const std::string& spec) {
   return seeds;
 }
 
-using Job = sim::SweepTask;
+std::unique_ptr<sim::SweepEngine> MakeEngine(const SweepArgs& a) {
+  if (a.engine == "local") {
+    if (a.no_wait) throw InputError("", "--no-wait", "only with --engine slurm");
+    return sim::MakeLocalEngine(a.jobs);
+  }
+  if (a.engine != "slurm")
+    throw InputError("", "--engine", "expected local or slurm; got '" + a.engine + "'");
+  if (a.slurm_array_max < 0) throw InputError("", "--slurm-array-max", "must be >= 1 (0: no limit)");
+  sim::SlurmOptions o;
+  o.out = a.out;
+  o.workdir = fs::current_path();
+  o.partition = a.slurm_partition;
+  o.time = a.slurm_time;
+  o.array_max = a.slurm_array_max;
+  o.extra = a.slurm_extra;
+  o.wait = !a.no_wait;
+  o.quiet = a.quiet;
+  return sim::MakeSlurmEngine(o);
+}
 
-pid_t Spawn(const Job& j) {
-  std::vector<char*> argv;
-  for (const auto& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  return pid;
+void Collect(const SweepArgs& a) {
+  const fs::path out(a.collect_dir);
+  const int missing = sim::CollectSweep(sim::ReadSweepSpec(out), out, a.quiet);
+  if (missing)
+    throw std::runtime_error(std::to_string(missing) +
+                             " run(s) without a result; re-run the same sweep command to run them again");
 }
 
 void Sweep(const SweepArgs& a) {
@@ -80,6 +101,8 @@ void Sweep(const SweepArgs& a) {
   std::vector<sim::ScenarioOverride> sets;
   for (const auto& spec : a.sets) sets.push_back(sim::ParseOverride(spec));
   if (a.jobs < 1 || a.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
+  if (a.scenario.empty()) throw InputError("", "--scenario", "required (or: teleopsim sweep collect DIR)");
+  const std::unique_ptr<sim::SweepEngine> engine = MakeEngine(a);
   {
     std::ifstream probe(a.scenario);
     if (!probe) throw InputError(a.scenario, "--scenario", "cannot open file");
@@ -94,9 +117,8 @@ void Sweep(const SweepArgs& a) {
   request.seeds = seeds;
   request.sets = sets;
   request.out = out;
-  const std::string& self = request.program;
   const std::vector<sim::SweepTask> all = sim::MakeSweepTasks(request, grid);
-  std::vector<Job> todo;
+  std::vector<sim::SweepTask> todo;
   int skipped = 0;
   for (const auto& task : all) {
     if (sim::SweepTaskDone(task)) {
@@ -107,46 +129,18 @@ void Sweep(const SweepArgs& a) {
     fs::create_directories(task.out_dir.parent_path());
     todo.push_back(task);
   }
+  const sim::SweepSpec spec{a.scenario, a.modes, seeds, axes, sets, a.engine};
+  sim::WriteSweepSpec(spec, out);
   if (!a.quiet)
-    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %d at a time\n", todo.size(),
-                 skipped, a.jobs);
+    std::fprintf(stderr, "teleopsim sweep: %zu runs to do, %d already done, %s\n", todo.size(), skipped,
+                 engine->Describe().c_str());
   sim::SweepProgress progress(static_cast<int>(all.size()), skipped, a.quiet, isatty(STDERR_FILENO) == 1);
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
-  int failed = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < a.jobs) {
-      const pid_t pid = Spawn(todo[next]);
-      if (pid < 0) throw std::runtime_error("cannot start " + self);
-      running[pid] = next++;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Job& j = todo[it->second];
-    running.erase(it);
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (ok) {
-      fs::remove_all(j.dir);
-      fs::rename(j.out_dir, j.dir);
-    } else {
-      ++failed;
-    }
-    progress.RunFinished(j.label, ok, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) break;
-  }
+  const sim::EngineOutcome outcome = engine->Execute(todo, progress);
   progress.End();
-  const sim::SweepAggregate agg = sim::AggregateSweep(grid, seeds, out);
-  sim::WriteSweepResults(agg, a.scenario, out);
-  if (!axes.empty()) sim::WriteGridResults(sim::AggregateGrid(axes, grid, seeds, out), out);
-  if (!a.quiet)
-    std::cout << agg.markdown << "\nresults in " << out.string()
-              << "/ (sweep.json, sweep.md, rms_by_section.png"
-              << (axes.empty() ? "" : ", grid.csv, map_*.png") << ")\n";
-  if (failed)
-    throw std::runtime_error(std::to_string(failed) + " run(s) failed; re-run the sweep to retry them");
+  if (!outcome.waited) return;  // submitted; `sweep collect OUT` aggregates later
+  const int missing = sim::CollectSweep(spec, out, a.quiet);
+  if (missing)
+    throw std::runtime_error(std::to_string(missing) + " run(s) failed; re-run the sweep to retry them");
 }
 
 }  // namespace
@@ -163,7 +157,7 @@ void AddSweepCommand(CLI::App& app) {
       "OUT/grid_paired.csv and OUT/map_rms_srpt_minus_smith.png (docs/results.md, \"Sweeps\").\n"
       "Every grid point's scenario is checked before any run starts. Interrupting keeps the finished runs;\n"
       "running the same command again skips them.");
-  sw->add_option("--scenario,-s", args->scenario, "scenario YAML file")->required();
+  sw->add_option("--scenario,-s", args->scenario, "scenario YAML file (required)");
   sw->add_option("--seeds", args->seeds, "seeds: a range 1-20 and/or a list 1,4,7 (default: 1-10)");
   sw->add_option("--mode,-m", args->modes, "comma-separated modes or all (default: all)");
   sw->add_option("--jobs,-j", args->jobs, "runs at a time (default: 2)");
@@ -176,7 +170,31 @@ void AddSweepCommand(CLI::App& app) {
   sw->add_option("--set", args->sets, "KEY=VALUE, repeatable: run --set for every run of the sweep");
   sw->add_flag("--quiet,-q", args->quiet,
                "no progress bar or lines and no summary output (failed runs are still reported)");
-  sw->callback([args] { Sweep(*args); });
+  sw->add_option("--engine", args->engine,
+                 "how the runs are executed: local (--jobs processes here, the default) or slurm (one "
+                 "job array through sbatch; docs/results.md)");
+  sw->add_flag("--no-wait", args->no_wait,
+               "slurm: submit, print the job id and return; aggregate later with `sweep collect OUT`");
+  sw->add_option("--slurm-partition", args->slurm_partition, "slurm: the partition (default: the cluster's)");
+  sw->add_option("--slurm-time", args->slurm_time,
+                 "slurm: time limit per run, sbatch --time syntax, e.g. 0:20:00 (default: the partition's)");
+  sw->add_option("--slurm-array-max", args->slurm_array_max,
+                 "slurm: at most N runs at once (the array throttle %N; default: no limit)");
+  sw->add_option("--slurm-extra", args->slurm_extra,
+                 "slurm: one more sbatch option, e.g. --slurm-extra=--mem=2G (repeatable)")
+      ->allow_extra_args(false);
+  CLI::App* collect = sw->add_subcommand(
+      "collect",
+      "Aggregate a sweep directory again (after --no-wait, or with runs still missing): writes "
+      "sweep.json, sweep.md, rms_by_section.png (and with --vary grid.csv and the maps) and reports "
+      "every run without a result.");
+  collect->add_option("dir", args->collect_dir, "the sweep's output directory (--out)")->required();
+  collect->add_flag("--quiet,-q", args->quiet,
+                    "no summary output (runs without a result are still reported)");
+  collect->callback([args] { Collect(*args); });
+  sw->callback([args, collect] {
+    if (!collect->parsed()) Sweep(*args);
+  });
 }
 
 }  // namespace teleopsim::cli
