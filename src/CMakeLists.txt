@@ -31,6 +31,7 @@ teleopsim_library(teleopsim_render
     render/plot.cc
     render/safety_plot.cc
     render/signals.cc
+    render/stability_plot.cc
     render/style.cc
     render/world_to_pixel.cc
   DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
@@ -51,6 +52,7 @@ teleopsim_library(teleopsim_sim
     sim/scenario_override.cc
     sim/scenario_init.cc
     sim/simulation.cc
+    sim/stability_map.cc
     sim/sweep.cc
     sim/sweep_engine.cc
     sim/sweep_grid.cc
@@ -69,6 +71,7 @@ add_executable(teleopsim
   cli/cmd_bench_run.cc
   cli/cmd_delay.cc
   cli/cmd_maneuver.cc
+  cli/cmd_map.cc
   cli/cmd_run.cc
   cli/cmd_scenario.cc
   cli/cmd_sweep.cc

@@ -125,6 +125,7 @@ teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
     sim/safety_test.cc
     sim/scenario_test.cc
     sim/scenario_override_test.cc
+    sim/stability_map_test.cc
     sim/sweep_engine_test.cc
     sim/sweep_grid_test.cc
     sim/sweep_stats_test.cc
@@ -150,6 +151,7 @@ teleopsim_test_suite(cli_tests LABEL unit LIBS teleopsim_vehicle
     cli/cli_diagram_test.cc
     cli/cli_errors_test.cc
     cli/cli_sumo_log_test.cc
+    cli/cli_map_test.cc
     cli/cli_sweep_grid_test.cc
     cli/cli_sweep_test.cc
     cli/cli_version_test.cc

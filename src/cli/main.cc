@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   teleopsim::cli::AddSweepCommand(app);
   teleopsim::cli::AddBenchCommand(app);
   teleopsim::cli::AddScenarioCommand(app);
+  teleopsim::cli::AddMapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

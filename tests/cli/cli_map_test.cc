@@ -1,0 +1,90 @@
+// `teleopsim map stability` end to end on the paper track cut at 250 m (--set ego.end_m=250):
+// the delayed mode at 15 and 30 km/h, one seed, bisection on the downlink GEV location to
+// 80 ms over [40, 1000] ms: 8 runs of about a second. Checks the verdicts against what was
+// measured (docs/results.md, "The stability map"), the files, that a second invocation reuses
+// every run, and one-line errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = TELEOPSIM_SOURCE_DIR;
+const std::string kBinary = std::string(TELEOPSIM_BINARY_DIR) + "/teleopsim";
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CliMap : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("teleopsim_cli_map_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int Teleopsim(const std::string& args) {
+    const std::string cmd = "timeout 120 " + kBinary + " " + args + " >" + (dir_ / "stdout").string() +
+                            " 2>" + (dir_ / "stderr").string();
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  std::string Map(const std::string& modes = "delayed", const std::string& mu_range = "40:1000") {
+    return "map stability --scenario " + kSource + "/scenarios/paper_track.yaml --speeds 15,30 --modes " +
+           modes + " --seeds 1 --set ego.end_m=250 --mu-range " + mu_range + " --tolerance-ms 80 --out " +
+           (dir_ / "out").string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(CliMap, DelayedEdgeFoundAtFifteenAndBelowTheRangeAtThirty) {
+  ASSERT_EQ(Teleopsim(Map()), 0) << ReadFile(dir_ / "stderr");
+  const auto j = nlohmann::json::parse(ReadFile(dir_ / "out" / "stability.json"));
+  ASSERT_EQ(j["results"].size(), 2u);
+  const auto& slow = j["results"][0];
+  EXPECT_EQ(slow["speed_kmh"], 15.0);
+  EXPECT_EQ(slow["status"], "found");
+  const double lo = slow["drivable_mu_ms"], hi = slow["failed_mu_ms"];
+  EXPECT_LT(lo, hi);
+  EXPECT_LE(hi - lo, 80.0);
+  // Measured with a 30 ms bracket: drivable at 370 ms, not at 400 ms. A bracket of 80 ms must
+  // hold that edge; 300-500 ms leaves room for the coarser search's own end points.
+  EXPECT_GE(lo, 300.0);
+  EXPECT_LE(hi, 500.0);
+  EXPECT_NEAR(slow["critical_mean_delay_ms"].get<double>(), 0.5 * (lo + hi) + 8.767, 0.01);  // GEV mean
+  // At 30 km/h the uncompensated loop leaves the road even at mu = 40 ms (mean 48.8 ms).
+  EXPECT_EQ(j["results"][1]["status"], "below_range");
+  EXPECT_TRUE(j["results"][1]["critical_mean_delay_ms"].is_null());
+  EXPECT_GT(fs::file_size(dir_ / "out" / "stability.png"), 10'000u);
+  const std::string csv = ReadFile(dir_ / "out" / "stability.csv");
+  EXPECT_EQ(csv.rfind("speed_kmh,mode,status,", 0), 0u);
+  EXPECT_NE(csv.find("\n30,delayed,below_range,"), std::string::npos) << csv;
+  // The same command again runs nothing and gives the same bytes.
+  const std::string before = ReadFile(dir_ / "out" / "stability.json");
+  ASSERT_EQ(Teleopsim(Map()), 0);
+  EXPECT_EQ(ReadFile(dir_ / "stderr").find("round"), std::string::npos) << ReadFile(dir_ / "stderr");
+  EXPECT_EQ(ReadFile(dir_ / "out" / "stability.json"), before);
+}
+
+TEST_F(CliMap, BadInputIsOneLine) {
+  EXPECT_EQ(Teleopsim(Map("nodelay")), 2);
+  EXPECT_NE(ReadFile(dir_ / "stderr").find("nodelay has no delay"), std::string::npos);
+  EXPECT_EQ(Teleopsim(Map("delayed", "10:500")), 2);
+  EXPECT_NE(ReadFile(dir_ / "stderr").find("--mu-range: LO must be >= 32"), std::string::npos)
+      << ReadFile(dir_ / "stderr");
+}
+
+}  // namespace
