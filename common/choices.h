@@ -55,6 +55,13 @@ enum class CostScaling { kSum, kAcados };
 inline constexpr std::array<Choice<CostScaling>, 2> kCostScalingNames{
     {{CostScaling::kSum, "sum"}, {CostScaling::kAcados, "acados"}}};
 
+// The pose part of the Smith prediction (teleop/smith.h, docs/operators.md): "paper" = the
+// prediction's change added to the delayed state (the paper's eq. smith3), "se2" = composed as
+// a rigid motion in the delayed pose's frame. (The teleop enum mirrors this one.)
+enum class SmithFormChoice { kPaper, kSe2 };
+inline constexpr std::array<Choice<SmithFormChoice>, 2> kSmithFormNames{
+    {{SmithFormChoice::kPaper, "paper"}, {SmithFormChoice::kSe2, "se2"}}};
+
 // Who solves Ipopt's KKT systems in the SRPT NMPC (docs/nmpc.md, "Structured KKT solver").
 enum class KktSolver { kRiccati, kMumps };
 inline constexpr std::array<Choice<KktSolver>, 2> kKktSolverNames{

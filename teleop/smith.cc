@@ -24,16 +24,23 @@ void SmithConfig::Check() const {
 }
 
 StateFrame ComposeSmithPrediction(const StateFrame& delayed, const SmithModelSample& then,
-                                  const SmithModelSample& now) {
-  // Displacement of P' from t_d to now, in P'(t_d)'s body frame.
+                                  const SmithModelSample& now, SmithForm form, double theta0_rad) {
   const double dxw = now.x[kPosX] - then.x[kPosX], dyw = now.x[kPosY] - then.x[kPosY];
-  const double c0 = std::cos(then.x[kYaw]), s0 = std::sin(then.x[kYaw]);
-  const double dx_body = c0 * dxw + s0 * dyw, dy_body = -s0 * dxw + c0 * dyw;
-  // Applied in the delayed pose's body frame.
-  const double c = std::cos(delayed.yaw), s = std::sin(delayed.yaw);
   StateFrame p = delayed;
-  p.x = delayed.x + c * dx_body - s * dy_body;
-  p.y = delayed.y + s * dx_body + c * dy_body;
+  if (form == SmithForm::kPaper) {
+    // The change of P' in the world frame P' was aligned to.
+    const double c = std::cos(theta0_rad), s = std::sin(theta0_rad);
+    p.x = delayed.x + c * dxw - s * dyw;
+    p.y = delayed.y + s * dxw + c * dyw;
+  } else {
+    // Displacement of P' from t_d to now, in P'(t_d)'s body frame, applied in the delayed
+    // pose's body frame.
+    const double c0 = std::cos(then.x[kYaw]), s0 = std::sin(then.x[kYaw]);
+    const double dx_body = c0 * dxw + s0 * dyw, dy_body = -s0 * dxw + c0 * dyw;
+    const double c = std::cos(delayed.yaw), s = std::sin(delayed.yaw);
+    p.x = delayed.x + c * dx_body - s * dy_body;
+    p.y = delayed.y + s * dx_body + c * dy_body;
+  }
   p.yaw = delayed.yaw + (now.x[kYaw] - then.x[kYaw]);
   p.beta = delayed.beta + (now.x[kBeta] - then.x[kBeta]);
   p.yaw_rate = delayed.yaw_rate + (now.x[kYawRate] - then.x[kYawRate]);
@@ -113,7 +120,8 @@ std::optional<StateFrame> SmithPredictor::Predict(SimTime now) {
   Advance(now);
   const SmithModelSample then = ModelAt(frame_->capture_time - config_.tau1);
   const SmithModelSample cur = ModelAt(now);
-  StateFrame p = ComposeSmithPrediction(*frame_, then, cur);
+  if (!theta0_) theta0_ = frame_->yaw - then.x[kYaw];
+  StateFrame p = ComposeSmithPrediction(*frame_, then, cur, config_.form, *theta0_);
   p.capture_time = now + config_.tau1;
   return p;
 }

@@ -24,10 +24,19 @@
 //   P' step [t_k, t_k + h): delta' from the servo (target = last command sent at or before
 //     t_k), then one RK4 step of P' with delta held at (delta'_k + delta'_{k+1}) / 2 and V'.
 //   tau2 = now - t_c (known from the stamp), t_d = now - tau1 - tau2 = t_c - tau1.
-//   eq. smith3  X_p = X_delayed + P'(now) - P'(t_d), with the pose part as SE(2) composition
-//     (positions in the right frames, not subtracted as numbers):
+//   eq. smith3  X_p = X_delayed + P'(now) - P'(t_d) (the paper's P' delta (1 - e^{-(tau1 +
+//     tau2) s}) + X_delayed), in one of two forms (SmithConfig::form):
+//     paper: the change of P' added to the delayed state as numbers, P' running in
+//       the vehicle's world frame: P' is aligned once, at the first prediction, by the fixed
+//       rotation theta0 = psi(t_c,0) - psi'(t_c,0 - tau1) of the frame then held (as if P'
+//       had started at the car's pose), and
+//       p_p = p(t_c) + R(theta0) (p'(now) - p'(t_d)),  psi_p = psi(t_c) + psi'(now) - psi'(t_d);
+//     se2 (default): the pose part as SE(2) composition (the displacement in the frames it belongs to):
 //       dp   = R(-psi'(t_d)) (p'(now) - p'(t_d))     displacement in P'(t_d)'s body frame
-//       p_p  = p(t_c) + R(psi(t_c)) dp,  psi_p = psi(t_c) + psi'(now) - psi'(t_d)
+//       p_p  = p(t_c) + R(psi(t_c)) dp,  psi_p = psi(t_c) + psi'(now) - psi'(t_d).
+//     The two differ when P' drifts in heading from the car (a model mismatch): the paper's
+//     form then turns the predicted displacement by the drift psi(t_c) - psi'(t_d) - theta0,
+//     the se2 form does not.
 //     beta, yaw_rate and steer: X_delayed + [P'(now) - P'(t_d)] (the Smith correction; with
 //     P' = P it equals P'(now)); speed: the received speed (a = 0 in P').
 //   P'(t) between buffer samples is interpolated linearly; t_d older than the buffer is
@@ -48,11 +57,14 @@
 
 namespace teleopsim::teleop {
 
+enum class SmithForm { kPaper, kSe2 };
+
 struct SmithConfig {
-  SimTime tau1 = 60'000;      // known constant uplink delay [us] (paper: 60 ms)
-  SimTime step = kPlantTick;  // P' integration step [us] (RK4); divides the caller's ticks
-  double history_s = 5.0;     // ring buffer length [s]; must exceed tau1 + max tau2
-  double mu = 1.0;            // friction P' assumes (enters only zeta, ~1 at a = 0)
+  SmithForm form = SmithForm::kSe2;  // eq. smith3's pose part (see the class comment)
+  SimTime tau1 = 60'000;             // known constant uplink delay [us] (paper: 60 ms)
+  SimTime step = kPlantTick;         // P' integration step [us] (RK4); divides the caller's ticks
+  double history_s = 5.0;            // ring buffer length [s]; must exceed tau1 + max tau2
+  double mu = 1.0;                   // friction P' assumes (enters only zeta, ~1 at a = 0)
   // V' before the first frame arrives [m/s]: the car's known start speed (e.g. when a run
   // starts at V_ref), so that P' does not stand still while the car moves.
   double initial_speed_mps = 0.0;
@@ -66,10 +78,11 @@ struct SmithModelSample {
   double steer = 0;                                     // delta' [rad]
 };
 
-// Eq. smith3 with SE(2) composition (see the class comment): the prediction from the delayed
-// frame and P' at t_d (`then`) and at now (`now`).
+// Eq. smith3 (see the class comment): the prediction from the delayed frame and P' at t_d
+// (`then`) and at now (`now`); theta0_rad, P's alignment with the world, matters for kPaper.
 StateFrame ComposeSmithPrediction(const StateFrame& delayed, const SmithModelSample& then,
-                                  const SmithModelSample& now);
+                                  const SmithModelSample& now, SmithForm form = SmithForm::kSe2,
+                                  double theta0_rad = 0.0);
 
 class SmithPredictor {
  public:
@@ -106,6 +119,7 @@ class SmithPredictor {
   std::vector<SmithModelSample> history_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;
   std::uint64_t clamps_ = 0;
+  std::optional<double> theta0_;  // kPaper: P's alignment, fixed at the first prediction
 };
 
 }  // namespace teleopsim::teleop

@@ -30,6 +30,7 @@ struct RunArgs {
   bool gui = false;
   std::string record_nmpc;
   std::string srpt_cost_scaling;  // empty: the scenario's
+  std::string smith_form;         // empty: the scenario's
   std::string srpt_kkt_solver;    // empty: the scenario's
   std::string srpt_solver;        // empty: the scenario's
   std::string longitudinal;       // empty: the scenario's operator.longitudinal
@@ -75,6 +76,7 @@ void Run(const RunArgs& a) {
   sim::Scenario sc = sim::LoadScenario(a.scenario, overrides);
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
+  OverrideEnum(a.smith_form, kSmithFormNames, "--smith-form", &sc.smith_form);
   OverrideEnum(a.srpt_kkt_solver, kKktSolverNames, "--srpt-kkt-solver", &sc.srpt_kkt_solver);
   OverrideEnum(a.srpt_solver, kNmpcSolverNames, "--srpt-solver", &sc.srpt_solver);
   OverrideEnum(a.longitudinal, kLongitudinalNames, "--operator-longitudinal", &sc.longitudinal.law);
@@ -209,8 +211,13 @@ void AddRunCommand(CLI::App& app) {
                   "lights, yielding) or cruise (constant V_ref, the paper's); overrides the scenario's "
                   "operator.longitudinal (docs/operators.md)");
   run->add_option("--srpt-cost-scaling", args->srpt_cost_scaling,
-                  "srpt: NMPC cost convention, sum (eq. cost0 as written) or acados (stage costs times h); "
-                  "overrides the scenario's srpt.cost_scaling (docs/nmpc.md)");
+                  "srpt: NMPC cost convention, acados (stage costs times h, the default: how the paper's "
+                  "acados solvers weight them) or sum (eq. cost0 as printed); overrides the scenario's "
+                  "srpt.cost_scaling (docs/nmpc.md)");
+  run->add_option("--smith-form", args->smith_form,
+                  "smith: the prediction's pose part, se2 (composed as a rigid motion, default) or paper "
+                  "(the change of P' added to the delayed state, as printed); overrides the scenario's "
+                  "smith.form (docs/operators.md)");
   run->add_option("--srpt-kkt-solver", args->srpt_kkt_solver,
                   "srpt: who solves Ipopt's KKT systems, riccati (stage-wise, default) or mumps "
                   "(Ipopt's own sparse path, same iterations, ~2.4x slower); overrides the scenario's "

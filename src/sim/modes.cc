@@ -192,6 +192,8 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       break;
     case Mode::kSmith: {
       teleop::SmithConfig cfg;
+      cfg.form =
+          sc.smith_form == SmithFormChoice::kPaper ? teleop::SmithForm::kPaper : teleop::SmithForm::kSe2;
       cfg.tau1 = tau1;
       cfg.initial_speed_mps = v_ref_mps;  // P' starts in the same steady state as the car
       d.station = std::make_unique<teleop::SmithStation>(

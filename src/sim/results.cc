@@ -218,6 +218,11 @@ ordered_json SummaryJson(const World& world, const std::vector<RunResult>& runs)
   ordered_json j;
   j["scenario"] = world.scenario.name;
   j["seed"] = world.scenario.seed;
+  // The settings whose defaults changed deliberately (docs/results.md): recorded so that a
+  // result says which convention produced it.
+  j["settings"] = {{"srpt.cost_scaling", ChoiceName(kCostScalingNames, world.scenario.srpt_cost_scaling)},
+                   {"smith.form", ChoiceName(kSmithFormNames, world.scenario.smith_form)},
+                   {"ego.plant_cornering_stiffness_scale", world.scenario.plant_cornering_stiffness_scale}};
   if (!world.scenario.overrides.empty()) {  // run --set, in the order given
     ordered_json o = ordered_json::object();
     for (const auto& [key, value] : world.scenario.overrides) o[key] = value;

@@ -344,7 +344,7 @@ namespace {
 
 Scenario ParseScenario(const YamlReader& root, const std::string& path) {
   root.AllowOnly({"name", "description", "seed", "sumo", "ego", "speed_kmh", "mode_speed_kmh", "sections",
-                  "road", "friction", "wind", "network", "operator", "vehicle_side", "srpt", "end"});
+                  "road", "friction", "wind", "network", "operator", "vehicle_side", "srpt", "smith", "end"});
   Scenario sc;
   sc.file = path;
   sc.name = root.String("name");
@@ -364,7 +364,9 @@ Scenario ParseScenario(const YamlReader& root, const std::string& path) {
   if (sumo.Has("scripted_events")) sc.scripted_events = ParseScriptedEvents(sumo, sc.demand_files);
 
   const YamlReader ego = root.Child("ego");
-  ego.AllowOnly({"vehicle", "controller_model", "route", "start_m", "end_m", "reference"});
+  ego.AllowOnly({"vehicle", "controller_model", "route", "start_m", "end_m", "reference",
+                 "plant_cornering_stiffness_scale"});
+  sc.plant_cornering_stiffness_scale = ego.InRange("plant_cornering_stiffness_scale", 0.1, 5.0, 1.0);
   sc.vehicle_file = RequireFile(ego, "vehicle");
   if (ego.Has("controller_model")) sc.controller_model_file = RequireFile(ego, "controller_model");
   const YamlReader route = ego.Child("route");
@@ -545,10 +547,15 @@ Scenario ParseScenario(const YamlReader& root, const std::string& path) {
     if (const std::string why = SrptHorizonProblem(sc.srpt_horizon_s); !why.empty())
       sr.Fail("horizon_s", why);
     sc.srpt_pose_timeout_s = sr.Positive("pose_timeout_s", 1.0);
-    sc.srpt_cost_scaling = sr.Choose("cost_scaling", kCostScalingNames, CostScaling::kSum);
+    sc.srpt_cost_scaling = sr.Choose("cost_scaling", kCostScalingNames, CostScaling::kAcados);
     sc.srpt_kkt_solver = sr.Choose("kkt_solver", kKktSolverNames, KktSolver::kRiccati);
     sc.srpt_solver = sr.Choose("solver", kNmpcSolverNames, NmpcSolverKind::kIpopt);
     sc.srpt_decel_max_per_mu = sr.InRange("decel_max_per_mu", 0.5, 12.0, 4.0);
+  }
+  if (root.Has("smith")) {
+    const YamlReader sm = root.Child("smith");
+    sm.AllowOnly({"form"});
+    sc.smith_form = sm.Choose("form", kSmithFormNames, SmithFormChoice::kSe2);
   }
   if (root.Has("end")) {
     const YamlReader end = root.Child("end");

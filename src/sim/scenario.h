@@ -122,6 +122,10 @@ struct Scenario {
   // The single-track model of the station's Smith predictor and of the SRPT NMPC: a file
   // (vehicle::LoadSingleTrackParams), or "" for the paper's Table I.
   std::string controller_model_file;
+  // ego.plant_cornering_stiffness_scale: the plant's tyre cornering stiffness (pky1) times this,
+  // the controllers' model unchanged (docs/vehicle.md, "Plant and model"): 1 = the shipped
+  // tyres (94 kN/rad per axle, twice Table I's), 0.488 = Table I's 46 kN/rad per axle.
+  double plant_cornering_stiffness_scale = 1.0;
   std::vector<std::string> route_edges;
   sumo::LaneChoice route_lane;  // ego.route.lane: index, one per edge, or a vehicle class
   double start_m = 5.0;         // initial position along the reference
@@ -153,7 +157,8 @@ struct Scenario {
   double srpt_pose_timeout_s = 1.0;
   // NMPC cost convention (teleop::NmpcConfig::stage_cost_times_dt): "sum" = eq. (cost0) as
   // written, stage terms summed; "acados" = stage terms times h, as acados solves it.
-  CostScaling srpt_cost_scaling = CostScaling::kSum;
+  CostScaling srpt_cost_scaling = CostScaling::kAcados;
+  SmithFormChoice smith_form = SmithFormChoice::kSe2;  // smith.form (docs/operators.md: why not paper)
   // Who solves Ipopt's KKT systems (teleop::NmpcKkt = KktSolver): "riccati" (stage-wise, the default;
   // the same iterations as MUMPS, 2.4x faster) or "mumps" (Ipopt's own path, to cross-check).
   KktSolver srpt_kkt_solver = KktSolver::kRiccati;

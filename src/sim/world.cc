@@ -45,6 +45,7 @@ World BuildWorld(const Scenario& sc) {
   World w;
   w.scenario = sc;
   w.vehicle = vehicle::LoadVehicleParams(sc.vehicle_file);
+  w.vehicle.tyre_cornering_stiffness_pky1 *= sc.plant_cornering_stiffness_scale;
   w.controller_model = sc.controller_model_file.empty()
                            ? vehicle::SingleTrackParams::Paper()
                            : vehicle::LoadSingleTrackParams(sc.controller_model_file);

@@ -55,6 +55,7 @@ struct RunSpec {
   std::optional<std::string> longitudinal;       // overrides the scenario's operator.longitudinal
   std::optional<double> srpt_decel_max_per_mu;   // overrides the scenario's srpt.decel_max_per_mu
   std::optional<std::string> srpt_solver;        // overrides the scenario's srpt.solver
+  std::optional<std::string> smith_form;         // overrides the scenario's smith.form
 };
 
 // The numbers a regression test checks, per section and overall.
@@ -235,6 +236,7 @@ inline sim::Scenario LoadSpecScenario(const RunSpec& spec) {
   if (spec.longitudinal) sc.longitudinal.law = *ParseChoice(kLongitudinalNames, *spec.longitudinal);
   if (spec.srpt_decel_max_per_mu) sc.srpt_decel_max_per_mu = *spec.srpt_decel_max_per_mu;
   if (spec.srpt_solver) sc.srpt_solver = *ParseChoice(kNmpcSolverNames, *spec.srpt_solver);
+  if (spec.smith_form) sc.smith_form = *ParseChoice(kSmithFormNames, *spec.smith_form);
   return sc;
 }
 
@@ -252,7 +254,7 @@ inline std::string CacheKey(const RunSpec& spec, const sim::Scenario& sc) {
               (spec.srpt_horizon_s ? std::to_string(*spec.srpt_horizon_s) : "scenario") + "|" +
               spec.longitudinal.value_or("scenario") + "|" +
               (spec.srpt_decel_max_per_mu ? std::to_string(*spec.srpt_decel_max_per_mu) : "scenario") + "|" +
-              spec.srpt_solver.value_or("scenario");
+              spec.srpt_solver.value_or("scenario") + "|" + spec.smith_form.value_or("scenario");
   material += FileContents(sc.file) + FileContents(sc.vehicle_file) + FileContents(sc.net_file);
   for (const auto& f : sc.demand_files) material += FileContents(f);
   char buf[17];
@@ -336,6 +338,7 @@ inline Bounds LoadBounds() {
     if (n["longitudinal"]) rb.spec.longitudinal = n["longitudinal"].as<std::string>();
     if (n["srpt_decel_max_per_mu"]) rb.spec.srpt_decel_max_per_mu = n["srpt_decel_max_per_mu"].as<double>();
     if (n["srpt_solver"]) rb.spec.srpt_solver = n["srpt_solver"].as<std::string>();
+    if (n["smith_form"]) rb.spec.smith_form = n["smith_form"].as<std::string>();
     rb.reason = n["reason"].as<std::string>("");
     rb.check_rms = n["check_rms"].as<bool>(true);
     rb.outcome = n["outcome"].as<std::string>("");

@@ -52,7 +52,12 @@ TEST(Scenario, ShippedPaperTrackLoads) {
   EXPECT_DOUBLE_EQ(sc.SpeedKmh(Mode::kSrpt), 20.0);
   EXPECT_EQ(sc.link.downlink.kind, teleop::DelaySpec::Kind::kGev);
   EXPECT_DOUBLE_EQ(sc.link.uplink.constant_ms, 60.0);
-  EXPECT_EQ(sc.srpt_cost_scaling, CostScaling::kSum);  // eq. (cost0) as written (docs/nmpc.md)
+  // acados' cost scaling by default (docs/nmpc.md); the Smith prediction composed as a rigid
+  // motion (the paper's form is an option: docs/operators.md measures why it is not the
+  // default); the plant's tyres as shipped (docs/vehicle.md).
+  EXPECT_EQ(sc.srpt_cost_scaling, CostScaling::kAcados);
+  EXPECT_EQ(sc.smith_form, SmithFormChoice::kSe2);
+  EXPECT_EQ(sc.plant_cornering_stiffness_scale, 1.0);
   EXPECT_EQ(sc.srpt_kkt_solver, KktSolver::kRiccati);
   EXPECT_EQ(sc.srpt_solver, NmpcSolverKind::kIpopt);  // Ipopt stays the default
 }
