@@ -151,11 +151,13 @@ LoopRun RunNoDelay(const ReferencePath& path) {
 // nodelay plant stood at t = 0 (both drive straight before that).
 LoopRun RunSmith(const ReferencePath& path, std::unique_ptr<DelayModel> down, SimTime tau1,
                  bool compensate = true,
-                 const vehicle::SingleTrackParams& plant_params = vehicle::SingleTrackParams::Paper()) {
+                 const vehicle::SingleTrackParams& plant_params = vehicle::SingleTrackParams::Paper(),
+                 SmithForm form = SmithForm::kSe2) {
   MatchedPlant plant(-kSpeed * ToSeconds(tau1), 0, 0, kSpeed);
   plant.params = plant_params;
   SmithConfig cfg;
   cfg.tau1 = tau1;
+  cfg.form = form;
   SmithPredictor smith(vehicle::SingleTrackParams::Paper(), vehicle::VehicleParams{}, cfg);
   StanleyOperator op(&path);
   StanleyOperator meter(&path, StanleyParams{.lf_m = 0});
@@ -269,6 +271,30 @@ TEST(SmithPredictor, ModelMismatchDegradesThePredictionButItStillCompensates) {
   // below the uncompensated one (0.26 m).
   EXPECT_LT(mismatched.max_abs_lateral, 2 * matched.max_abs_lateral);
   EXPECT_LT(3 * mismatched.max_abs_lateral, delayed.max_abs_lateral);
+}
+
+TEST(SmithPredictor, PaperFormIsExactForAMatchedPlantAndDriftsWithAMismatch) {
+  // smith.form: paper (the change of P' added in the world frame P' was aligned to at the
+  // first prediction): with P' = P the alignment is the fixed rigid motion between them, so
+  // the prediction is exact as in the se2 form.
+  const ReferencePath path = TestTrack();
+  const auto paper = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, true,
+                              vehicle::SingleTrackParams::Paper(), SmithForm::kPaper);
+  EXPECT_LT(paper.max_prediction_error, 1e-9);
+  // With the 30 % / 10 % mismatch of the test above, P's heading leaves the car's over the
+  // lane change and the arc, and the paper's form turns the predicted displacement with that
+  // drift while the se2 form does not: measured maximum prediction error 8.7 mm against 5.2 mm.
+  vehicle::SingleTrackParams other = vehicle::SingleTrackParams::Paper();
+  other.C_alpha_f *= 1.3;
+  other.C_alpha_r *= 1.3;
+  other.m *= 1.1;
+  other.Iz *= 1.1;
+  const auto se2_mis = RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, true, other);
+  const auto paper_mis =
+      RunSmith(path, MakeDelayModel(PaperDownlinkSpec(), 42), 60'000, true, other, SmithForm::kPaper);
+  std::printf("prediction error with mismatch: se2 %.4f m, paper %.4f m\n", se2_mis.max_prediction_error,
+              paper_mis.max_prediction_error);
+  EXPECT_GT(paper_mis.max_prediction_error, se2_mis.max_prediction_error);
 }
 
 TEST(SmithPredictor, ZeroDelayGivesExactlyTheStanleyCommands) {
