@@ -42,7 +42,6 @@ void SumoBridge::Config::Validate() const {
   require(ego_max_speed_mps > 0, "ego_max_speed_mps", "must be > 0");
   require(keep_route_mode == 2 || keep_route_mode == 3, "keep_route_mode",
           "must be 2 (exact position) or 3 (exact position, mapped onto the route)");
-  require(free_mapping_distance_m > 0, "free_mapping_distance_m", "must be > 0");
   // Stay clear of the route's last metre, where SUMO would end the ego's trip by itself.
   require(end_of_route_margin_m >= 1.0, "end_of_route_margin_m", "must be >= 1 m");
   require(off_route_distance_m > 0, "off_route_distance_m", "must be > 0");
@@ -210,12 +209,7 @@ EgoStatus SumoBridge::MoveEgo(const PlanarPose& ego_cg) {
       }
     }
     last_bumper_ = {b.x, b.y};
-    int keep = config_.keep_route_mode;
-    if (pr.distance > config_.free_mapping_distance_m) {  // bridge.h, "Far from the route's lanes"
-      keep &= ~1;
-      free_mapped_ = true;
-    }
-    api_->MoveToXY(config_.ego_id, b.x, b.y, b.angle_deg, keep);
+    api_->MoveToXY(config_.ego_id, b.x, b.y, b.angle_deg, config_.keep_route_mode);
     if (signals_ && !signals_->Approaches().empty()) signals_->Update(api_->Time(), ego_front_s_);
   } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
     EnterRemoved(EgoStatus::kEgoRemoved, std::string("SUMO rejected moving the ego: ") + e.what());
@@ -249,7 +243,7 @@ EgoStatus SumoBridge::Step() {
         }
       }
     }
-    if (ego_in_sumo_ && ((config_.keep_route_mode & 1) == 0 || free_mapped_)) {
+    if (ego_in_sumo_ && (config_.keep_route_mode & 1) == 0) {
       // keepRoute without the route bit: SUMO may have replaced the route by the current
       // edge (sumo-cosim.md, #6140); put the remaining scenario edges back.
       const std::vector<std::string> r = api_->VehicleRoute(config_.ego_id);

@@ -26,19 +26,6 @@
 // caller picks keep_route_mode = 2, the bridge re-sets the remaining route edges after each
 // step whenever SUMO has shortened it.
 //
-// Far from the route's lanes: with the route bit, SUMO 1.15 matches the ego onto the route's
-// lanes however far it is from them, and measured on urban (smith with the paper's
-// prediction form, seed 1: the ego crossing junction B1 2-3 m right of its line) the next
-// step aborted in SUMO's lane-change model (MSLCM_LC2013 `curr.lane != nullptr`; with the
-// DK2008 model a segfault in its wantsChangeToLeft): the ego's lane and its best-lanes table
-// no longer agreed. So while the front bumper is more than free_mapping_distance_m (1.0 m)
-// from the centre line the ego is moved without the route bit (keepRoute 2: the lane under
-// it, any edge), and from then on the bridge re-sets the remaining route edges after each
-// step as for keep_route_mode = 2. Measured on urban smith (paper form) seed 1: no abort with
-// the threshold at 0.5 to 2 m, the abort again at 3 m; seed 2 (same junction): the abort at
-// 1.5 m, none at 1.0 or 0.5 m. 1 m: the bumper 1 m off the lane centre puts the car's side
-// across a 3.2 m lane's edge. Runs that stay within 1 m of their line never take this path.
-//
 // Guards so no libsumo call is made in a state SUMO rejects with an assertion:
 //  - the ego's front bumper is tracked on the route centre line (our own projection, searched
 //    from 20 m behind to 50 m ahead of the last progress, so a route passing near itself
@@ -118,9 +105,6 @@ class SumoBridge final : public Traffic {
     std::vector<std::string> route_edges;
     LaneChoice route_lane;    // ego.route.lane (sumo/network.h): an index, one per edge, or a class
     int keep_route_mode = 3;  // moveToXY keepRoute bits: 2 (exact) | 1 (route only)
-    // Front bumper farther than this from the route centre line: moved without the route bit
-    // (see "Far from the route's lanes" above).
-    double free_mapping_distance_m = 1.0;
     double end_of_route_margin_m = 10.0;  // front bumper this close to the route end -> kEgoEndOfRoute
     double off_route_distance_m = 15.0;   // front bumper farther from the centre line -> kEgoOffNetwork
     // SUMO runs this long before the ego is added (background traffic reaches its steady
@@ -222,7 +206,6 @@ class SumoBridge final : public Traffic {
   // SUMO's right-of-way model for the ego (see "Standing at a junction" above): on while the
   // ego stands, off while it moves; the front bumper of the last MoveEgo, to tell which.
   bool ego_yields_in_sumo_ = false;
-  bool free_mapped_ = false;  // moved without the route bit at least once: re-set the route after steps
   std::optional<std::pair<double, double>> last_bumper_;
   std::optional<int> closed_warnings_;  // set by Close()
 };
