@@ -45,4 +45,6 @@ network:   # the paper's link: 60 ms uplink, GEV(0.29, 200 ms, 9 ms) downlink
   uplink: {model: constant, ms: 60}
   downlink: {model: gev, xi: 0.29, mu_ms: 200, sigma_ms: 9}
 
+srpt: {cost_scaling: sum}   # in city stop-and-go acados' weighting failed 15-39 NMPC updates per run (docs/nmpc.md)
+
 end: {left_road_m: 4.0, stop_on_collision: false, max_time_s: 400}   # record collisions, keep driving; a finish needs ~150-300 s

@@ -488,6 +488,9 @@ InitResult InitScenario(const InitRequest& rq_in, void (*progress)(const std::st
   y << "network:   # the paper's link: 60 ms uplink, GEV(0.29, 200 ms, 9 ms) downlink\n"
     << "  uplink: {model: constant, ms: 60}\n"
     << "  downlink: {model: gev, xi: 0.29, mu_ms: 200, sigma_ms: 9}\n\n"
+    << "srpt: {cost_scaling: sum}   # in city stop-and-go acados' weighting failed 15-39 NMPC updates per "
+       "run "
+       "(docs/nmpc.md)\n\n"
     << "end: {left_road_m: 4.0, stop_on_collision: false, max_time_s: "
     << Fmt(std::ceil((3.0 * res.length_m / (rq.speed_kmh / 3.6) + 300.0) / 10.0) * 10.0, 0)
     << "}   # record collisions, keep driving; time for signals and queues\n";

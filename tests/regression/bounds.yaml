@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-17 22:49 UTC at commit 922abb9.
+# Last re-baselined 2026-12-18 01:52 UTC at commit d7605b1.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -60,6 +60,22 @@ runs:
     measured_rms_m: {A: 0.0521, B: 0.0639, C: 0.2774, D: 0.0438, E: 0.1739, F: 0.049, overall: 0.1171}
     max_rms_m: {A: 0.076, B: 0.09, C: 0.357, D: 0.065, E: 0.228, F: 0.072, overall: 0.157}
     min_speed_ratio: {A: 0.9986, B: 0.9975, C: 0.9947, D: 0.9991, E: 0.9734, F: 0.9926}
+  - key: paper_smith_paper
+    scenario: scenarios/paper_track.yaml
+    mode: smith
+    speed_kmh: null
+    seed: 1
+    smith_form: paper
+    check_rms: true
+    reason: >
+      issue 14: the Smith prediction in the paper's form (smith.form: paper, the change of
+      P' added to the delayed state) completes all sections at 20 km/h under bounds, with
+      more deviation than the default rigid-motion form (paper_smith) in E and F
+      (docs/operators.md).
+    outcome: finished
+    measured_rms_m: {A: 0.0543, B: 0.0769, C: 0.2824, D: 0.0417, E: 0.2417, F: 0.1341, overall: 0.1449}
+    max_rms_m: {A: 0.078, B: 0.107, C: 0.363, D: 0.063, E: 0.313, F: 0.178, overall: 0.192}
+    min_speed_ratio: {A: 0.9986, B: 0.9975, C: 0.9946, D: 0.9991, E: 0.9735, F: 0.9926}
   - key: paper_srpt
     scenario: scenarios/paper_track.yaml
     mode: srpt
@@ -67,11 +83,12 @@ runs:
     seed: 1
     check_rms: true
     reason: >
-      issue 5: srpt completes every section under bounds.
+      issue 5: srpt completes every section under bounds (acados' cost convention, the
+      default since issue 14).
     outcome: finished
-    measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.092, overall: 0.0596}
-    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
-    min_speed_ratio: {A: 0.9993, B: 0.9991, C: 0.9997, D: 1.0007, E: 0.9898, F: 1.0005}
+    measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0502, D: 0.0156, E: 0.0503, F: 0.0558, overall: 0.0349}
+    max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
+    min_speed_ratio: {A: 0.9992, B: 0.9989, C: 0.997, D: 1.0006, E: 0.9887, F: 1.0002}
   - key: paper_srpt_rti
     scenario: scenarios/paper_track.yaml
     mode: srpt
@@ -84,22 +101,24 @@ runs:
       SQP step per update) completes every section under bounds, per section within 1 mm of
       Ipopt's paper_srpt.
     outcome: finished
-    measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.0921, overall: 0.0596}
-    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.126, overall: 0.085}
-  - key: paper_srpt_acados
+    measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0501, D: 0.0156, E: 0.0502, F: 0.0558, overall: 0.0349}
+    max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
+    min_speed_ratio: {A: 0.9992, B: 0.9989, C: 0.9969, D: 1.0006, E: 0.9887, F: 1.0002}
+  - key: paper_srpt_sum
     scenario: scenarios/paper_track.yaml
     mode: srpt
     speed_kmh: null
     seed: 1
-    srpt_cost_scaling: acados
+    srpt_cost_scaling: sum
     check_rms: true
     reason: >
-      docs/nmpc.md: srpt with acados' cost convention (stage costs times h) completes every
-      section under bounds.
+      docs/nmpc.md: srpt with the cost as printed (eq. cost0, stage terms summed; the
+      default before issue 14 made acados' convention the default) completes every section
+      under bounds.
     outcome: finished
-    measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0502, D: 0.0156, E: 0.0503, F: 0.0558, overall: 0.0349}
-    max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
-    min_speed_ratio: {A: 0.9992, B: 0.9989, C: 0.997, D: 1.0006, E: 0.9887, F: 1.0002}
+    measured_rms_m: {A: 0.0399, B: 0.056, C: 0.077, D: 0.0326, E: 0.0941, F: 0.092, overall: 0.0596}
+    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
+    min_speed_ratio: {A: 0.9993, B: 0.9991, C: 0.9997, D: 1.0007, E: 0.9898, F: 1.0005}
   - key: paper_srpt_acados_30
     scenario: scenarios/paper_track.yaml
     mode: srpt
@@ -187,9 +206,9 @@ runs:
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 1.
     outcome: finished
-    measured_rms_m: {T1: 0.0412, T2: 0.0415, T3: 0.0413, X1: 0.0, T4: 0.0825, overall: 0.0231}
-    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
-    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9788}
+    measured_rms_m: {T1: 0.0457, T2: 0.0458, T3: 0.0457, X1: 0.0, T4: 0.0496, overall: 0.0198}
+    max_rms_m: {T1: 0.068, T2: 0.068, T3: 0.068, X1: 0.01, T4: 0.072, overall: 0.035}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9787}
   - key: urban_nodelay_s2
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -235,9 +254,9 @@ runs:
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 2.
     outcome: finished
-    measured_rms_m: {T1: 0.0412, T2: 0.0413, T3: 0.0413, X1: 0.0, T4: 0.0825, overall: 0.0231}
-    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
-    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9789}
+    measured_rms_m: {T1: 0.0457, T2: 0.0457, T3: 0.0457, X1: 0.0, T4: 0.0496, overall: 0.0198}
+    max_rms_m: {T1: 0.068, T2: 0.068, T3: 0.068, X1: 0.01, T4: 0.072, overall: 0.035}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9793}
   - key: urban_nodelay_s3
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -283,9 +302,9 @@ runs:
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 3.
     outcome: finished
-    measured_rms_m: {T1: 0.0408, T2: 0.0413, T3: 0.041, X1: 0.0, T4: 0.0825, overall: 0.0231}
-    max_rms_m: {T1: 0.061, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
-    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9784}
+    measured_rms_m: {T1: 0.0456, T2: 0.0457, T3: 0.0457, X1: 0.0, T4: 0.0496, overall: 0.0198}
+    max_rms_m: {T1: 0.067, T2: 0.068, T3: 0.068, X1: 0.01, T4: 0.072, overall: 0.035}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9788}
   - key: urban_nodelay_s4
     scenario: scenarios/urban.yaml
     mode: nodelay
@@ -331,9 +350,9 @@ runs:
     reason: >
       issue 12: the urban grid driven in its traffic and signals (no pre-emption), seed 4.
     outcome: finished
-    measured_rms_m: {T1: 0.0409, T2: 0.0411, T3: 0.0412, X1: 0.0, T4: 0.0825, overall: 0.0231}
-    max_rms_m: {T1: 0.062, T2: 0.062, T3: 0.062, X1: 0.01, T4: 0.114, overall: 0.039}
-    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9785}
+    measured_rms_m: {T1: 0.0457, T2: 0.0457, T3: 0.0457, X1: 0.0, T4: 0.0496, overall: 0.0198}
+    max_rms_m: {T1: 0.068, T2: 0.068, T3: 0.068, X1: 0.01, T4: 0.072, overall: 0.035}
+    min_speed_ratio: {T1: 0.0, T2: 0.0, T3: 0.0, X1: 0.0, T4: 0.9788}
   - key: lead_brake_nodelay
     scenario: scenarios/lead_brake.yaml
     mode: nodelay
@@ -470,9 +489,9 @@ runs:
     reason: >
       issue 12: the paper track with the traffic operator: the parked car in C is no leader.
     outcome: finished
-    measured_rms_m: {A: 0.0399, B: 0.0559, C: 0.0769, D: 0.0325, E: 0.094, F: 0.0917, overall: 0.0594}
-    max_rms_m: {A: 0.06, B: 0.08, C: 0.107, D: 0.051, E: 0.128, F: 0.125, overall: 0.085}
-    min_speed_ratio: {A: 0.9993, B: 0.9987, C: 0.9989, D: 0.9995, E: 0.9884, F: 0.9989}
+    measured_rms_m: {A: 0.0195, B: 0.03, C: 0.0501, D: 0.0156, E: 0.0502, F: 0.0558, overall: 0.0349}
+    max_rms_m: {A: 0.035, B: 0.048, C: 0.073, D: 0.03, E: 0.073, F: 0.08, overall: 0.054}
+    min_speed_ratio: {A: 0.9992, B: 0.9984, C: 0.9969, D: 0.9994, E: 0.9872, F: 0.9987}
   - key: lead_brake_srpt_paper_decel
     scenario: scenarios/lead_brake.yaml
     mode: srpt

@@ -139,7 +139,8 @@ TEST(PaperTrackSrpt, CompletesEverySectionUnderBoundsWithoutSolverFailures) {
 
 // Paper Fig. 10: SRPT below Smith in C (double lane change), D (low adhesion) and E (cross
 // wind). "Beats": at most 90 % of smith's RMS, so a tie within rounding does not pass.
-// Measured seed 1: C 0.077 vs 0.277, D 0.033 vs 0.044, E 0.094 vs 0.174.
+// Measured seed 1 (acados' cost convention, the default): C 0.050 vs 0.277, D 0.016 vs 0.044,
+// E 0.050 vs 0.174.
 TEST(PaperTrackSrpt, BeatsSmithInDoubleLaneChangeLowAdhesionAndCrossWind) {
   const RunDigest& srpt = GetRun(B(), "paper_srpt");
   const RunDigest& smith = GetRun(B(), "paper_smith");
@@ -147,19 +148,25 @@ TEST(PaperTrackSrpt, BeatsSmithInDoubleLaneChangeLowAdhesionAndCrossWind) {
     EXPECT_LT(srpt.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
 }
 
-// Paper: A and B (plain cornering) close between SRPT and Smith. "Close": within 0.02 m
-// (measured: A 0.040 vs 0.052, B 0.056 vs 0.064), against the 0.2 m gap in C.
+// Paper: A and B (plain cornering) close between SRPT and Smith. With the cost as printed
+// (paper_srpt_sum) they are: within 0.02 m (measured A 0.040 vs 0.052, B 0.056 vs 0.064),
+// against the 0.2 m gap in C. With acados' convention (the default, the paper's solver) srpt
+// is below smith there too (measured A 0.020 vs 0.052, B 0.030 vs 0.064): asserted as at most
+// smith's RMS in A and B.
 TEST(PaperTrackSrpt, CloseToSmithInPlainCornering) {
+  const RunDigest& sum = GetRun(B(), "paper_srpt_sum");
   const RunDigest& srpt = GetRun(B(), "paper_srpt");
   const RunDigest& smith = GetRun(B(), "paper_smith");
-  for (const std::string id : {"A", "B"})
-    EXPECT_NEAR(srpt.Section(id).rms_m, smith.Section(id).rms_m, 0.02) << "section " << id;
+  for (const std::string id : {"A", "B"}) {
+    EXPECT_NEAR(sum.Section(id).rms_m, smith.Section(id).rms_m, 0.02) << "section " << id;
+    EXPECT_LE(srpt.Section(id).rms_m, smith.Section(id).rms_m) << "section " << id;
+  }
 }
 
 // FINDING AGAINST THE PAPER (docs/regression.md): the paper reports SRPT below Smith in the
-// slalom F too. Here it is not: measured seed 1, srpt F 0.092 m against smith 0.049 m (and
-// nodelay 0.041 m). This test does not assert the paper's claim, which is false here; it
-// holds srpt's F under its bound and records both numbers (ctest --output-on-failure or the
+// slalom F too. Here it is not: measured seed 1, srpt F 0.056 m against smith 0.049 m (and
+// nodelay 0.041 m; 0.092 m with the cost as printed). This test does not assert the paper's claim, which is
+// false here; it holds srpt's F under its bound and records both numbers (ctest --output-on-failure or the
 // XML report show them) so that the comparison is visible on every run.
 TEST(PaperTrackSrpt, SlalomAgainstSmithRecorded) {
   const RunDigest& srpt = GetRun(B(), "paper_srpt");
@@ -172,7 +179,7 @@ TEST(PaperTrackSrpt, SlalomAgainstSmithRecorded) {
 }
 
 // Issue 5: SRPT "slows down in C and F where the steer-rate limit binds". FINDING: measured
-// seed 1, it does not: the minimum speed in C and F is >= 99.9 % of V_ref (5.556 m/s); the
+// seed 1 at 20 km/h, it does not: the minimum speed in C and F is >= 99.7 % of V_ref; the
 // NMPC meets the pose by steering within the 10 deg/s limit and keeps V_ref (the only dip,
 // 1 %, is in the cross wind E). The test holds the minimum speed ratio per section to its
 // baseline in bounds.yaml (min_speed_ratio) within 0.02, so a change in this behaviour
@@ -192,22 +199,22 @@ TEST(PaperTrackSrpt, SpeedInDoubleLaneChangeAndSlalomMatchesBaseline) {
 // srpt with acados' cost convention (`srpt.cost_scaling: acados`, docs/nmpc.md: the stage
 // costs times h, as the paper's solver minimises eq. cost0 by default). It completes under
 // its bounds with no solver failure, and the terminal pose weighing 50x more shows: it is
-// below the default srpt in every section A-F and overall (measured overall 0.035 against
-// 0.060 m), below smith in A-E (C 0.050 vs 0.277, D 0.016 vs 0.044, E 0.050 vs 0.174).
+// below the printed sum (paper_srpt_sum) in every section A-F and overall (measured overall
+// 0.035 against 0.060 m), below smith in A-E (C 0.050 vs 0.277, D 0.016 vs 0.044, E 0.050 vs 0.174).
 // FINDING: still not below smith in F (0.056 vs 0.049 m), recorded, not asserted either way
 // beyond its bound; and still no slow-down in C and F (min speed ratio held to baseline).
 TEST(PaperTrackSrptAcadosCost, CompletesUnderBoundsAndTracksBetterThanTheSum) {
-  const RunDigest& ac = GetRun(B(), "paper_srpt_acados");
-  const RunDigest& sum = GetRun(B(), "paper_srpt");
+  const RunDigest& ac = GetRun(B(), "paper_srpt");
+  const RunDigest& sum = GetRun(B(), "paper_srpt_sum");
   const RunDigest& smith = GetRun(B(), "paper_smith");
-  ExpectSrptFinishedCleanly("paper_srpt_acados");
+  ExpectSrptFinishedCleanly("paper_srpt_sum");
   for (const std::string& id : kSections) EXPECT_LT(ac.Section(id).rms_m, sum.Section(id).rms_m) << id;
   EXPECT_LT(ac.overall_rms_m, 0.8 * sum.overall_rms_m);
   for (const std::string id : {"A", "B", "C", "D", "E"})
     EXPECT_LT(ac.Section(id).rms_m, 0.9 * smith.Section(id).rms_m) << "section " << id;
   std::printf("slalom F: srpt (acados cost) %.4f m, smith %.4f m\n", ac.Section("F").rms_m,
               smith.Section("F").rms_m);
-  const RunBounds& rb = B().Run("paper_srpt_acados");
+  const RunBounds& rb = B().Run("paper_srpt");
   for (const std::string id : {"C", "F"})
     EXPECT_NEAR(ac.Section(id).min_speed_mps / KmhToMps(ac.speed_kmh), rb.min_speed_ratio.at(id), 0.02) << id;
 }
@@ -250,7 +257,7 @@ TEST(PaperTrackSrptAcadosCost, SlowsDownWhereTheSteerRateLimitBindsAtThirtyKmh) 
 // here only at this shorter horizon; the shipped scenarios keep the paper's 1 s.
 TEST(PaperTrackSrptShortHorizon, BeatsSmithInEverySectionIncludingTheSlalom) {
   const RunDigest& h05 = GetRun(B(), "paper_srpt_acados_h05");
-  const RunDigest& h10 = GetRun(B(), "paper_srpt_acados");
+  const RunDigest& h10 = GetRun(B(), "paper_srpt");
   const RunDigest& smith = GetRun(B(), "paper_smith");
   ExpectSrptFinishedCleanly("paper_srpt_acados_h05");
   for (const std::string& id : kSections)
@@ -269,9 +276,10 @@ TEST(PaperTrackNoDelay, BelowSmithInEverySectionAndOverall) {
 
 // FINDING AGAINST THE PAPER: nodelay is NOT below srpt overall. The undelayed Stanley
 // operator (k = 0.7, 30 Hz, steer-rate limited) overshoots the double lane change (C: 0.213 m
-// against srpt 0.077 m) and the crosswind corner (E: 0.136 vs 0.094), while srpt plans over a
-// 1 s horizon. Measured overall: srpt 0.060 m, nodelay 0.092 m. nodelay is below srpt only in
-// F. The test asserts what is measured: srpt overall below nodelay, and nodelay below srpt in F.
+// against srpt 0.050 m) and the crosswind corner (E: 0.136 vs 0.050), while srpt plans over a
+// 1 s horizon. Measured overall: srpt 0.035 m (0.060 with the printed sum), nodelay 0.092 m.
+// nodelay is below srpt only in F (0.041 vs 0.056 m). The test asserts what is measured: srpt overall below
+// nodelay, and nodelay below srpt in F.
 TEST(PaperTrackNoDelay, AgainstSrptRecorded) {
   const RunDigest& nd = GetRun(B(), "paper_nodelay");
   const RunDigest& srpt = GetRun(B(), "paper_srpt");
