@@ -55,9 +55,10 @@ void ExpectSrptFinishedCleanly(const std::string& key, int max_failures = 0) {
 // Issue 16: srpt with the real-time-iteration solver (srpt.solver: rti, one Gauss-Newton SQP
 // step per 20 ms update, docs/nmpc.md "Real-time iteration solver") drives the paper track
 // like Ipopt: finished cleanly (no failed update) and, per section, the RMS lateral deviation
-// within 1 mm of Ipopt's run. Measured (seed 1): equal to the digest's 0.1 mm resolution in
-// A-E, +0.1 mm in F (0.0921 against 0.0920 m); 1 mm leaves room for rounding and is half of
-// the issue's 2 mm target.
+// within 1 mm of Ipopt's run. Measured (seed 1, acados' cost convention): equal to the
+// digest's 0.1 mm resolution in A, B, D, F and overall, -0.1 mm in C and E (0.0501 against
+// 0.0502, 0.0502 against 0.0503 m; with the printed sum +0.1 mm in F); 1 mm leaves room for
+// rounding and is half of the issue's 2 mm target.
 TEST(PaperTrackSrpt, RealTimeIterationTracksLikeIpoptPerSection) {
   ExpectSrptFinishedCleanly("paper_srpt_rti");
   const RunDigest& ipopt = GetRun(B(), "paper_srpt");
