@@ -4,22 +4,21 @@
 // measured (docs/results.md, "The stability map"), the files, that a second invocation reuses
 // every run, and one-line errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "tests/cli/cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kSource = TELEOPSIM_SOURCE_DIR;
-const std::string kBinary = std::string(TELEOPSIM_BINARY_DIR) + "/teleopsim";
 
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -36,11 +35,11 @@ class CliMap : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // Runs teleopsim (cli_support.h: under `timeout 60`), keeping its stderr in err_.
   int Teleopsim(const std::string& args) {
-    const std::string cmd = "timeout 120 " + kBinary + " " + args + " >" + (dir_ / "stdout").string() +
-                            " 2>" + (dir_ / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const auto r = teleopsim::cli_test::RunTeleopsim(args, "2>&1 >/dev/null");
+    err_ = r.text;
+    return r.exit_code;
   }
   std::string Map(const std::string& modes = "delayed", const std::string& mu_range = "40:1000") {
     return "map stability --scenario " + kSource + "/scenarios/paper_track.yaml --speeds 15,30 --modes " +
@@ -48,10 +47,11 @@ class CliMap : public ::testing::Test {
            (dir_ / "out").string();
   }
   fs::path dir_;
+  std::string err_;
 };
 
 TEST_F(CliMap, DelayedEdgeFoundAtFifteenAndBelowTheRangeAtThirty) {
-  ASSERT_EQ(Teleopsim(Map()), 0) << ReadFile(dir_ / "stderr");
+  ASSERT_EQ(Teleopsim(Map()), 0) << err_;
   const auto j = nlohmann::json::parse(ReadFile(dir_ / "out" / "stability.json"));
   ASSERT_EQ(j["results"].size(), 2u);
   const auto& slow = j["results"][0];
@@ -75,16 +75,15 @@ TEST_F(CliMap, DelayedEdgeFoundAtFifteenAndBelowTheRangeAtThirty) {
   // The same command again runs nothing and gives the same bytes.
   const std::string before = ReadFile(dir_ / "out" / "stability.json");
   ASSERT_EQ(Teleopsim(Map()), 0);
-  EXPECT_EQ(ReadFile(dir_ / "stderr").find("round"), std::string::npos) << ReadFile(dir_ / "stderr");
+  EXPECT_EQ(err_.find("round"), std::string::npos) << err_;
   EXPECT_EQ(ReadFile(dir_ / "out" / "stability.json"), before);
 }
 
 TEST_F(CliMap, BadInputIsOneLine) {
   EXPECT_EQ(Teleopsim(Map("nodelay")), 2);
-  EXPECT_NE(ReadFile(dir_ / "stderr").find("nodelay has no delay"), std::string::npos);
+  EXPECT_NE(err_.find("nodelay has no delay"), std::string::npos);
   EXPECT_EQ(Teleopsim(Map("delayed", "10:500")), 2);
-  EXPECT_NE(ReadFile(dir_ / "stderr").find("--mu-range: LO must be >= 32"), std::string::npos)
-      << ReadFile(dir_ / "stderr");
+  EXPECT_NE(err_.find("--mu-range: LO must be >= 32"), std::string::npos) << err_;
 }
 
 }  // namespace
