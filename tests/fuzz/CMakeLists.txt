@@ -17,12 +17,14 @@ endfunction()
 teleopsim_fuzzer(scenario_fuzz
   scenario_fuzz.cc
   ${PROJECT_SOURCE_DIR}/src/sim/scenario.cc
+  ${PROJECT_SOURCE_DIR}/src/sim/scenario_override.cc
   ${PROJECT_SOURCE_DIR}/src/sim/yaml_reader.cc
   ${PROJECT_SOURCE_DIR}/src/sumo/scripted_events.cc
   ${PROJECT_SOURCE_DIR}/src/sumo/sumo_inputs.cc
   ${PROJECT_SOURCE_DIR}/src/sumo/xml_scan.cc
   ${PROJECT_SOURCE_DIR}/teleop/delay.cc
   ${PROJECT_SOURCE_DIR}/teleop/gev.cc
+  ${PROJECT_SOURCE_DIR}/teleop/link_impairments.cc
 )
 target_link_libraries(scenario_fuzz PRIVATE yaml-cpp Eigen3::Eigen)
 
