@@ -35,9 +35,11 @@ class CliMap : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  // Runs teleopsim (cli_support.h: under `timeout 60`), keeping its stderr in err_.
+  // Runs teleopsim (cli_support.h) under `timeout 300`, keeping its stderr in err_: not the
+  // default 60 s, as the map is 8 runs, 20 s under ASan alone and over 60 s beside the other
+  // tests of the sanitizer step (measured: exit 124 there).
   int Teleopsim(const std::string& args) {
-    const auto r = teleopsim::cli_test::RunTeleopsim(args, "2>&1 >/dev/null");
+    const auto r = teleopsim::cli_test::RunTeleopsim(args, "2>&1 >/dev/null", 300);
     err_ = r.text;
     return r.exit_code;
   }

@@ -15,10 +15,11 @@ struct CliRun {
   std::string text;    // what `redirect` sent into the pipe
 };
 
-// `teleopsim ARGS REDIRECT` under `timeout 60`; REDIRECT picks the captured stream, e.g.
-// "2>/dev/null" (stdout) or "2>&1 >/dev/null" (stderr).
-inline CliRun RunTeleopsim(const std::string& args, const std::string& redirect) {
-  const std::string cmd = "timeout 60 " + kTeleopsim + " " + args + " " + redirect;
+// `teleopsim ARGS REDIRECT` under `timeout TIMEOUT_S` (60 s by default); REDIRECT picks the
+// captured stream, e.g. "2>/dev/null" (stdout) or "2>&1 >/dev/null" (stderr).
+inline CliRun RunTeleopsim(const std::string& args, const std::string& redirect, int timeout_s = 60) {
+  const std::string cmd =
+      "timeout " + std::to_string(timeout_s) + " " + kTeleopsim + " " + args + " " + redirect;
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
