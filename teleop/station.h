@@ -22,6 +22,8 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/sim_time.h"
@@ -58,6 +60,13 @@ class Station {
   virtual void OnFrame(SimTime now, const StateFrame& frame) = 0;
   // The message to send at a command instant; nullopt sends nothing.
   virtual std::optional<UplinkMessage> Command(SimTime now) = 0;
+  // What happened at the station since the last call, as (kind, detail) events (a person's
+  // input device unplugged or replugged); the loop drains it after each command instant and
+  // records each at that instant. The model operators report nothing.
+  virtual std::vector<std::pair<std::string, std::string>> DrainEvents() { return {}; }
+  // Set when the station ends the session (a person closed the window): the reason. The loop
+  // checks it after each command instant and ends the run as `interrupted`.
+  virtual std::optional<std::string> EndRequested() const { return std::nullopt; }
 };
 
 // Stanley on the latest received frame: the paper's operator model in nodelay (behind a

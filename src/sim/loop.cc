@@ -76,6 +76,8 @@ const char* OutcomeName(Outcome o) {
       return "non_finite_state";
     case Outcome::kEndOfRoute:
       return "end_of_route";
+    case Outcome::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -182,6 +184,7 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
   };
 
   while (!outcome) {
+    if (options.before_tick) options.before_tick(t);
     // 1. Traffic.
     if (traffic_steps.Due(t)) {
       if (obs) obs->OnPhase(Phase::kTraffic, t);
@@ -266,6 +269,12 @@ LoopRecord RunLoop(const LoopBlocks& b, const ScheduleTable& table, const LoopLi
     if (commands.Due(t)) {
       if (obs) obs->OnPhase(Phase::kStation, t);
       if (auto m = b.station->Command(t)) b.uplink->Send(t, std::move(*m));
+      for (auto& [kind, detail] : b.station->DrainEvents()) event(kind.c_str(), detail, state, s_recorded);
+      if (const auto why = b.station->EndRequested()) {
+        event("interrupted", *why, state, s_recorded);
+        outcome = Outcome::kInterrupted;
+        break;
+      }
     }
     // 4. Vehicle side: what arrived, then its own update on the local, undelayed state.
     for (auto& m : b.uplink->Receive(t)) {

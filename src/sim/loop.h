@@ -62,10 +62,11 @@ enum class Outcome {
   kStopped,         // max time reached at standstill (< 0.05 m/s)
   kNonFiniteState,  // the plant's state became NaN/inf
   kEndOfRoute,      // SUMO's route ended or SUMO removed the ego before the finish line
+  kInterrupted,     // the station ended the session (a person closed the window, Ctrl-C)
 };
-inline constexpr Outcome kAllOutcomes[] = {Outcome::kFinished,  Outcome::kLeftRoad, Outcome::kCollision,
-                                           Outcome::kTimeout,   Outcome::kStopped,  Outcome::kNonFiniteState,
-                                           Outcome::kEndOfRoute};
+inline constexpr Outcome kAllOutcomes[] = {
+    Outcome::kFinished, Outcome::kLeftRoad,       Outcome::kCollision,  Outcome::kTimeout,
+    Outcome::kStopped,  Outcome::kNonFiniteState, Outcome::kEndOfRoute, Outcome::kInterrupted};
 const char* OutcomeName(Outcome o);
 std::optional<Outcome> ParseOutcome(const std::string& s);
 
@@ -75,7 +76,7 @@ const char* PhaseName(Phase p);
 struct Event {
   double t_s = 0, s_m = 0, x_m = 0, y_m = 0;
   // collision, red_light_violation, aeb, left_road, end_of_route, non_finite_state, timeout,
-  // finished
+  // finished, interrupted, and what the station reports (device_unplugged, device_replugged)
   std::string kind;
   std::string detail;  // e.g. the other vehicle's id and pose
   // Collisions: the other party and who ran into whom ("ego_ran_into_other": the other was
@@ -176,6 +177,9 @@ struct LoopOptions {
   std::function<void(const std::string&)> progress;
   std::string label;        // e.g. the mode name, at the start of progress lines
   SimTime view_period = 0;  // record a ViewSample this often (run --video); 0: none
+  // Called at the start of every tick with its time, before phase 1 (`drive`: pacing to the
+  // wall clock, the window, the input device's events). It never changes a block.
+  std::function<void(SimTime)> before_tick;
 };
 
 LoopRecord RunLoop(const LoopBlocks& blocks, const ScheduleTable& schedule, const LoopLimits& limits,

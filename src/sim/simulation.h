@@ -17,6 +17,7 @@
 #include "src/sim/safety.h"
 #include "src/sim/scenario.h"
 #include "src/sumo/network.h"
+#include "teleop/human_station.h"
 #include "teleop/path.h"
 #include "teleop/srpt_controller.h"
 #include "vehicle/params.h"
@@ -71,6 +72,18 @@ struct SectionResult {
   RangeMetrics metrics;
 };
 
+// `drive`'s pacing, measured (metrics.json "realtime"; src/drive/pacer.h measures it).
+// A deadline is a command instant t: due at wall time start + t; its lateness is how far past
+// it the loop reached it (0 when on time).
+struct RealtimeStats {
+  long deadlines = 0;  // command instants paced
+  long missed = 0;     // of those, reached more than 1 ms late
+  double late_p50_ms = 0, late_p99_ms = 0, late_max_ms = 0;
+  long frames_shown = 0;   // window frames drawn
+  double display_fps = 0;  // frames_shown / wall time of the loop
+  double wall_s = 0;       // the paced loop's wall time
+};
+
 struct RunResult {
   Mode mode = Mode::kNoDelay;
   double speed_kmh = 0;
@@ -93,6 +106,8 @@ struct RunResult {
   std::uint64_t frames_sent = 0, frames_received = 0, commands_sent = 0, commands_received = 0;
   std::uint64_t frames_lost = 0, commands_lost = 0;  // of those sent: lost (loss model, trace)
   int sumo_warnings = 0;  // SUMO's warnings in this run's session (its messages: OUT/sumo.log)
+  // `drive` only: how well the loop kept to the wall clock (metrics.json "realtime").
+  std::optional<RealtimeStats> realtime;
 };
 
 struct RunOptions {
@@ -103,6 +118,18 @@ struct RunOptions {
   bool record_views = false;     // fill RunResult::views every kViewPeriod (run --video)
   // Progress callback (mode, section name, percent of route, real-time factor).
   std::function<void(const std::string&)> progress;
+  // A person drives (`drive`, `run --replay-inputs`; teleop/human_station.h): the mode's
+  // station is a HumanStation on this input, with the mode's link and vehicle side. Its
+  // params' fields left at 0 are the car's (steer_max, steer rate), the mode's V_ref (full
+  // pedal speed) and the scenario's command rate.
+  teleop::OperatorInputSource* human_input = nullptr;
+  teleop::HumanInputParams human_params;
+  // Called once before the loop with the HumanStation (the window reads its Display()) and
+  // after the loop with its record (inputs.csv).
+  std::function<void(const teleop::HumanStation&)> on_human_station;
+  std::function<void(const teleop::HumanStation&)> after_human_station;
+  // Called at the start of every loop tick (LoopOptions::before_tick: `drive`'s pacing).
+  std::function<void(SimTime)> before_tick;
 };
 
 // The period of RunResult::views with RunOptions::record_views: 0.1 s, the 10 fps of chase.mp4.
