@@ -26,6 +26,7 @@ teleopsim_library(teleopsim_teleop
     stage_qp_ipm.cc
     stanley.cc
     station.cc
+    human_station.cc
     traffic_operator.cc
     vehicle_side.cc
   DEPS teleopsim_vehicle Eigen3::Eigen PkgConfig::IPOPT nlohmann_json::nlohmann_json)

@@ -33,6 +33,7 @@
 // With the device unplugged the station sends nothing: srpt's vehicle side stops safely on its
 // pose timeout, the steer vehicle side holds the last command (as with a lost connection).
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -142,7 +143,8 @@ class HumanStation final : public Station {
   std::vector<std::pair<std::string, std::string>> events_;
   StationDisplay display_;
   std::vector<InputRecordRow> record_;
-  double s_hint_ = -1, s_frame_hint_ = -1, s_pred_hint_ = -1;
+  static constexpr double kNoHint = std::numeric_limits<double>::quiet_NaN();
+  double s_hint_ = kNoHint, s_frame_hint_ = kNoHint, s_pred_hint_ = kNoHint;
 };
 
 }  // namespace teleopsim::teleop
