@@ -50,6 +50,7 @@ teleopsim_library(teleopsim_sim
     sim/safety.cc
     sim/scenario.cc
     sim/scenario_override.cc
+    sim/input_record.cc
     sim/scenario_init.cc
     sim/simulation.cc
     sim/stability_map.cc

@@ -69,6 +69,7 @@ teleopsim_test_suite(teleop_tests LABEL unit LIBS teleopsim_teleop
     teleop/cubic_spline_test.cc
     teleop/delay_test.cc
     teleop/gev_test.cc
+    teleop/human_station_test.cc
     teleop/link_impairments_test.cc
     teleop/nmpc_hessian_test.cc
     teleop/nmpc_io_test.cc
@@ -137,6 +138,7 @@ teleopsim_test_suite(regression_tests LABEL regression LIBS teleopsim_sim
     regression/city_test.cc
     regression/connection_loss_test.cc
     regression/determinism_test.cc
+    regression/drive_replay_test.cc
     regression/paper_track_test.cc
     regression/scripted_brake_test.cc
     regression/stopped_ego_test.cc

@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "common/errors.h"
 #include "common/units.h"
 #include "src/cli/commands.h"
+#include "src/sim/input_record.h"
 #include "src/sim/modes.h"
 #include "src/sim/results.h"
 #include "src/sim/scenario.h"
@@ -38,6 +40,7 @@ struct RunArgs {
   double srpt_decel = -1;         // < 0: the scenario's srpt.decel_max_per_mu
   bool print_diagram = false;
   bool video = false;
+  std::string replay_inputs;  // a drive's inputs.csv
 };
 
 std::vector<sim::Mode> ParseModes(const std::string& list) {
@@ -74,6 +77,17 @@ void Run(const RunArgs& a) {
   std::vector<sim::ScenarioOverride> overrides;
   for (const auto& spec : a.sets) overrides.push_back(sim::ParseOverride(spec));
   sim::Scenario sc = sim::LoadScenario(a.scenario, overrides);
+  // A recorded drive replayed: its mode, its seed (unless --seed), its input shaping.
+  std::unique_ptr<sim::ReplayInput> replay;
+  if (!a.replay_inputs.empty()) {
+    replay = std::make_unique<sim::ReplayInput>(a.replay_inputs);
+    if (modes.size() != 1 || modes.front() != replay->header().mode)
+      throw InputError(a.replay_inputs, "--mode",
+                       std::string("the inputs were recorded in mode ") +
+                           sim::ModeName(replay->header().mode) + ": replay them with --mode " +
+                           sim::ModeName(replay->header().mode));
+    sc.seed = replay->header().seed;
+  }
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
   OverrideEnum(a.smith_form, kSmithFormNames, "--smith-form", &sc.smith_form);
@@ -123,6 +137,15 @@ void Run(const RunArgs& a) {
     opt.gui = a.gui;
     opt.record_views = a.video;
     if (m == sim::Mode::kSrpt) opt.nmpc_record_path = a.record_nmpc;
+    if (replay) {
+      opt.human_input = replay.get();
+      opt.human_params = replay->header().params;
+      opt.after_human_station = [&](const teleop::HumanStation& st) {
+        const auto dir = std::filesystem::path(a.out) / sim::ModeName(m);
+        std::filesystem::create_directories(dir);
+        sim::WriteInputsCsv(st, m, sc.seed, (dir / "inputs.csv").string());
+      };
+    }
     if (!a.quiet)
       opt.progress = [](const std::string& line) { std::fprintf(stderr, "\r  %s", line.c_str()); };
     runs.push_back(sim::RunMode(world, m, opt));
@@ -233,6 +256,12 @@ void AddRunCommand(CLI::App& app) {
       "--srpt-decel-max-per-mu", args->srpt_decel,
       "srpt: the NMPC's deceleration bound a_min = -value x mu_cons [m/s^2] (paper: 4); overrides "
       "the scenario's srpt.decel_max_per_mu");
+  run->add_option(
+      "--replay-inputs", args->replay_inputs,
+      "a drive's OUT/<mode>/inputs.csv: the station's operator is the recorded person, row by row at "
+      "the same command instants (with the recorded seed unless --seed, and the recorded input "
+      "shaping); same scenario and mode give the drive's trajectory and metrics; writes "
+      "OUT/<mode>/inputs.csv again (docs/drive.md)");
   run->add_option("--record-nmpc", args->record_nmpc,
                   "srpt: write every NMPC problem as JSON lines to this file (input of `bench nmpc`)");
   run->callback([args] { Run(*args); });

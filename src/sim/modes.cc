@@ -216,6 +216,31 @@ ModeDiagram MakeModeDiagram(const World& world, Mode mode, double v_ref_mps, con
       break;
     }
   }
+  // A person at the station: the mode's link and vehicle side, the station's operator the input.
+  if (options.human_input) {
+    teleop::HumanInputParams hp = options.human_params;
+    if (hp.steer_max_rad <= 0) hp.steer_max_rad = DegToRad(world.vehicle.steer_max_deg);
+    if (hp.steer_rate_max_rad_s <= 0) hp.steer_rate_max_rad_s = DegToRad(world.vehicle.steer_rate_max_deg_s);
+    if (hp.full_pedal_speed_mps <= 0) hp.full_pedal_speed_mps = v_ref_mps;
+    if (hp.command_rate_hz <= 0) hp.command_rate_hz = sc.link.command_rate_hz;
+    using Kind = teleop::HumanStation::Kind;
+    const Kind kind = mode == Mode::kSmith ? Kind::kSmith : mode == Mode::kSrpt ? Kind::kPose : Kind::kSteer;
+    std::optional<teleop::SmithPredictor> predictor;
+    if (kind == Kind::kSmith) {
+      teleop::SmithConfig cfg;
+      cfg.form =
+          sc.smith_form == SmithFormChoice::kPaper ? teleop::SmithForm::kPaper : teleop::SmithForm::kSe2;
+      cfg.tau1 = tau1;
+      cfg.initial_speed_mps = v_ref_mps;
+      predictor.emplace(world.controller_model, world.vehicle, cfg);
+    }
+    teleop::MuConsTable mu;
+    for (std::size_t i = 0; i < world.sections.size(); ++i)
+      mu.ranges.push_back({world.sections[i].start_m, world.sections[i].end_m, sc.sections[i].mu_cons});
+    d.station = std::make_unique<teleop::HumanStation>(
+        kind, &world.reference, options.human_input, hp, std::move(predictor), std::move(mu), tau1,
+        sc.srpt_horizon_s, world.vehicle.lf_m + world.vehicle.lr_m);
+  }
   d.schedule.vehicle_update_period = d.vehicle_side->UpdatePeriod();
   return d;
 }

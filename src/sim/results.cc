@@ -205,6 +205,17 @@ ordered_json ModeMetricsJson(const World& world, const RunResult& r) {
                  {"safe_stops", n.safe_stops},
                  {"low_speed_updates", n.low_speed_updates}};
   }
+  if (r.realtime) {  // drive: the pacing against the wall clock
+    const RealtimeStats& q = *r.realtime;
+    j["realtime"] = {{"deadlines", q.deadlines},
+                     {"missed_over_1ms", q.missed},
+                     {"late_p50_ms", Round(q.late_p50_ms, 3)},
+                     {"late_p99_ms", Round(q.late_p99_ms, 3)},
+                     {"late_max_ms", Round(q.late_max_ms, 3)},
+                     {"frames_shown", q.frames_shown},
+                     {"display_fps", Round(q.display_fps, 2)},
+                     {"wall_s", Round(q.wall_s, 3)}};
+  }
   j["time_breakdown_s"] = {{"plant", Round(r.time.plant_s, 3)},
                            {"sumo", Round(r.time.sumo_s, 3)},
                            {"control", Round(r.time.control_s, 3)},

@@ -109,7 +109,11 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
   lo.progress = options.progress;
   lo.label = ModeName(mode);
   lo.view_period = options.record_views ? kViewPeriod : 0;
+  lo.before_tick = options.before_tick;
+  const auto* human = dynamic_cast<const teleop::HumanStation*>(diagram.station.get());
+  if (human && options.on_human_station) options.on_human_station(*human);
   LoopRecord rec = RunLoop(blocks, diagram.schedule, limits, lo);
+  if (human && options.after_human_station) options.after_human_station(*human);
   res.sumo_warnings = bridge.Close();  // SUMO writes its messages when it closes
 
   res.outcome = rec.outcome;
