@@ -24,9 +24,11 @@ teleopsim_library(teleopsim_render
   SOURCES
     render/bars.cc
     render/canvas.cc
+    render/chase_camera.cc
     render/chase_video.cc
     render/heatmap.cc
     render/label_placer.cc
+    render/lanes.cc
     render/overlay.cc
     render/plot.cc
     render/safety_plot.cc

@@ -13,6 +13,7 @@
 #include "common/units.h"
 #include "src/render/canvas.h"
 #include "src/render/label_placer.h"
+#include "src/render/lanes.h"
 #include "src/render/plot.h"
 #include "src/render/style.h"
 
@@ -23,40 +24,6 @@ using Eigen::Vector2d;
 using Polyline = std::vector<Vector2d>;
 
 Vector2d Left(const Vector2d& t) { return {-t.y(), t.x()}; }
-
-// Polyline shifted by d to its left (d < 0: right), mitred at the vertices; the mitre is
-// limited to 3 x |d| so sharp SUMO kinks do not spike.
-Polyline OffsetPolyline(const Polyline& in, double d) {
-  Polyline c;
-  c.reserve(in.size());
-  for (const auto& p : in) {
-    if (p.allFinite() && (c.empty() || (p - c.back()).squaredNorm() > 1e-12)) c.push_back(p);
-  }
-  Polyline out;
-  if (c.size() < 2) return out;
-  out.reserve(c.size());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Vector2d t_prev = (c[i > 0 ? i : 1] - c[i > 0 ? i - 1 : 0]).normalized();
-    const Vector2d t_next = (c[i + 1 < c.size() ? i + 1 : i] - c[i + 1 < c.size() ? i : i - 1]).normalized();
-    Vector2d t = t_prev + t_next;
-    if (t.squaredNorm() < 1e-12) t = t_next;
-    t.normalize();
-    const Vector2d n = Left(t);
-    const double cos_half = std::max(n.dot(Left(t_next)), 1.0 / 3.0);
-    out.push_back(c[i] + n * (d / cos_half));
-  }
-  return out;
-}
-
-// The polyline with its first and last segments prolonged by d.
-Polyline Extended(const Polyline& in, double d) {
-  Polyline out = in;
-  if (out.size() < 2) return out;
-  const Vector2d t0 = out[1] - out[0], t1 = out[out.size() - 1] - out[out.size() - 2];
-  if (t0.norm() > 1e-9) out.front() -= d * t0.normalized();
-  if (t1.norm() > 1e-9) out.back() += d * t1.normalized();
-  return out;
-}
 
 Polyline ToPixels(const WorldToPixel& w2p, const Polyline& world) {
   Polyline out;
@@ -220,52 +187,9 @@ class OverlayPainter {
       b.Pad(lane.width_m);
       if (Overlaps(b, view_)) visible.push_back(&lane);
     }
-    for (const LaneShape* lane : visible) {
-      // Lengthened by a few centimetres at both ends: consecutive lanes then overlap and the
-      // anti-aliased polygon edges leave no light seam across the road.
-      const Polyline shape = Extended(lane->shape, 0.6 / w2p_.px_per_m);
-      Polyline left = OffsetPolyline(shape, 0.5 * lane->width_m);
-      const Polyline right = OffsetPolyline(shape, -0.5 * lane->width_m);
-      if (left.size() < 2) continue;
-      left.insert(left.end(), right.rbegin(), right.rend());
-      FillPolygon(img_, ToPixels(w2p_, left), palette::kAsphalt);
-    }
-    // Which lane indices each edge has: the outermost borders are road edges (solid), the
-    // ones in between separate lanes of the same direction (dashed).
-    std::map<std::string, std::pair<int, int>> index_range;
-    for (const LaneShape* lane : visible) {
-      if (lane->internal || lane->edge_id.empty()) continue;
-      auto [it, inserted] = index_range.try_emplace(lane->edge_id, lane->index, lane->index);
-      if (!inserted) {
-        it->second.first = std::min(it->second.first, lane->index);
-        it->second.second = std::max(it->second.second, lane->index);
-      }
-    }
-    for (const LaneShape* lane : visible) {
-      if (lane->internal) continue;
-      const double width_px = lane->width_m * w2p_.px_per_m;
-      const bool markings = width_px >= o_.markings_min_lane_px;
-      int lo = lane->index, hi = lane->index;
-      if (auto it = index_range.find(lane->edge_id); !lane->edge_id.empty() && it != index_range.end()) {
-        std::tie(lo, hi) = it->second;
-      }
-      const Polyline left_px = ToPixels(w2p_, OffsetPolyline(lane->shape, 0.5 * lane->width_m));
-      const Polyline right_px = ToPixels(w2p_, OffsetPolyline(lane->shape, -0.5 * lane->width_m));
-      if (!markings) {
-        if (lane->index == hi) DrawPolyline(img_, left_px, palette::kAsphaltEdge, 1);
-        if (lane->index == lo) DrawPolyline(img_, right_px, palette::kAsphaltEdge, 1);
-        continue;
-      }
-      constexpr double kMarkingWidthM = 0.15, kDashM = 3.0, kGapM = 6.0;
-      const int t = std::max(1, static_cast<int>(std::lround(kMarkingWidthM * w2p_.px_per_m)));
-      if (lane->index == lo) DrawPolyline(img_, right_px, palette::kMarking, t);
-      if (lane->index == hi) {
-        DrawPolyline(img_, left_px, palette::kMarking, t);
-      } else {
-        DrawDashedPolyline(img_, left_px, palette::kMarking, t, kDashM * w2p_.px_per_m,
-                           kGapM * w2p_.px_per_m);
-      }
-    }
+    DrawLanesTopDown(
+        img_, visible, [this](const Vector2d& p) { return w2p_.ToPixel(p); }, w2p_.px_per_m,
+        o_.markings_min_lane_px);
   }
 
   void Friction() {
