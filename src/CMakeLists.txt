@@ -34,6 +34,7 @@ teleopsim_library(teleopsim_render
     render/safety_plot.cc
     render/signals.cc
     render/stability_plot.cc
+    render/station_view.cc
     render/style.cc
     render/world_to_pixel.cc
   DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -114,6 +114,7 @@ teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
     render/plot_test.cc
     render/safety_plot_test.cc
     render/signals_test.cc
+    render/station_view_test.cc
     render/world_to_pixel_test.cc
 )
 
