@@ -4,6 +4,7 @@
 find_package(benchmark REQUIRED)
 set(BENCH_SOURCES
   render_overlay_bench.cc
+  render_station_bench.cc
   sumo_cosim_bench.cc
   teleop_nmpc_bench.cc
   teleop_smoothing_bench.cc
