@@ -24,14 +24,17 @@ teleopsim_library(teleopsim_render
   SOURCES
     render/bars.cc
     render/canvas.cc
+    render/chase_camera.cc
     render/chase_video.cc
     render/heatmap.cc
     render/label_placer.cc
+    render/lanes.cc
     render/overlay.cc
     render/plot.cc
     render/safety_plot.cc
     render/signals.cc
     render/stability_plot.cc
+    render/station_view.cc
     render/style.cc
     render/world_to_pixel.cc
   DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
