@@ -41,6 +41,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(SUMO REQUIRED HINTS /usr/share/sumo/cmake)
+# `drive`'s window and input devices (src/drive/, docs/drive.md): Debian's libsdl2-dev ships
+# sdl2-config.cmake with the imported target SDL2::SDL2.
+find_package(SDL2 2.24 REQUIRED CONFIG)  # SDL_JoystickAttachVirtualEx
 # Does teleop/ipopt_abi.h match the linked libipopt? Decides the NMPC's KKT path (docs/nmpc.md).
 include(cmake/IpoptAbiProbe.cmake)
 

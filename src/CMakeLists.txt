@@ -2,6 +2,7 @@
 #   teleopsim_sumo   (src/sumo/)   libsumo bridge, network geometry, frame conversion
 #   teleopsim_render (src/render/) OpenCV bird's-eye overlays and plots
 #   teleopsim_sim    (src/sim/)    scenario loading, the simulation loop, metrics, results
+#   teleopsim_drive  (src/drive/)  `drive`'s SDL2 side: input devices, axis maps, window, pacing
 #   teleopsim        (src/cli/)    the command-line tool
 # Source lists are explicit (one file per line, sorted): add a new .cc here.
 teleopsim_library(teleopsim_sumo
@@ -35,6 +36,17 @@ teleopsim_library(teleopsim_render
     render/style.cc
     render/world_to_pixel.cc
   DEPS teleopsim_teleop opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+
+# Needs no SUMO: `drive`'s pacing statistics are drive::PacerStats, not sim::RealtimeStats.
+teleopsim_library(teleopsim_drive
+  SOURCES
+    drive/axis_map.cc
+    drive/display_check.cc
+    drive/input_device.cc
+    drive/pacer.cc
+    drive/station_window.cc
+    drive/virtual_joystick.cc
+  DEPS teleopsim_teleop SDL2::SDL2 opencv_core yaml-cpp)
 
 # SUMO's data folder of the SUMO this build links (SUMO_DIR is its cmake/ folder): $SUMO_HOME in
 # scenario paths falls back to it.
