@@ -21,7 +21,7 @@ endif()
 # the build found (SUMO_DIR is its cmake/ folder). A test sets SUMO_HOME to it if unset.
 get_filename_component(TELEOPSIM_SUMO_HOME "${SUMO_DIR}/.." ABSOLUTE)
 
-# teleopsim_test_suite(NAME LABEL unit|regression|slurm LIBS lib ... SOURCES a_test.cc ...
+# teleopsim_test_suite(NAME LABEL unit|regression|slurm|drive LIBS lib ... SOURCES a_test.cc ...
 #                      [PROPERTIES prop value ...])  (PROPERTIES: more ctest properties)
 function(teleopsim_test_suite name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LIBS;SOURCES;PROPERTIES")
@@ -34,8 +34,10 @@ function(teleopsim_test_suite name)
     math(EXPR timeout "${TELEOPSIM_REGRESSION_TEST_TIMEOUT} * ${timeout_factor}")
   elseif(arg_LABEL STREQUAL "slurm")
     math(EXPR timeout "${TELEOPSIM_SLURM_TEST_TIMEOUT} * ${timeout_factor}")
+  elseif(arg_LABEL STREQUAL "drive")
+    math(EXPR timeout "${TELEOPSIM_UNIT_TEST_TIMEOUT} * ${timeout_factor}")
   else()
-    message(FATAL_ERROR "teleopsim_test_suite(${name}): LABEL must be unit, regression or slurm")
+    message(FATAL_ERROR "teleopsim_test_suite(${name}): LABEL must be unit, regression, slurm or drive")
   endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
@@ -117,6 +119,16 @@ teleopsim_test_suite(render_tests LABEL unit LIBS teleopsim_render
     render/world_to_pixel_test.cc
 )
 
+# `drive`'s SDL2 side (src/drive/, docs/drive.md), headless: SDL's dummy video driver and its
+# virtual joystick need no display and no device.
+teleopsim_test_suite(drive_tests LABEL unit LIBS teleopsim_drive
+  SOURCES
+    drive/axis_map_test.cc
+    drive/pacer_test.cc
+    drive/sdl_input_test.cc
+    drive/station_window_test.cc
+  PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=dummy")
+
 teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
   SOURCES
     sim/loop_test.cc
@@ -180,4 +192,24 @@ if(TELEOPSIM_SBATCH)
   add_dependencies(slurm_tests teleopsim)
 else()
   message(STATUS "sbatch not found: no slurm tests (tools/setup installs slurm-wlm)")
+endif()
+
+# The station window on a real X server (label `drive`; tests/drive/x11_window_test.cc): the
+# fixture xvfb_display starts a private Xvfb with tools/xvfb-local before the tests and stops it
+# after them, also when they fail; ctest adds both to any selection that includes a drive test
+# (`ctest -L drive`). The tests read the display number from its directory. Without Xvfb the
+# suite is not defined (the unit tests cover the same code under SDL's dummy driver).
+find_program(TELEOPSIM_XVFB Xvfb)
+if(TELEOPSIM_XVFB)
+  set(xvfb_dir "${PROJECT_BINARY_DIR}/xvfb-local")
+  add_test(NAME xvfb_local_up COMMAND "${PROJECT_SOURCE_DIR}/tools/xvfb-local" up --dir "${xvfb_dir}")
+  add_test(NAME xvfb_local_down COMMAND "${PROJECT_SOURCE_DIR}/tools/xvfb-local" down --dir "${xvfb_dir}")
+  set_tests_properties(xvfb_local_up PROPERTIES FIXTURES_SETUP xvfb_display LABELS drive TIMEOUT 30)
+  set_tests_properties(xvfb_local_down PROPERTIES FIXTURES_CLEANUP xvfb_display LABELS drive TIMEOUT 30)
+  teleopsim_test_suite(drive_x11_tests LABEL drive LIBS teleopsim_drive
+    SOURCES
+      drive/x11_window_test.cc
+    PROPERTIES FIXTURES_REQUIRED xvfb_display ENVIRONMENT "TELEOPSIM_XVFB_DIR=${xvfb_dir};SDL_VIDEODRIVER=x11")
+else()
+  message(STATUS "Xvfb not found: no drive tests on X (tools/setup installs xvfb)")
 endif()
