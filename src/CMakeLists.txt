@@ -86,6 +86,7 @@ add_executable(teleopsim
   cli/cmd_bench.cc
   cli/cmd_bench_run.cc
   cli/cmd_delay.cc
+  cli/cmd_drive.cc
   cli/cmd_maneuver.cc
   cli/cmd_map.cc
   cli/cmd_run.cc
@@ -93,5 +94,5 @@ add_executable(teleopsim
   cli/cmd_sweep.cc
   cli/main.cc
 )
-target_link_libraries(teleopsim PRIVATE teleopsim_sim CLI11::CLI11 teleopsim_warnings)
+target_link_libraries(teleopsim PRIVATE teleopsim_sim teleopsim_drive CLI11::CLI11 teleopsim_warnings)
 set_target_properties(teleopsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

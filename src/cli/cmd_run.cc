@@ -87,6 +87,7 @@ void Run(const RunArgs& a) {
                            sim::ModeName(replay->header().mode) + ": replay them with --mode " +
                            sim::ModeName(replay->header().mode));
     sc.seed = replay->header().seed;
+    if (replay->header().max_time_s > 0) sc.max_time_s = replay->header().max_time_s;
   }
   if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
   OverrideEnum(a.srpt_cost_scaling, kCostScalingNames, "--srpt-cost-scaling", &sc.srpt_cost_scaling);
@@ -143,7 +144,7 @@ void Run(const RunArgs& a) {
       opt.after_human_station = [&](const teleop::HumanStation& st) {
         const auto dir = std::filesystem::path(a.out) / sim::ModeName(m);
         std::filesystem::create_directories(dir);
-        sim::WriteInputsCsv(st, m, sc.seed, (dir / "inputs.csv").string());
+        sim::WriteInputsCsv(st, m, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
       };
     }
     if (!a.quiet)

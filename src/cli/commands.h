@@ -12,7 +12,9 @@ void AddDelayCommand(CLI::App& app);     // cmd_delay.cc: delay model statistics
 void AddSweepCommand(CLI::App& app);     // cmd_sweep.cc: seeds x parameter grid
 void AddBenchCommand(CLI::App& app);     // cmd_bench.cc: JSON benchmarks (nmpc, run)
 void AddScenarioCommand(CLI::App& app);  // cmd_scenario.cc: scenario init from any SUMO net
-void AddMapCommand(CLI::App& app);       // cmd_map.cc: the stability map over speed and delay
+void AddMapCommand(CLI::App& app);
+void AddDriveCommand(CLI::App& app);  // cmd_drive.cc: a person at the station, in real time       //
+                                      // cmd_map.cc: the stability map over speed and delay
 // cmd_bench_run.cc: `bench run`, whole-run speed per mode; called by AddBenchCommand.
 void AddBenchRunSubcommand(CLI::App* bench);
 

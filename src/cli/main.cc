@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   teleopsim::cli::AddBenchCommand(app);
   teleopsim::cli::AddScenarioCommand(app);
   teleopsim::cli::AddMapCommand(app);
+  teleopsim::cli::AddDriveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -60,11 +60,12 @@ std::vector<std::string> Split(const std::string& line, char sep) {
 
 }  // namespace
 
-void WriteInputsCsv(const teleop::HumanStation& station, Mode mode, std::uint64_t seed,
+void WriteInputsCsv(const teleop::HumanStation& station, Mode mode, std::uint64_t seed, double max_time_s,
                     const std::string& path) {
   std::ofstream f(path, std::ios::binary);
   if (!f) throw InputError(path, "--out", "cannot write the inputs record");
-  f << kMagic << " mode=" << ChoiceName(kModeNames, mode) << " seed=" << seed;
+  f << kMagic << " mode=" << ChoiceName(kModeNames, mode) << " seed=" << seed
+    << " max_time_s=" << G17(max_time_s);
   for (const auto& p : kParamFields) f << ' ' << p.name << '=' << G17(station.params().*p.field);
   f << '\n' << kColumns << '\n';
   char buf[512];
@@ -119,6 +120,7 @@ ReplayInput::ReplayInput(const std::string& path) : path_(path) {
   header_.mode = *mode;
   try {
     header_.seed = std::stoull(need("seed"));
+    header_.max_time_s = std::stod(need("max_time_s"));
     for (const auto& p : kParamFields) header_.params.*p.field = std::stod(need(p.name));
   } catch (const std::logic_error&) {
     throw InputError(path, "line 1", "a header value is not a number");
