@@ -60,7 +60,14 @@ class StageKktAugSolver final : public Ipopt::AugSystemSolver {
       key_ = key;
       AugSystemValues& v = values_;
       v.w_factor = W_factor;
-      if (W) Ipopt::TripletHelper::FillValues(nnz_w, *W, v.w.data());
+      // W_factor = 0 means "no Hessian": Ipopt then passes a matrix it never filled (the
+      // least-square multipliers pass W = uninitialized_h()), whose values must not be read:
+      // 0 x an uninitialised NaN is NaN, and the factorisation would depend on the heap's
+      // history (a replay that differed from its drive found it).
+      if (W && W_factor != 0.0)
+        Ipopt::TripletHelper::FillValues(nnz_w, *W, v.w.data());
+      else
+        std::fill(v.w.begin(), v.w.end(), 0.0);
       Ipopt::TripletHelper::FillValues(static_cast<Index>(v.c.size()), *J_c, v.c.data());
       Ipopt::TripletHelper::FillValues(static_cast<Index>(v.d.size()), *J_d, v.d.data());
       v.dx.assign(n_x, 0.0);
