@@ -213,6 +213,14 @@ if(TELEOPSIM_XVFB)
     SOURCES
       drive/x11_window_test.cc
     PROPERTIES FIXTURES_REQUIRED xvfb_display ENVIRONMENT "TELEOPSIM_XVFB_DIR=${xvfb_dir};SDL_VIDEODRIVER=x11")
+  # `teleopsim drive` end to end (20 s drives paced to the wall clock, their replays, Ctrl-C).
+  teleopsim_test_suite(cli_drive_tests LABEL drive LIBS teleopsim_common
+    SOURCES
+      cli/cli_drive_test.cc
+    PROPERTIES FIXTURES_REQUIRED xvfb_display TIMEOUT 200
+               ENVIRONMENT "TELEOPSIM_XVFB_DIR=${xvfb_dir};SDL_VIDEODRIVER=x11")
+  target_link_libraries(cli_drive_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(cli_drive_tests teleopsim)
 else()
   message(STATUS "Xvfb not found: no drive tests on X (tools/setup installs xvfb)")
 endif()
