@@ -77,24 +77,21 @@ void Drive(const DriveArgs& a) {
   if (a.duration_s != -1 && !(a.duration_s > 0)) throw InputError("", "--duration-s", "must be > 0");
   if (!(a.width >= 320 && a.width <= 3840 && a.height >= 240 && a.height <= 2160))
     throw InputError("", "--width", "the window (--width x --height) must be 320x240 .. 3840x2160");
+  // The input shaping (docs/operators.md, "A person at the station"); the car's steer limit and
+  // rate, the full-pedal speed and the command rate are filled in by the mode factory.
   teleop::HumanInputParams hp;
-  if (a.dead_zone != -1) hp.steer_dead_zone = a.dead_zone;
-  if (a.steer_gain != -1) hp.steer_gain = a.steer_gain;
-  if (a.brake_decel != -1) hp.brake_decel_mps2 = a.brake_decel;
-  {
-    teleop::HumanInputParams check = hp;  // the car's values are filled in later
-    check.steer_max_rad = 0.5, check.steer_rate_max_rad_s = 1, check.full_pedal_speed_mps = 10;
-    check.command_rate_hz = 30;
-    try {
-      check.Validate();
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      if (what.find("steer_dead_zone") != std::string::npos)
-        throw InputError("", "--dead-zone", "must be in [0, 0.5)");
-      if (what.find("steer_gain") != std::string::npos)
-        throw InputError("", "--steer-gain", "must be in (0, 1]");
+  if (a.dead_zone != -1) {
+    if (!(a.dead_zone >= 0 && a.dead_zone < 0.5)) throw InputError("", "--dead-zone", "must be in [0, 0.5)");
+    hp.steer_dead_zone = a.dead_zone;
+  }
+  if (a.steer_gain != -1) {
+    if (!(a.steer_gain > 0 && a.steer_gain <= 1)) throw InputError("", "--steer-gain", "must be in (0, 1]");
+    hp.steer_gain = a.steer_gain;
+  }
+  if (a.brake_decel != -1) {
+    if (!(a.brake_decel >= 0 && a.brake_decel <= 12))
       throw InputError("", "--brake-decel", "must be in [0, 12] m/s^2");
-    }
+    hp.brake_decel_mps2 = a.brake_decel;
   }
   drive::RequireDisplay();
   const drive::AxisMaps maps = drive::LoadAxisMaps(a.devices_file);
