@@ -38,8 +38,20 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
     const double gap = s_min - front_s;
     if (gap > config.range_m) continue;
     if (best && best->gap_m <= gap) continue;
+    // The room it drives off into: its front corners moved ahead along its heading.
+    double s_clear = s_min;
+    const int steps = static_cast<int>(std::ceil(config.drive_off_m / 0.5));
+    for (int k = 1; k <= steps; ++k) {
+      const double ahead_m = std::min(config.drive_off_m, 0.5 * k) + 0.5 * u.length_m;
+      for (const double fy : {-0.5 * u.width_m, 0.5 * u.width_m}) {
+        const Eigen::Vector2d p(u.x + ch * ahead_m - sh * fy, u.y + sh * ahead_m + ch * fy);
+        const PathProjection q = path.Project(p, c.s, u.length_m + config.drive_off_m + 5.0);
+        if (std::abs(q.lateral) <= config.half_width_m) s_clear = std::min(s_clear, q.s);
+      }
+    }
     const double heading = path.At(s_min).heading;
-    best = PathLeader{u.id, gap, u.speed_mps * std::cos(u.yaw - heading), s_min};
+    best = PathLeader{u.id, gap, u.speed_mps * std::cos(u.yaw - heading), s_min,
+                      std::max(0.0, s_clear - front_s)};
   }
   return best;
 }

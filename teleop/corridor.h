@@ -13,6 +13,16 @@
 //   a leader: a car waiting at a side road's stop line with its nose in the corridor stopped
 //   the ego for good when it counted). gap = s_rear - s_front_ego; speed along the path = v cos(yaw -
 //   heading(s_rear)).
+//
+//   The room it drives off into: a car standing across or against the path (waiting inside a
+//   junction to turn, facing the ego) first moves along its own heading. clearance_gap is the gap
+//   to the nearest point, inside the corridor, of its footprint swept drive_off_m ahead along its
+//   heading (front corners moved in 0.5 m steps), never more than gap: for a car ahead in the
+//   ego's direction it equals gap, for one that faces the ego it is about drive_off_m shorter. The
+//   operator keeps its standstill distance to that (teleop/traffic_operator.h); the loop's safety
+//   record keeps gap. Measured: on adlershof_b (smith, seed 3) the ego stood 3.8 m from a car that
+//   faced it inside junction J4, and that car's turn swept the ego's front (its lane passes
+//   1.0 m from the ego's bumper); 4 m further back the turn clears the ego by 0.36 m, 5 m by 0.76 m.
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,14 +34,18 @@ namespace teleopsim::teleop {
 
 struct PathLeader {
   std::string id;
-  double gap_m = 0;      // bumper-to-bumper along the path [m]
-  double speed_mps = 0;  // its speed along the path (negative: oncoming) [m/s]
-  double s_rear_m = 0;   // arc length of its rearmost corner [m]
+  double gap_m = 0;            // bumper-to-bumper along the path [m]
+  double speed_mps = 0;        // its speed along the path (negative: oncoming) [m/s]
+  double s_rear_m = 0;         // arc length of its rearmost corner [m]
+  double clearance_gap_m = 0;  // to the room it drives off into (see above), <= gap_m [m]
 };
 
 struct CorridorConfig {
   double half_width_m = 1.15;  // ego half width + margin [m]
   double range_m = 80.0;       // ahead of the front bumper [m]
+  // How far ahead along its heading a leader's footprint is swept for clearance_gap: about a
+  // car length, the room a car standing across the path needs before it has turned away [m].
+  double drive_off_m = 5.0;
 };
 
 // ego_cg_s: the arc length of the ego's CG on `path`; cg_to_front_m: CG to front bumper.

@@ -141,7 +141,11 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
       consider(IdmAccel(v, gap, v_l, s0), r);
   };
   leader_ = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, p_.corridor);
-  if (leader_) obstacle(leader_->gap_m, leader_->speed_mps, p_.jam_distance_m, LongitudinalReason::kLeader);
+  // The standstill distance is kept to the room the leader drives off into (teleop/corridor.h):
+  // the same as its rear for a car ahead in the ego's direction, a car length more for one
+  // standing across the path and facing the ego.
+  if (leader_)
+    obstacle(leader_->clearance_gap_m, leader_->speed_mps, p_.jam_distance_m, LongitudinalReason::kLeader);
 
   if (street.signal && street.signal->distance_m >= 0) {
     const SignalAhead& sig = *street.signal;

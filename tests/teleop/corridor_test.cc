@@ -74,5 +74,42 @@ TEST(Corridor, TheReferenceSwervingAroundAParkedCarLeavesItOutside) {
   EXPECT_FALSE(leader);
 }
 
+// The room a leader drives off into (clearance_gap_m): its footprint swept drive_off_m (5 m)
+// ahead along its own heading, where that sweep is inside the corridor.
+TEST(Corridor, TheClearanceGapOfACarAheadInTheEgosDirectionOrCrossingIsItsGap) {
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {200, 0}});
+  const auto ahead = LeaderInCorridor(path, 10.0, 2.3, {Car("ahead", 30, 0, 0, 0)}, CorridorConfig{});
+  ASSERT_TRUE(ahead);
+  EXPECT_NEAR(ahead->clearance_gap_m, ahead->gap_m, kTol);
+  // Crossing at right angles: the sweep leaves the corridor sideways at the same arc length.
+  const auto cross =
+      LeaderInCorridor(path, 10.0, 2.3, {Car("cross", 40, 0, std::numbers::pi / 2, 0)}, CorridorConfig{});
+  ASSERT_TRUE(cross);
+  EXPECT_NEAR(cross->clearance_gap_m, 39.1 - 12.3, kTol);
+}
+
+TEST(Corridor, ACarFacingTheEgoIsKeptADriveOffLengthFurtherAway) {
+  // Centred at x = 30 facing -x: its front bumper (the nearest corner) at 28, the room it drives
+  // off into reaches 5 m nearer, to 23. The gap stays the physical one (the safety record's).
+  const ReferencePath path = ReferencePath::FromPolyline({{0, 0}, {200, 0}});
+  const auto facing =
+      LeaderInCorridor(path, 10.0, 2.3, {Car("facing", 30, 0.5, std::numbers::pi, 0)}, CorridorConfig{});
+  ASSERT_TRUE(facing);
+  EXPECT_NEAR(facing->gap_m, 28.0 - 12.3, kTol);
+  EXPECT_NEAR(facing->clearance_gap_m, 23.0 - 12.3, kTol);
+  // Closer than the drive-off length: the ego is already in its room, clearance gap 0.
+  const auto close =
+      LeaderInCorridor(path, 10.0, 2.3, {Car("close", 17, 0, std::numbers::pi, 0)}, CorridorConfig{});
+  ASSERT_TRUE(close);
+  EXPECT_NEAR(close->gap_m, 15.0 - 12.3, kTol);
+  EXPECT_EQ(close->clearance_gap_m, 0.0);
+  // drive_off_m = 0 turns it off.
+  CorridorConfig off;
+  off.drive_off_m = 0.0;
+  const auto plain = LeaderInCorridor(path, 10.0, 2.3, {Car("facing", 30, 0.5, std::numbers::pi, 0)}, off);
+  ASSERT_TRUE(plain);
+  EXPECT_NEAR(plain->clearance_gap_m, plain->gap_m, kTol);
+}
+
 }  // namespace
 }  // namespace teleopsim::teleop
