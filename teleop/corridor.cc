@@ -21,10 +21,12 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
     const double hint = ego_cg_s + std::max(0.0, ahead);
     const double window = std::max(15.0, 0.5 * d + u.length_m);
     const PathProjection c = path.Project(Eigen::Vector2d(u.x, u.y), hint, window);
-    if (std::abs(c.lateral) - reach > config.half_width_m) continue;
+    const double lo = config.centre_offset_m - config.half_width_m,
+                 hi = config.centre_offset_m + config.half_width_m;
+    if (c.lateral + reach < lo || c.lateral - reach > hi) continue;
     if (c.s + reach < front_s) continue;  // wholly behind the front bumper
     const double ch = std::cos(u.yaw), sh = std::sin(u.yaw);
-    double lat_min = 1e300, lat_max = -1e300, s_min = 1e300;
+    double lat_min = 1e300, lat_max = -1e300, s_min = 1e300, s_max = -1e300;
     for (int i = 0; i < 4; ++i) {
       const double fx = (i & 1 ? 0.5 : -0.5) * u.length_m, fy = (i & 2 ? 0.5 : -0.5) * u.width_m;
       const Eigen::Vector2d p(u.x + ch * fx - sh * fy, u.y + sh * fx + ch * fy);
@@ -32,8 +34,9 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
       lat_min = std::min(lat_min, q.lateral);
       lat_max = std::max(lat_max, q.lateral);
       s_min = std::min(s_min, q.s);
+      s_max = std::max(s_max, q.s);
     }
-    if (lat_max < -config.half_width_m || lat_min > config.half_width_m) continue;
+    if (lat_max < lo || lat_min > hi) continue;
     if (s_min < front_s) continue;  // beside the ego (or a collision), not ahead
     const double gap = s_min - front_s;
     if (gap > config.range_m) continue;
@@ -46,12 +49,18 @@ std::optional<PathLeader> LeaderInCorridor(const ReferencePath& path, double ego
       for (const double fy : {-0.5 * u.width_m, 0.5 * u.width_m}) {
         const Eigen::Vector2d p(u.x + ch * ahead_m - sh * fy, u.y + sh * ahead_m + ch * fy);
         const PathProjection q = path.Project(p, c.s, u.length_m + config.drive_off_m + 5.0);
-        if (std::abs(q.lateral) <= config.half_width_m) s_clear = std::min(s_clear, q.s);
+        if (q.lateral >= lo && q.lateral <= hi) s_clear = std::min(s_clear, q.s);
       }
     }
     const double heading = path.At(s_min).heading;
-    best = PathLeader{u.id, gap, u.speed_mps * std::cos(u.yaw - heading), s_min,
-                      std::max(0.0, s_clear - front_s)};
+    best = PathLeader{u.id,
+                      gap,
+                      u.speed_mps * std::cos(u.yaw - heading),
+                      s_min,
+                      std::max(0.0, s_clear - front_s),
+                      lat_min,
+                      lat_max,
+                      s_max};
   }
   return best;
 }

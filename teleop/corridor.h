@@ -34,10 +34,12 @@ namespace teleopsim::teleop {
 
 struct PathLeader {
   std::string id;
-  double gap_m = 0;            // bumper-to-bumper along the path [m]
-  double speed_mps = 0;        // its speed along the path (negative: oncoming) [m/s]
-  double s_rear_m = 0;         // arc length of its rearmost corner [m]
-  double clearance_gap_m = 0;  // to the room it drives off into (see above), <= gap_m [m]
+  double gap_m = 0;                     // bumper-to-bumper along the path [m]
+  double speed_mps = 0;                 // its speed along the path (negative: oncoming) [m/s]
+  double s_rear_m = 0;                  // arc length of its rearmost corner [m]
+  double clearance_gap_m = 0;           // to the room it drives off into (see above), <= gap_m [m]
+  double lat_min_m = 0, lat_max_m = 0;  // lateral extent of its footprint (left +) [m]
+  double s_far_m = 0;                   // arc length of its farthest corner [m]
 };
 
 struct CorridorConfig {
@@ -46,6 +48,8 @@ struct CorridorConfig {
   // How far ahead along its heading a leader's footprint is swept for clearance_gap: about a
   // car length, the room a car standing across the path needs before it has turned away [m].
   double drive_off_m = 5.0;
+  // The band's centre, left of the path (the operator's lateral nudge, traffic_operator.h) [m].
+  double centre_offset_m = 0.0;
 };
 
 // ego_cg_s: the arc length of the ego's CG on `path`; cg_to_front_m: CG to front bumper.

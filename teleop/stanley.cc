@@ -23,12 +23,12 @@ StanleyOperator::StanleyOperator(const ReferencePath* path, StanleyParams params
   params_.Check();
 }
 
-double StanleyOperator::Steer(double x, double y, double yaw, double speed) {
+double StanleyOperator::Steer(double x, double y, double yaw, double speed, double offset_m) {
   const Eigen::Vector2d front(x + params_.lf_m * std::cos(yaw), y + params_.lf_m * std::sin(yaw));
   last_ = path_->Project(front, s_hint_, params_.search_window_m);
   s_hint_ = last_.s;
   last_psi_e_ = WrapAngle(last_.heading - yaw);
-  last_e_ = -last_.lateral;
+  last_e_ = offset_m - last_.lateral;
   const double v = std::max(std::abs(speed), params_.speed_floor_mps);
   const double delta = last_psi_e_ + std::atan(params_.k * last_e_ / v);
   return std::clamp(delta, -params_.steer_max_rad, params_.steer_max_rad);

@@ -44,8 +44,12 @@ class StanleyOperator {
   // `path` must outlive the operator.
   StanleyOperator(const ReferencePath* path, StanleyParams params = {});
 
-  double Steer(double x, double y, double yaw, double speed);
-  double Steer(const StateFrame& frame) { return Steer(frame.x, frame.y, frame.yaw, frame.speed); }
+  // offset_m: steer along the line this far left of the path (the operator's lateral nudge
+  // past a standing car, teleop/traffic_operator.h): e = offset - e_f.
+  double Steer(double x, double y, double yaw, double speed, double offset_m = 0.0);
+  double Steer(const StateFrame& frame, double offset_m = 0.0) {
+    return Steer(frame.x, frame.y, frame.yaw, frame.speed, offset_m);
+  }
 
   // Diagnostics of the last Steer call.
   const PathProjection& last_projection() const { return last_; }

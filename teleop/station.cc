@@ -37,7 +37,8 @@ std::optional<UplinkMessage> StanleyStation::Command(SimTime now) {
   if (!latest_) return std::nullopt;
   const StateFrame& f = *latest_;
   const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street, f.steer);
-  if (!HoldsWheel(f.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(f);
+  if (!HoldsWheel(f.speed, v_cmd) || !last_steer_)
+    last_steer_ = stanley_.Steer(f, longitudinal_.SteerOffset(stanley_.params().lf_m));
   return SteerCommand{now, *last_steer_, v_cmd, longitudinal_.accel_cmd()};
 }
 
@@ -71,7 +72,8 @@ std::optional<UplinkMessage> SmithStation::Command(SimTime now) {
   } else {
     v_cmd = longitudinal_.Command(now, shown.x, shown.y, shown.speed, shown.street, shown.steer);
   }
-  if (!HoldsWheel(shown.speed, v_cmd) || !last_steer_) last_steer_ = stanley_.Steer(shown);
+  if (!HoldsWheel(shown.speed, v_cmd) || !last_steer_)
+    last_steer_ = stanley_.Steer(shown, longitudinal_.SteerOffset(stanley_.params().lf_m));
   smith_.OnCommand(now, *last_steer_);
   return SteerCommand{now, *last_steer_, v_cmd, longitudinal_.accel_cmd()};
 }
@@ -93,7 +95,15 @@ std::optional<UplinkMessage> PoseSelectorStation::Command(SimTime now) {
   const StateFrame& f = *latest_;
   const PathProjection delayed = selector_.Locate(f);
   const double v_cmd = longitudinal_.Command(now, f.x, f.y, f.speed, f.street, f.steer);
-  return selector_.SelectFrom(delayed, f, now, v_cmd, mu_cons_.At(delayed.s));
+  PoseCommand cmd = selector_.SelectFrom(delayed, f, now, v_cmd, mu_cons_.At(delayed.s));
+  // The operator's lateral nudge at the target (teleop/traffic_operator.h): the pose moves
+  // sideways by it, left of the path's heading there.
+  const double o = longitudinal_.LateralOffsetAt(selector_.last_target_s());
+  if (o != 0.0) {
+    cmd.x -= o * std::sin(cmd.yaw);
+    cmd.y += o * std::cos(cmd.yaw);
+  }
+  return cmd;
 }
 
 }  // namespace teleopsim::teleop

@@ -100,6 +100,15 @@ double LongitudinalOperator::DesiredSpeed(double s) const {
   return v;
 }
 
+double LongitudinalOperator::LateralOffsetAt(double s) const {
+  if (!nudge_) return 0.0;
+  const Nudge& n = *nudge_;
+  double r = 1.0;
+  if (s < n.s_in) r = n.s_in > n.s_from ? std::clamp((s - n.s_from) / (n.s_in - n.s_from), 0.0, 1.0) : 1.0;
+  if (s > n.s_out) r = std::clamp(1.0 - (s - n.s_out) / p_.nudge_ramp_m, 0.0, 1.0);
+  return n.offset_m * r;
+}
+
 double LongitudinalOperator::IdmAccel(double v, double s, double v_l, double s0) const {
   const double a = p_.max_accel_mps2, b = p_.comfort_decel_mps2;
   const double free = 1.0 - std::pow(std::max(0.0, v) / v0_, p_.delta);
@@ -140,7 +149,31 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
     else
       consider(IdmAccel(v, gap, v_l, s0), r);
   };
-  leader_ = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, p_.corridor);
+  if (nudge_ && pr.s + cg_to_front_ - p_.ego_length_m > nudge_->s_out + p_.nudge_ramp_m) nudge_.reset();
+  CorridorConfig band = p_.corridor;
+  // While a nudge holds, the corridor is where the ego is steering to: the shifted band.
+  band.centre_offset_m = nudge_ ? nudge_->offset_m : 0.0;
+  leader_ = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, band);
+  if (leader_ && p_.max_nudge_m > 0 && std::abs(leader_->speed_mps) < p_.hold_speed_mps &&
+      leader_->gap_m < p_.nudge_range_m && !(nudge_ && nudge_->id == leader_->id)) {
+    // Pass a standing car that reaches into the corridor from one side (see the header).
+    const double w = p_.corridor.half_width_m, centre = band.centre_offset_m;
+    std::optional<double> o;
+    constexpr double kSpare = 0.05;  // [m] beyond the corridor's edge, so it is outside the shifted band
+    if (leader_->lat_min_m > centre) o = leader_->lat_min_m - w - kSpare;
+    if (leader_->lat_max_m < centre) o = leader_->lat_max_m + w + kSpare;
+    if (o && std::abs(*o) <= p_.max_nudge_m) {
+      CorridorConfig shifted = p_.corridor;
+      shifted.centre_offset_m = *o;
+      const auto other = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, shifted);
+      if (!other || (other->id != leader_->id && other->gap_m > leader_->gap_m)) {
+        const double s_in = leader_->s_rear_m - 0.5;
+        nudge_ = Nudge{leader_->id, *o, std::min(pr.s + cg_to_front_, s_in - p_.nudge_ramp_m), s_in,
+                       leader_->s_far_m + p_.ego_length_m};
+        leader_ = other;
+      }
+    }
+  }
   // The standstill distance is kept to the room the leader drives off into (teleop/corridor.h):
   // the same as its rear for a car ahead in the ego's direction, a car length more for one
   // standing across the path and facing the ego.

@@ -48,6 +48,15 @@
 //            command stays at most dv (command_band_mps) above the speed the operator sees
 //            instead of winding up while the car lags (without the band, slow approaches to a
 //            red light crept over the stop line).
+//            Lateral nudge (max_nudge_m > 0): a leader that stands (|v_l| < hold_speed) within
+//            nudge_range_m and lies wholly on one side of the corridor's centre is passed the
+//            way a person squeezes past a car whose nose pokes into their lane: the steered
+//            line shifts away from it by the missing clearance, o = lat_min - w (it is on the
+//            left) or lat_max + w (on the right), w the corridor half width, if |o| <=
+//            max_nudge_m and the corridor shifted by o holds no leader nearer than it; the
+//            shift ramps in over nudge_ramp_m before the car's rearmost corner, holds until the
+//            ego's rear has passed its farthest corner and ramps out (LateralOffsetAt). While it
+//            holds, the corridor is tested on the shifted band.
 // Parameters (TrafficOperatorParams) and their sources are in docs/operators.md.
 #include <deque>
 #include <limits>
@@ -99,8 +108,13 @@ struct TrafficOperatorParams {
   double unwind_tolerance_rad = 0.05, unwind_distance_m = 5.0, unwind_min_mps = 1.0;
   double foe_near_m = 10.0;
   double corridor_margin_m = 0.3;  // corridor half width = ego half width + this
-  CorridorConfig corridor;         // half_width_m set by the mode factory from the ego's width
-  void Validate() const;           // throws InputError("operator", field, ...)
+  // Lateral nudge past a standing car that reaches into the corridor from one side (see the
+  // class comment): at most this far [m] (0: off), decided when it stands within nudge_range_m
+  // of the front bumper; ramped in and out over nudge_ramp_m of path.
+  double max_nudge_m = 0.5, nudge_range_m = 10.0, nudge_ramp_m = 3.0;
+  double ego_length_m = 3.9;  // the nudge is held until the ego's rear has passed [m]
+  CorridorConfig corridor;    // half_width_m set by the mode factory from the ego's width
+  void Validate() const;      // throws InputError("operator", field, ...)
 };
 
 // Why the operator commands what it commands (diagnostics and tests).
@@ -123,6 +137,11 @@ class LongitudinalOperator {
   double accel_cmd() const { return applied_accel_; }
   LongitudinalReason reason() const { return reason_; }
   const std::optional<PathLeader>& leader() const { return leader_; }
+  // The lateral nudge at path arc length s (left +; 0 without one), and at the front axle of the
+  // last Command's ego (lf_m ahead of its CG): the stations steer along the reference shifted
+  // by it (teleop/station.h).
+  double LateralOffsetAt(double s) const;
+  double SteerOffset(double lf_m) const { return LateralOffsetAt(s_hint_ + lf_m); }
   // IDM acceleration for gap s to an obstacle at speed v_l, jam distance s0 (exposed for tests).
   double IdmAccel(double v, double s, double v_l, double s0) const;
   // The desired speed v0' at arc length s with the curves ahead (= v0 without a curve limit).
@@ -147,6 +166,12 @@ class LongitudinalOperator {
   double applied_accel_ = 0;
   LongitudinalReason reason_ = LongitudinalReason::kCruise;
   std::optional<PathLeader> leader_;
+  struct Nudge {
+    std::string id;                          // the standing car it passes
+    double offset_m = 0;                     // left +
+    double s_from = 0, s_in = 0, s_out = 0;  // ramp in from s_from to s_in, hold to s_out, ramp out
+  };
+  std::optional<Nudge> nudge_;
   std::string amber_tls_;  // the amber being decided on
   bool amber_stop_ = false;
 };

@@ -90,6 +90,7 @@ std::unique_ptr<teleop::SrptController> MakeSrptController(const World& world, c
 teleop::LongitudinalOperator OperatorFor(const World& world, double v_ref_mps) {
   teleop::TrafficOperatorParams p = world.scenario.longitudinal;
   p.corridor.half_width_m = 0.5 * world.vehicle.width_m + p.corridor_margin_m;
+  p.ego_length_m = world.vehicle.length_m;
   p.wheelbase_m = world.vehicle.lf_m + world.vehicle.lr_m;
   p.steer_rate_max_rad_s = DegToRad(world.vehicle.steer_rate_max_deg_s);
   p.Validate();

@@ -516,7 +516,7 @@ Scenario ParseScenario(const YamlReader& root, const std::string& path) {
     op.AllowOnly({"stanley_k", "longitudinal", "reaction_s", "time_headway_s", "jam_distance_m",
                   "max_accel_mps2", "comfort_decel_mps2", "max_decel_mps2", "stop_line_jam_m",
                   "critical_gap_s", "corridor_margin_m", "perception_range_m", "curve_lateral_accel_mps2",
-                  "drive_off_m"});
+                  "drive_off_m", "max_nudge_m"});
     sc.stanley_k = op.Positive("stanley_k", 0.7);
     auto& lp = sc.longitudinal;
     lp.law = op.Choose("longitudinal", kLongitudinalNames, Longitudinal::kTraffic);
@@ -534,6 +534,7 @@ Scenario ParseScenario(const YamlReader& root, const std::string& path) {
     sc.perception_range_m = op.InRange("perception_range_m", 10.0, 500.0, 80.0);
     sc.longitudinal.corridor.range_m = sc.perception_range_m;
     sc.longitudinal.corridor_margin_m = margin;
+    sc.longitudinal.max_nudge_m = op.InRange("max_nudge_m", 0.0, 1.5, sc.longitudinal.max_nudge_m);
     sc.longitudinal.corridor.drive_off_m =
         op.InRange("drive_off_m", 0.0, 20.0, sc.longitudinal.corridor.drive_off_m);
   }

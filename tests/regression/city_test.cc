@@ -27,9 +27,6 @@ struct Finding {
   int collisions = 0, red_lights = 0, nmpc_failures = 0;
 };
 Finding Measured(const std::string& key) {
-  // A SUMO car crossing J4 (the permissive left turn) drives into the front of the ego that
-  // stands in the junction behind it, waiting for it to clear (the ego at 0 m/s).
-  if (key == "city_adlershof_b_smith_s3") return {1, 0, 0};
   // Two Ipopt failures at the restart after the 7 m right turn; the fallback held the plan.
   if (key == "city_adlershof_a_srpt") return {0, 0, 2};
   // delayed (260 ms loop delay) decides on the second signal's amber too late to stop.
@@ -74,6 +71,18 @@ TEST(CityAdlershofA, DelayedAsMeasured) { ExpectAsMeasured(Key("adlershof_a", "d
 TEST(CityAdlershofB, Nodelay) { ExpectMode("adlershof_b", "nodelay"); }
 TEST(CityAdlershofB, Smith) { ExpectMode("adlershof_b", "smith"); }
 TEST(CityAdlershofB, Srpt) { ExpectMode("adlershof_b", "srpt"); }
+// smith, seed 3: car 208 turns left from the opposite side of J4 (the permissive left turn) and
+// stands inside the junction facing the ego, held by the car ahead of it; its lane passes 1.0 m
+// from where the ego's bumper stood. The ego used to stop 3.8 m from its front bumper, and its
+// turn swept the standing ego's front (1 collision, other_ran_into_ego). The operator now keeps
+// its standstill distance to the room that car drives off into (teleop/corridor.h): it stands
+// 7.8 m back, and the turn passes it (docs/networks.md, "Measured on the shipped routes").
+TEST(CityAdlershofB, SmithSeed3StandsClearOfTheCarTurningOutOfJ4) {
+  const RunDigest& d = GetRun(B(), Key("adlershof_b", "smith", 3));
+  EXPECT_EQ(d.outcome, "finished");
+  EXPECT_EQ(d.collisions, 0);
+  EXPECT_EQ(d.collisions_other_ran_into_ego, 0);
+}
 TEST(CityAdlershofB, DelayedAsMeasured) { ExpectAsMeasured(Key("adlershof_b", "delayed", 1)); }
 
 TEST(CityA10kw, Nodelay) { ExpectMode("a10kw", "nodelay"); }

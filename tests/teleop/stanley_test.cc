@@ -31,6 +31,16 @@ TEST(Stanley, OffsetLeftOfAStraightPathSteersRight) {
   EXPECT_NEAR(op.Steer(10, -1, 0, 5), 0.1390959414820713, kStraightTol);
 }
 
+TEST(Stanley, ALateralOffsetShiftsTheSteeredLine) {
+  // The operator's nudge (teleop/traffic_operator.h): on the path with the line 1 m to the right
+  // it steers as a car 1 m left of the path does; 1 m left of the path on that line, straight.
+  const ReferencePath path = Line({0, 0}, {100, 0});
+  StanleyOperator op(&path);
+  EXPECT_NEAR(op.Steer(10, 0, 0, 5, -1.0), -0.1390959414820713, kStraightTol);
+  op.Reset();
+  EXPECT_NEAR(op.Steer(10, 1, 0, 5, 1.0), 0.0, kStraightTol);
+}
+
 TEST(Stanley, HeadingErrorSteersBack) {
   const ReferencePath path = Line({0, 0}, {100, 0});
   StanleyOperator op(&path, StanleyParams{.lf_m = 0.0});  // CG = front axle: heading term alone

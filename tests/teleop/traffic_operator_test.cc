@@ -157,5 +157,46 @@ TEST(TrafficOperator, CurveSpeedWaitsForTheWheelToUnwind) {
   }
 }
 
+// The lateral nudge past a standing car that pokes into the corridor from one side (the
+// adlershof_a seed 2 case: a U-turning car's corner 0.84 m left of the path, the corridor half
+// width 1.15 m).
+TEST(TrafficOperator, ACarPokingInFromOneSideIsPassedWithALateralNudge) {
+  const ReferencePath path = Straight();
+  TrafficOperatorParams p = Traffic();
+  p.corridor.half_width_m = 1.15;
+  LongitudinalOperator op(&path, p, 5.0, kCgToFront, kCmdPeriod);
+  StreetView street;
+  // Standing, centred 1.74 m left at x = 40: its right edge at 0.84 m.
+  street.users.push_back({"poke", RoadUserKind::kVehicle, 40, 1.74, 0, 0, 4, 1.8});
+  // Ego CG at x = 30: front bumper 32.3, the car's rear at 38: gap 5.7 m < nudge_range 10 m.
+  op.Command(0, 30, 0, 5.0, street);
+  EXPECT_FALSE(op.leader());  // passed, not followed
+  // o = 0.84 - 1.15 - 0.05 = -0.36 m (right); full from 0.5 m before its rear (37.5) until the
+  // ego's rear has passed its front (42 + 3.9 = 45.9), ramped in from the bumper (32.3).
+  EXPECT_NEAR(op.LateralOffsetAt(40.0), -0.36, 1e-9);
+  EXPECT_NEAR(op.LateralOffsetAt(32.3 + 0.5 * (37.5 - 32.3)), -0.18, 1e-9);
+  EXPECT_NEAR(op.LateralOffsetAt(45.9 + 1.5), -0.18, 1e-9);
+  EXPECT_EQ(op.LateralOffsetAt(45.9 + 3.0), 0.0);
+  // The stations steer by the offset at the front axle (CG s 30 + lf 1.5 = 31.5: before the ramp).
+  EXPECT_EQ(op.SteerOffset(1.5), 0.0);
+}
+
+TEST(TrafficOperator, NoNudgeWhenTheCarStraddlesTheCentreMovesOrLeavesTooLittleRoom) {
+  const ReferencePath path = Straight();
+  TrafficOperatorParams p = Traffic();
+  p.corridor.half_width_m = 1.15;
+  const auto leader_after = [&](RoadUser u) {
+    LongitudinalOperator op(&path, p, 5.0, kCgToFront, kCmdPeriod);
+    StreetView street;
+    street.users.push_back(u);
+    op.Command(0, 30, 0, 5.0, street);
+    return op.leader().has_value() && op.LateralOffsetAt(40.0) == 0.0;
+  };
+  EXPECT_TRUE(leader_after({"centre", RoadUserKind::kVehicle, 40, 0.3, 0, 0, 4, 1.8}));   // on both sides
+  EXPECT_TRUE(leader_after({"deep", RoadUserKind::kVehicle, 40, 1.2, 0, 0, 4, 1.8}));     // o = -0.9 > 0.5
+  EXPECT_TRUE(leader_after({"moving", RoadUserKind::kVehicle, 40, 1.74, 0, 2, 4, 1.8}));  // 2 m/s
+  EXPECT_TRUE(leader_after({"far", RoadUserKind::kVehicle, 60, 1.74, 0, 0, 4, 1.8}));     // gap 25.7 m
+}
+
 }  // namespace
 }  // namespace teleopsim::teleop
