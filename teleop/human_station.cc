@@ -37,6 +37,7 @@ HumanStation::HumanStation(Kind kind, const ReferencePath* reference, OperatorIn
   TELEOPSIM_CHECK(kind_ != Kind::kSmith || smith_.has_value(), "HumanStation: smith needs its predictor");
   params_.Validate();
   display_.uplink_nominal_ms = ToSeconds(tau1_) * 1e3;
+  display_.steer_max_rad = params_.steer_max_rad;
 }
 
 double HumanStation::DeadZone(double u, double d) {

@@ -96,6 +96,7 @@ struct StationDisplay {
   double steer_cmd_rad = 0, speed_cmd_mps = 0;
   OperatorInput input;  // the last input sampled
   double uplink_nominal_ms = 0;
+  double steer_max_rad = 0;  // the car's steer limit (the steer gauge's span)
 };
 
 // One command instant: what was sampled and what was sent (inputs.csv).

@@ -324,15 +324,16 @@ void DrawHud(cv::Mat& img, const StationViewLayout& L, const teleop::StationDisp
            {si.br().x, top + 12}, kHudSmall, HAlign::kRight, VAlign::kTop);
   CentredBar(img, si, d.input.steer, Lighter(ModeColor(o.mode), 0.35));
   const double cmd_deg = RadToDeg(d.steer_cmd_rad);
+  // The road-wheel row spans the car's steer limit (kSteerGaugeDeg when the display has none).
+  const double gauge_deg = d.steer_max_rad > 0 ? RadToDeg(d.steer_max_rad) : kSteerGaugeDeg;
   DrawText(img, "wheel cmd", {sw.x, sw.y - 20}, kHudLabel, HAlign::kLeft, VAlign::kTop);
   DrawText(img, LeftRight(cmd_deg, FormatNumber(std::abs(cmd_deg), 1) + " deg"), {sw.br().x, sw.y - 20},
            kHudSmall, HAlign::kRight, VAlign::kTop);
-  CentredBar(img, sw, cmd_deg / kSteerGaugeDeg, Lighter(ModeColor(o.mode), 0.35));
+  CentredBar(img, sw, cmd_deg / gauge_deg, Lighter(ModeColor(o.mode), 0.35));
   if (d.latest) {  // the car's road-wheel angle as the frame shows it
     const int mid = sw.x + sw.width / 2;
-    const int x =
-        mid - static_cast<int>(std::lround(std::clamp(RadToDeg(d.latest->steer) / kSteerGaugeDeg, -1.0, 1.0) *
-                                           0.5 * sw.width));
+    const int x = mid - static_cast<int>(std::lround(
+                            std::clamp(RadToDeg(d.latest->steer) / gauge_deg, -1.0, 1.0) * 0.5 * sw.width));
     const std::vector<cv::Point> tri = {{x, sw.br().y + 1}, {x - 6, sw.br().y + 10}, {x + 6, sw.br().y + 10}};
     cv::fillConvexPoly(img, tri, kHudText, cv::LINE_AA);
     DrawText(img, "car", {x + 9, sw.br().y + 3}, kHudLabel, HAlign::kLeft, VAlign::kTop);

@@ -24,7 +24,8 @@
 //            beyond), the downlink delay at receipt and the uplink's nominal delay; the
 //            frame's speed and the commanded speed [km/h]; the steer gauge (the input in
 //            [-1, 1], and the road-wheel angle commanded with the frame's measured one on a
-//            +-kSteerGaugeDeg scale; left is drawn to the left); throttle and brake bars.
+//            +- the car's steer limit (StationDisplay::steer_max_rad, else kSteerGaugeDeg); left is drawn to
+//            the left); throttle and brake bars.
 //   banner   a fault message across the middle, over everything.
 // Before the first frame: a dark view with "no frame yet" and the HUD without frame values.
 #include <Eigen/Core>
@@ -51,7 +52,8 @@ struct StationViewOptions {
 };
 
 inline constexpr double kDelayBarFullMs = 500, kDelayGreenMs = 150, kDelayAmberMs = 300;
-inline constexpr double kSteerGaugeDeg = 30;    // the road-wheel row of the steer gauge: +-30 deg
+inline constexpr double kSteerGaugeDeg =
+    30;  // the road-wheel row's span without StationDisplay::steer_max_rad
 inline constexpr double kBirdsEyeEgoRow = 0.7;  // of the view's height, from its top
 inline constexpr int kHudHeightPx = 124;
 inline constexpr double kGhostAlpha = 0.45;
