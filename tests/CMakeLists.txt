@@ -133,6 +133,7 @@ teleopsim_test_suite(drive_tests LABEL unit LIBS teleopsim_drive
 
 teleopsim_test_suite(sim_tests LABEL unit LIBS teleopsim_sim
   SOURCES
+    sim/input_record_test.cc
     sim/loop_test.cc
     sim/metrics_test.cc
     sim/results_test.cc

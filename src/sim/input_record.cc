@@ -127,8 +127,9 @@ ReplayInput::ReplayInput(const std::string& path) : path_(path) {
   }
   try {
     header_.params.Validate();
-  } catch (const InputError& e) {
-    throw InputError(path, "line 1", e.what());
+  } catch (const InputError& e) {  // "<input>: FIELD: why" -> "PATH: line 1: FIELD: why"
+    const std::string what = e.what(), prefix = "<input>: ";
+    throw InputError(path, "line 1", what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
   }
   if (!std::getline(f, line) || line != kColumns)
     throw InputError(path, "line 2", "the column header is not inputs.csv's");
