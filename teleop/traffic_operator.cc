@@ -149,10 +149,14 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
     else
       consider(IdmAccel(v, gap, v_l, s0), r);
   };
-  if (nudge_ && pr.s + cg_to_front_ - p_.ego_length_m > nudge_->s_out + p_.nudge_ramp_m) nudge_.reset();
+  const double front_s = pr.s + cg_to_front_;
+  if (nudge_ && front_s > nudge_->s_out + p_.nudge_ramp_m) nudge_.reset();
   CorridorConfig band = p_.corridor;
-  // While a nudge holds, the corridor is where the ego is steering to: the shifted band.
-  band.centre_offset_m = nudge_ ? nudge_->offset_m : 0.0;
+  // While a nudge holds, the corridor is where the ego is steering to: the shifted band (then
+  // ramped back with the steered line).
+  band.centre_offset_m = !nudge_                   ? 0.0
+                         : front_s < nudge_->s_out ? nudge_->offset_m
+                                                   : LateralOffsetAt(front_s);
   leader_ = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, band);
   if (leader_ && p_.max_nudge_m > 0 && std::abs(leader_->speed_mps) < p_.hold_speed_mps &&
       leader_->gap_m < p_.nudge_range_m && !(nudge_ && nudge_->id == leader_->id)) {
@@ -168,7 +172,7 @@ double LongitudinalOperator::Command(SimTime now, double x, double y, double v, 
       const auto other = LeaderInCorridor(*path_, pr.s, cg_to_front_, street.users, shifted);
       if (!other || (other->id != leader_->id && other->gap_m > leader_->gap_m)) {
         const double s_in = leader_->s_rear_m - 0.5;
-        nudge_ = Nudge{leader_->id, *o, std::min(pr.s + cg_to_front_, s_in - p_.nudge_ramp_m), s_in,
+        nudge_ = Nudge{leader_->id, *o, std::min(front_s, s_in - p_.nudge_ramp_m), s_in,
                        leader_->s_far_m + p_.ego_length_m};
         leader_ = other;
       }

@@ -67,6 +67,18 @@ void ExpectMode(const std::string& route, const std::string& mode) {
 TEST(CityAdlershofA, Nodelay) { ExpectMode("adlershof_a", "nodelay"); }
 TEST(CityAdlershofA, Smith) { ExpectMode("adlershof_a", "smith"); }
 TEST(CityAdlershofA, Srpt) { ExpectMode("adlershof_a", "srpt"); }
+// Seed 2, every mode: SUMO car 98 waits inside junction 1560592097 (its U-turn yields to the
+// ego) with its front corner 0.84 m left of the reference, inside the corridor; the operator
+// used to wait for it in turn, a deadlock until SUMO teleported it at 300 s and the run timed
+// out. The operator now passes it with a lateral nudge (teleop/traffic_operator.h): the run
+// finishes, and nobody is touched (docs/networks.md, "Measured on the shipped routes").
+TEST(CityAdlershofA, Seed2PassesTheCarWaitingInJunction1560592097) {
+  for (const char* mode : {"nodelay", "smith", "srpt"}) {
+    const RunDigest& d = GetRun(B(), Key("adlershof_a", mode, 2));
+    EXPECT_EQ(d.outcome, "finished") << mode;
+    EXPECT_EQ(d.collisions, 0) << mode;
+  }
+}
 TEST(CityAdlershofA, DelayedAsMeasured) { ExpectAsMeasured(Key("adlershof_a", "delayed", 1)); }
 TEST(CityAdlershofB, Nodelay) { ExpectMode("adlershof_b", "nodelay"); }
 TEST(CityAdlershofB, Smith) { ExpectMode("adlershof_b", "smith"); }
