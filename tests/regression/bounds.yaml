@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-18 01:52 UTC at commit d7605b1.
+# Last re-baselined 2026-12-18 05:50 UTC at commit 750efd6.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -528,10 +528,10 @@ runs:
     reason: >
       issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
       change; written by scenario init; 30 km/h with the curve speed.
-    outcome: stopped
-    measured_rms_m: {J1: 0.196, J2: 0.2024, J3: 0.0056, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0976}
-    max_rms_m: {J1: 0.255, J2: 0.263, J3: 0.017, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.132}
-    min_speed_ratio: {J1: 0.1584, J2: 0.1541, J3: 0.0001}
+    outcome: finished
+    measured_rms_m: {J1: 0.196, J2: 0.2023, J3: 0.178, J4: 0.094, J5: 0.1879, J6: 0.2233, overall: 0.096}
+    max_rms_m: {J1: 0.255, J2: 0.263, J3: 0.233, J4: 0.128, J5: 0.245, J6: 0.29, overall: 0.13}
+    min_speed_ratio: {J1: 0.1584, J2: 0.1492, J3: 0.0, J4: 0.0, J5: 0.1643, J6: 0.0482}
   - key: city_adlershof_a_nodelay_s3
     scenario: scenarios/osm/adlershof_a.yaml
     mode: nodelay
@@ -567,10 +567,10 @@ runs:
     reason: >
       issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
       change; written by scenario init; 30 km/h with the curve speed.
-    outcome: timeout
-    measured_rms_m: {J1: 0.1908, J2: 0.1974, J3: 0.0059, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0979}
-    max_rms_m: {J1: 0.249, J2: 0.257, J3: 0.018, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.133}
-    min_speed_ratio: {J1: 0.1471, J2: 0.1478, J3: 0.0818}
+    outcome: finished
+    measured_rms_m: {J1: 0.1908, J2: 0.1971, J3: 0.1746, J4: 0.0977, J5: 0.1828, J6: 0.2226, overall: 0.0953}
+    max_rms_m: {J1: 0.249, J2: 0.257, J3: 0.229, J4: 0.133, J5: 0.239, J6: 0.289, overall: 0.13}
+    min_speed_ratio: {J1: 0.1471, J2: 0.1418, J3: 0.0, J4: 0.0, J5: 0.1609, J6: 0.0671}
   - key: city_adlershof_a_smith_s3
     scenario: scenarios/osm/adlershof_a.yaml
     mode: smith
@@ -606,10 +606,10 @@ runs:
     reason: >
       issue 13: DRT district (Berlin-Adlershof OSM import), 1.23 km, 2 signals, a lane
       change; written by scenario init; 30 km/h with the curve speed.
-    outcome: timeout
-    measured_rms_m: {J1: 0.0641, J2: 0.0992, J3: 0.007, J4: 0.0, J5: 0.0, J6: 0.0, overall: 0.0474}
-    max_rms_m: {J1: 0.091, J2: 0.134, J3: 0.019, J4: 0.01, J5: 0.01, J6: 0.01, overall: 0.07}
-    min_speed_ratio: {J1: 0.1174, J2: 0.1291, J3: 0.0234}
+    outcome: finished
+    measured_rms_m: {J1: 0.0641, J2: 0.0957, J3: 0.0318, J4: 0.0327, J5: 0.0588, J6: 0.6123, overall: 0.152}
+    max_rms_m: {J1: 0.091, J2: 0.13, J3: 0.05, J4: 0.051, J5: 0.084, J6: 0.776, overall: 0.2}
+    min_speed_ratio: {J1: 0.1174, J2: 0.1206, J3: 0.0, J4: 0.0, J5: 0.11, J6: 0.0203}
   - key: city_adlershof_a_srpt_s3
     scenario: scenarios/osm/adlershof_a.yaml
     mode: srpt
@@ -710,9 +710,9 @@ runs:
       issue 13: DRT district, 1.25 km, 2 signals, no lane change; written by scenario init;
       30 km/h with the curve speed.
     outcome: finished
-    measured_rms_m: {J1: 0.1847, J2: 0.1578, J3: 0.1932, J4: 0.0978, J5: 0.0018, overall: 0.067}
-    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.133, J5: 0.013, overall: 0.094}
-    min_speed_ratio: {J1: 0.152, J2: 0.2136, J3: 0.1364, J4: 0.0, J5: 0.9152}
+    measured_rms_m: {J1: 0.1847, J2: 0.1578, J3: 0.1932, J4: 0.0934, J5: 0.0019, overall: 0.0666}
+    max_rms_m: {J1: 0.241, J2: 0.208, J3: 0.252, J4: 0.127, J5: 0.013, overall: 0.094}
+    min_speed_ratio: {J1: 0.152, J2: 0.2136, J3: 0.1364, J4: 0.0, J5: 0.6895}
   - key: city_adlershof_b_srpt
     scenario: scenarios/osm/adlershof_b.yaml
     mode: srpt
@@ -910,5 +910,5 @@ runs:
       speed and the unwind cap it takes the bends slowly), 0.58 m RMS overall, and runs the
       second signal's red once (its amber decision comes 260 ms late); not bounded.
     outcome: finished
-    measured_rms_m: {J1: 1.5045, J2: 0.0895, J3: 0.2159, overall: 0.5817}
-    min_speed_ratio: {J1: 0.0002, J2: 0.6169, J3: 0.1216}
+    measured_rms_m: {J1: 1.5045, J2: 0.0895, J3: 0.2153, overall: 0.5629}
+    min_speed_ratio: {J1: 0.0002, J2: 0.6169, J3: 0.1142}

@@ -29,8 +29,6 @@ struct Finding {
 Finding Measured(const std::string& key) {
   // Two Ipopt failures at the restart after the 7 m right turn; the fallback held the plan.
   if (key == "city_adlershof_a_srpt") return {0, 0, 2};
-  // delayed (260 ms loop delay) decides on the second signal's amber too late to stop.
-  if (key == "city_a10kw_delayed") return {0, 1, 0};
   return {};
 }
 
