@@ -60,12 +60,40 @@ void CholeskySolveInPlace(const M& LL, X* x) {
 }  // namespace
 
 template <int NX, int NW>
-bool StageRiccati<NX, NW>::Factorize(const System& s) {
+void StageRiccati<NX, NW>::Pattern::From(const MatX& A, const MatXW& B) {
+  int e = 0;
+  for (int j = 0; j < NX + NW; ++j) {
+    start[j] = static_cast<unsigned char>(e);
+    for (int i = 0; i < NX; ++i)
+      if ((j < NX ? A(i, j) : B(i, j - NX)) != 0.0) row[e++] = static_cast<unsigned char>(i);
+  }
+  start[NX + NW] = static_cast<unsigned char>(e);
+}
+
+template <int NX, int NW>
+bool StageRiccati<NX, NW>::DynamicsBlocks(const System& s) {
   const int N = s.N;
+  dynamics_ready_ = false;
   N_ = N;
   f_.resize(N);
   A_.resize(N);
   B_.resize(N);
+  pattern_.resize(N);
+  if (!c0_.Compute(s.C0)) return false;
+  for (int k = N - 1; k >= 0; --k) {
+    if (!f_[k].Compute(s.F[k])) return false;
+    A_[k] = -f_[k].Solve(s.G[k]);
+    B_[k] = -f_[k].Solve(s.L[k]);
+    pattern_[k].From(A_[k], B_[k]);
+  }
+  dynamics_ready_ = true;
+  return true;
+}
+
+template <int NX, int NW>
+bool StageRiccati<NX, NW>::Factorize(const System& s, bool same_dynamics) {
+  const int N = s.N;
+  if (!(same_dynamics && dynamics_ready_ && N == N_) && !DynamicsBlocks(s)) return false;
   K_.resize(N);
   Mt_.resize(N);
   rt_llt_.resize(N);
@@ -75,32 +103,54 @@ bool StageRiccati<NX, NW>::Factorize(const System& s) {
   x_.resize(N + 1);
   kff_.resize(N);
   w_.resize(N);
-  if (!c0_.Compute(s.C0)) return false;
   MatX P = s.HN;
+  if (!P.allFinite()) return false;
   P_[N] = P;
+  // Column-wise products over the patterns: out(:, j) = sum_{l in col j} M(l, j) in(:, l),
+  // axpys on contiguous columns of length NX (or NW) that the compiler vectorises.
+  const auto axpy_cols = [](const Pattern& pt, int col0, const auto& M, int ncols, const double* in, int len,
+                            double* out) {
+    for (int j = 0; j < ncols; ++j) {
+      double* o = out + j * len;
+      for (int i = 0; i < len; ++i) o[i] = 0.0;
+      for (int e = pt.start[col0 + j]; e < pt.start[col0 + j + 1]; ++e) {
+        const int l = pt.row[e];
+        const double m = M(l, j);
+        const double* c = in + l * len;
+        for (int i = 0; i < len; ++i) o[i] += m * c[i];
+      }
+    }
+  };
   for (int k = N - 1; k >= 0; --k) {
-    if (!f_[k].Compute(s.F[k])) return false;
-    A_[k] = -f_[k].Solve(s.G[k]);
-    B_[k] = -f_[k].Solve(s.L[k]);
+    const Pattern& pt = pattern_[k];
+    const MatX& A = A_[k];
+    const MatXW& B = B_[k];
     const MatZ& H = s.H[k];
-    const MatX Q = H.template topLeftCorner<NX, NX>();
-    const MatWX S = H.template bottomLeftCorner<NW, NX>();
-    const MatW R = H.template bottomRightCorner<NW, NW>();
-    // Fixed-size blocks: coefficient-based products (lazyProduct) and substitution loops,
-    // not Eigen's blocked GEMM / TRSM kernels, whose packing dominates at these sizes.
-    const MatX PA = P.lazyProduct(A_[k]);
-    const MatXW PB = P.lazyProduct(B_[k]);
-    MatW Rt = R + B_[k].transpose().lazyProduct(PB);
+    // Fixed-size blocks: coefficient-based products over the nonzeros of A and B and
+    // substitution loops, not Eigen's blocked GEMM / TRSM kernels, whose packing dominates
+    // at these sizes.
+    MatX PA, AtPA;
+    MatXW PB;
+    Eigen::Matrix<double, NW, NW> BtPB;
+    MatWX BtPA;
+    axpy_cols(pt, 0, A, NX, P.data(), NX, PA.data());
+    axpy_cols(pt, NX, B, NW, P.data(), NX, PB.data());
+    const MatX AtP = PA.transpose();   // A'P (P symmetric)
+    const MatWX BtP = PB.transpose();  // B'P
+    axpy_cols(pt, 0, A, NX, AtP.data(), NX, AtPA.data());
+    axpy_cols(pt, NX, B, NW, BtP.data(), NW, BtPB.data());
+    axpy_cols(pt, 0, A, NX, BtP.data(), NW, BtPA.data());
+    MatW Rt = H.template bottomRightCorner<NW, NW>() + BtPB;
     Rt = 0.5 * (Rt + Rt.transpose()).eval();
     rt_llt_[k].compute(Rt);
     if (rt_llt_[k].info() != Eigen::Success) return false;
     // LLT accepts tiny positive pivots; a pivot below this relative size is a singular block.
     const double scale = std::max(1.0, Rt.diagonal().cwiseAbs().maxCoeff());
     if (rt_llt_[k].matrixLLT().diagonal().minCoeff() <= 1e-10 * std::sqrt(scale)) return false;
-    Mt_[k] = S + B_[k].transpose().lazyProduct(PA);
+    Mt_[k] = H.template bottomLeftCorner<NW, NX>() + BtPA;
     K_[k] = Mt_[k];
     CholeskySolveInPlace(rt_llt_[k].matrixLLT(), &K_[k]);
-    P = Q + A_[k].transpose().lazyProduct(PA) - Mt_[k].transpose().lazyProduct(K_[k]);
+    P = H.template topLeftCorner<NX, NX>() + AtPA - Mt_[k].transpose().lazyProduct(K_[k]);
     P = 0.5 * (P + P.transpose()).eval();
     if (!P.allFinite()) return false;
     P_[k] = P;

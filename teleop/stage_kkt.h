@@ -66,7 +66,10 @@ class StageRiccati {
 
   // False if a dynamics block (C0 or F) is singular or a Riccati block R + B'PB is not
   // positive definite (the KKT matrix then does not have the inertia (n, m, 0)).
-  bool Factorize(const System& s);
+  // same_dynamics: C0, G, L, F (and N) are those of the last call, which got past the
+  // dynamics blocks (an interior point's iterations change only H); their inverses,
+  // A_k, B_k and sparsity patterns are then reused.
+  bool Factorize(const System& s, bool same_dynamics = false);
 
   // Solves with the last successful factorisation. r: NumZ(N), b: NumY(N).
   void Solve(const double* r, const double* b, double* z, double* y) const;
@@ -89,7 +92,18 @@ class StageRiccati {
       return lu.transpose().solve(b);
     }
   };
+  // The structural nonzeros of A_k (columns 0..NX-1) and B_k (columns NX..NX+NW-1) as
+  // row lists per column: the products with P skip exact zeros (the model's A has 32 of
+  // 81, B its two slack columns), which changes nothing but the summation's rounding.
+  struct Pattern {
+    unsigned char start[NX + NW + 1];
+    unsigned char row[NX * (NX + NW)];
+    void From(const MatX& A, const MatXW& B);
+  };
+  bool DynamicsBlocks(const System& s);
   int N_ = 0;
+  bool dynamics_ready_ = false;  // f_, c0_, A_, B_, pattern_ hold the last System's
+  std::vector<Pattern> pattern_;
   Block c0_;
   std::vector<Block> f_;                  // F[k]
   std::vector<MatX> A_, P_;               // A_k = -F^-1 G_k; P_k, k = 0..N

@@ -73,7 +73,7 @@ void StageQpIpm<NX, NW, NG>::Residuals(const Qp& qp, const Solution& s) {
 }
 
 template <int NX, int NW, int NG>
-bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp) {
+bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp, bool same_dynamics) {
   const int N = qp.N;
   for (int k = 0; k < N; ++k) {
     const Ineq& in = in_[k];
@@ -93,7 +93,7 @@ bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp) {
   invN_.ig.setZero();
   HN.diagonal() += (inN_.ll.cwiseProduct(invN_.il) + inN_.lu.cwiseProduct(invN_.iu)).template head<NX>();
   sys_.HN = HN;
-  return riccati_.Factorize(sys_);
+  return riccati_.Factorize(sys_, same_dynamics);
 }
 
 template <int NX, int NW, int NG>
@@ -319,7 +319,7 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
         max_complementarity() <= o.tol_complementarity)
       return finish(Status::kConverged);
     if (it >= o.max_iter) return finish(Status::kIterationLimit);
-    if (!Factorize(qp)) return finish(Status::kFactorizationFailed);
+    if (!Factorize(qp, it > 0)) return finish(Status::kFactorizationFailed);
     if (it == 0 && !is_warm && m_ > 0) {
       // Cold start (after Mehrotra's starting-point heuristic, as in Gertz and Wright's OOQP):
       // the affine step from t = l = 1 predicts where the slacks and multipliers go; start
@@ -341,7 +341,7 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
       for (int k = 0; k < N; ++k) push_all(in_[k], aff_.d[k]);
       push_all(inN_, aff_.dN);
       Residuals(qp, *s);
-      if (!Factorize(qp)) return finish(Status::kFactorizationFailed);
+      if (!Factorize(qp, true)) return finish(Status::kFactorizationFailed);
     }
     // Predictor (affine scaling): r_c = t l.
     AffineRhs();

@@ -129,7 +129,9 @@ class StageQpIpm {
   };
   void Residuals(const Qp& qp, const Solution& s);
   // Assemble and factorise the condensed system at the current iterate; false on failure.
-  bool Factorize(const Qp& qp);
+  // same_dynamics: not the first factorisation of this Solve (A, B are unchanged, so the
+  // Riccati recursion reuses its dynamics blocks).
+  bool Factorize(const Qp& qp, bool same_dynamics);
   // The predictor's (affine-scaling) complementarity right-hand side r_c = t l into rc_, rcN_.
   void AffineRhs();
   // One back-solve for the complementarity right-hand side r_c (per inequality) into *st.
