@@ -39,21 +39,29 @@ bool StageRiccati<NX, NW>::Block::Compute(const MatX& M) {
 
 namespace {
 
-// X <- (L L')^-1 X for the lower Cholesky factor stored in the lower triangle of LL.
+// X <- (L L')^-1 X for the lower Cholesky factor stored in the lower triangle of LL (fixed
+// size n): each column substituted in a local array (writing X in place made every step a
+// failed store-to-load forwarding, a third of Factorize's time), times 1 / L_ii.
 template <class M, class X>
 void CholeskySolveInPlace(const M& LL, X* x) {
-  const int n = static_cast<int>(LL.rows());
+  constexpr int n = M::RowsAtCompileTime;
+  static_assert(n > 0, "fixed-size factor");
+  double inv[n];
+  for (int i = 0; i < n; ++i) inv[i] = 1.0 / LL(i, i);
   for (int c = 0; c < x->cols(); ++c) {
+    double v[n];
+    for (int i = 0; i < n; ++i) v[i] = (*x)(i, c);
     for (int i = 0; i < n; ++i) {
-      double v = (*x)(i, c);
-      for (int j = 0; j < i; ++j) v -= LL(i, j) * (*x)(j, c);
-      (*x)(i, c) = v / LL(i, i);
+      double t = v[i];
+      for (int j = 0; j < i; ++j) t -= LL(i, j) * v[j];
+      v[i] = t * inv[i];
     }
     for (int i = n - 1; i >= 0; --i) {
-      double v = (*x)(i, c);
-      for (int j = i + 1; j < n; ++j) v -= LL(j, i) * (*x)(j, c);
-      (*x)(i, c) = v / LL(i, i);
+      double t = v[i];
+      for (int j = i + 1; j < n; ++j) t -= LL(j, i) * v[j];
+      v[i] = t * inv[i];
     }
+    for (int i = 0; i < n; ++i) (*x)(i, c) = v[i];
   }
 }
 
