@@ -65,6 +65,24 @@ void CholeskySolveInPlace(const M& LL, X* x) {
   }
 }
 
+// The same for many right-hand sides, given transposed: Xt (m x n, column i = row i of X).
+// Row operations of the substitution become axpys on Xt's contiguous columns; the scalar
+// version above, on 9 columns, kept GCC's SLP vectoriser storing scalars and reloading them
+// as pairs (failed store forwarding again).
+template <class M, class XT>
+void CholeskySolveTransposedInPlace(const M& LL, XT* xt) {
+  constexpr int n = M::RowsAtCompileTime;
+  static_assert(n > 0 && XT::ColsAtCompileTime == n, "fixed-size factor");
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) xt->col(i) -= LL(i, j) * xt->col(j);
+    xt->col(i) *= 1.0 / LL(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    for (int j = i + 1; j < n; ++j) xt->col(i) -= LL(j, i) * xt->col(j);
+    xt->col(i) *= 1.0 / LL(i, i);
+  }
+}
+
 }  // namespace
 
 template <int NX, int NW>
@@ -156,8 +174,9 @@ bool StageRiccati<NX, NW>::Factorize(const System& s, bool same_dynamics) {
     const double scale = std::max(1.0, Rt.diagonal().cwiseAbs().maxCoeff());
     if (rt_llt_[k].matrixLLT().diagonal().minCoeff() <= 1e-10 * std::sqrt(scale)) return false;
     Mt_[k] = H.template bottomLeftCorner<NW, NX>() + BtPA;
-    K_[k] = Mt_[k];
-    CholeskySolveInPlace(rt_llt_[k].matrixLLT(), &K_[k]);
+    MatXW Kt = Mt_[k].transpose();
+    CholeskySolveTransposedInPlace(rt_llt_[k].matrixLLT(), &Kt);
+    K_[k] = Kt.transpose();
     P = H.template topLeftCorner<NX, NX>() + AtPA - Mt_[k].transpose().lazyProduct(K_[k]);
     P = 0.5 * (P + P.transpose()).eval();
     if (!P.allFinite()) return false;
