@@ -41,7 +41,12 @@ constexpr bool kDep[kNx][kNz] = {
     /*V   */ {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1},
 };
 
-using AdInterval = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNz, 1>>;
+// The interval Jacobian's derivative directions: every component of z_k but the positions
+// x, y, on which eq. (statesDot) does not depend (kDep: their columns are +1 on their own
+// row and 0 elsewhere, set directly in IntervalJacobian).
+constexpr int kAdDirs = kNz - 2;
+constexpr int AdDir(int c) { return c < kPosX ? c : c - 2; }  // z component -> direction (not x, y)
+using AdInterval = Eigen::AutoDiffScalar<Eigen::Matrix<double, kAdDirs, 1>>;
 using AdEllipse = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
 
 // Squared friction utilisation of both axles (without the slack), eq. (constraints):
@@ -88,18 +93,20 @@ void NmpcOcp::IntervalValue(const double* z, double* out) const {
   for (int j = 0; j < kNx; ++j) out[j] = x[j] / L::kScale[j];
 }
 
-// Fixed-size derivative vectors: no heap (2 us per RK4 step in the Ipopt note's probe).
+// Fixed-size derivative vectors: no heap (2 us per RK4 step in the Ipopt note's probe), 9
+// directions (the positions' columns are exact: d x_{k+1} / d x_k = 1, d (other) / d x_k =
+// 0, as forward AutoDiff over all 11 directions computed them).
 void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac) const {
   AdInterval x[kNx], xn[kNx], u[kNu];
   for (int j = 0; j < kNx; ++j) {
     x[j].value() = z[j] * L::kScale[j];
     x[j].derivatives().setZero();
-    x[j].derivatives()[j] = L::kScale[j];
+    if (j != kPosX && j != kPosY) x[j].derivatives()[AdDir(j)] = L::kScale[j];
   }
   for (int j = 0; j < kNu; ++j) {
     u[j].value() = z[kNx + j];
     u[j].derivatives().setZero();
-    u[j].derivatives()[kNx + j] = 1.0;
+    u[j].derivatives()[AdDir(kNx + j)] = 1.0;
   }
   for (int s = 0; s < c_.rk4_substeps; ++s) {
     vehicle::SingleTrack9Rk4Step<AdInterval>(p_, prob_.mu_cons, x, u, h_, xn);
@@ -107,7 +114,9 @@ void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac) const 
   }
   for (int j = 0; j < kNx; ++j) {
     out[j] = x[j].value() / L::kScale[j];
-    for (int c = 0; c < kNz; ++c) jac[j * kNz + c] = x[j].derivatives()[c] / L::kScale[j];
+    for (int c = 0; c < kNz; ++c)
+      jac[j * kNz + c] =
+          c == kPosX || c == kPosY ? (c == j ? 1.0 : 0.0) : x[j].derivatives()[AdDir(c)] / L::kScale[j];
   }
 }
 

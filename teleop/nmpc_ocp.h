@@ -21,7 +21,8 @@
 // Bounds: |dd_k| <= steer_rate_max, -decel mu_cons <= a_k <= accel mu_cons, s >= 0;
 //   |delta_k| <= steer_max and V_k >= 0 for k >= 1 (node 0 is fixed by its rows).
 // Derivatives: the defect blocks by forward AutoDiff through the RK4 step (fixed-size
-//   11-direction derivative vectors, no heap), the ellipse rows by 5-direction AutoDiff, the
+//   9-direction derivative vectors, no heap; the positions x, y enter only their own rows,
+//   whose unit columns are set directly), the ellipse rows by 5-direction AutoDiff, the
 //   cost gradient analytically. Jacobian structure: kDep in nmpc_ocp.cc per interval, +I on
 //   x_{k+1}, kEllipseDeps and -1 on the slack per ellipse row.
 #include <array>
