@@ -81,18 +81,34 @@ bool StageQpIpm<NX, NW, NG>::Factorize(const Qp& qp, bool same_dynamics) {
     iv.il = in.ml.cwiseQuotient(in.tl);
     iv.iu = in.mu.cwiseQuotient(in.tu);
     iv.ig = in.mg.cwiseQuotient(in.tg);
-    MatZ H = qp.H[k];
+    // Into the Riccati system directly (a named copy in between cost two rep-movs copies of
+    // the 13 x 13 block per stage, a third of this function).
+    MatZ& H = sys_.H[k];
+    H = qp.H[k];
     H.diagonal() += in.ll.cwiseProduct(iv.il) + in.lu.cwiseProduct(iv.iu);
+    // D' diag(l_g / t_g) D over the columns where D has nonzeros (d_cols_: the ellipse's
+    // dependencies and slacks); the other entries of the product are exact zeros.
     const VecG wg = in.lg.cwiseProduct(iv.ig);
-    H += qp.D[k].transpose().lazyProduct(wg.asDiagonal() * qp.D[k]);
-    sys_.H[k] = H;
+    const MatG& D = qp.D[k];
+    const DCols& dc = d_cols_[k];
+    for (int b = 0; b < dc.n; ++b) {
+      const int j = dc.col[b];
+      VecG wdj;
+      for (int g = 0; g < NG; ++g) wdj[g] = wg[g] * D(g, j);
+      for (int a = 0; a < dc.n; ++a) {
+        const int i = dc.col[a];
+        double v = 0.0;
+        for (int g = 0; g < NG; ++g) v += D(g, i) * wdj[g];
+        H(i, j) += v;
+      }
+    }
   }
-  MatX HN = qp.HN;
+  MatX& HN = sys_.HN;
+  HN = qp.HN;
   invN_.il = inN_.ml.cwiseQuotient(inN_.tl);
   invN_.iu = inN_.mu.cwiseQuotient(inN_.tu);
   invN_.ig.setZero();
   HN.diagonal() += (inN_.ll.cwiseProduct(invN_.il) + inN_.lu.cwiseProduct(invN_.iu)).template head<NX>();
-  sys_.HN = HN;
   return riccati_.Factorize(sys_, same_dynamics);
 }
 
@@ -203,9 +219,14 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     st->dy.resize(N + 1);
     st->d.resize(N);
   }
+  d_cols_.resize(N);
   for (int k = 0; k < N; ++k) {  // the dynamics rows stay the same through the iterations
     sys_.G[k] = -qp.A[k];
     sys_.L[k] = -qp.B[k];
+    DCols& dc = d_cols_[k];
+    dc.n = 0;
+    for (int j = 0; j < kNz; ++j)
+      if ((qp.D[k].col(j).array() != 0.0).any()) dc.col[dc.n++] = j;
   }
   s->z.assign(N, VecZ::Zero());
   s->xN.setZero();

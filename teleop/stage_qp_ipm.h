@@ -148,6 +148,11 @@ class StageQpIpm {
   };
   std::vector<Inv> inv_;
   Inv invN_;
+  struct DCols {  // the columns of D_k with a nonzero entry (set per Solve)
+    int n = 0;
+    int col[kNz];
+  };
+  std::vector<DCols> d_cols_;
   // Residuals at the current iterate.
   std::vector<VecZ> rd_, ri_l_, ri_u_;
   VecX rdN_, ri_lN_, ri_uN_;
