@@ -39,11 +39,20 @@ bool StageRiccati<NX, NW>::Block::Compute(const MatX& M) {
 
 namespace {
 
+// GCC's SLP vectoriser turns the scalar substitution chains below into scalar stores that are
+// reloaded as pairs, every one a failed store-to-load forwarding (perf annotate: most of the
+// back-solve's time in them); these loops are dependency chains with nothing to vectorise.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TELEOPSIM_NO_SLP __attribute__((optimize("no-tree-slp-vectorize")))
+#else
+#define TELEOPSIM_NO_SLP
+#endif
+
 // X <- (L L')^-1 X for the lower Cholesky factor stored in the lower triangle of LL (fixed
 // size n): each column substituted in a local array (writing X in place made every step a
 // failed store-to-load forwarding, a third of Factorize's time), times 1 / L_ii.
 template <class M, class X>
-void CholeskySolveInPlace(const M& LL, X* x) {
+TELEOPSIM_NO_SLP void CholeskySolveInPlace(const M& LL, X* x) {
   constexpr int n = M::RowsAtCompileTime;
   static_assert(n > 0, "fixed-size factor");
   double inv[n];
