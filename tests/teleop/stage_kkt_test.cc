@@ -93,6 +93,47 @@ TEST(StageRiccati, SolvesTheKktSystemLikeDenseLu) {
   }
 }
 
+// Factorize skips the exact zeros of A = -F^-1 G and B = -F^-1 L (the NMPC's A has 32 of
+// 81, its B two empty slack columns) and, with same_dynamics, reuses the dynamics blocks of
+// the last call. On systems with that kind of structure (zero columns in L, a zero pattern
+// in G) and a second set of stage Hessians: the solution against the dense LU solve (the
+// tolerance of SolvesTheKktSystemLikeDenseLu), and the reusing factorisation against a
+// fresh one of the same system, which runs the same arithmetic: equal bit for bit.
+TEST(StageRiccati, SparseDynamicsAndReusedDynamicsBlocksSolveLikeDenseLu) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n01;
+  for (bool diagonal_f : {true, false}) {
+    Riccati::System s = RandomSystem(20, 0.1, diagonal_f, rng);
+    for (int k = 0; k < s.N; ++k) {
+      s.L[k].col(2).setZero();
+      s.L[k].col(3).setZero();
+      for (int i = 0; i < kX; ++i)
+        for (int j = 0; j < kX; ++j)
+          if ((i * 7 + j * 3 + k) % 5 < 2 && i != j) s.G[k](i, j) = 0.0;
+    }
+    Riccati::System s2 = RandomSystem(20, 0.3, diagonal_f, rng);
+    s2.G = s.G;
+    s2.L = s.L;
+    s2.F = s.F;
+    s2.C0 = s.C0;
+    Riccati r, fresh;
+    ASSERT_TRUE(r.Factorize(s));
+    ASSERT_TRUE(r.Factorize(s2, /*same_dynamics=*/true));
+    ASSERT_TRUE(fresh.Factorize(s2));
+    const Eigen::MatrixXd K = Dense(s2);
+    Eigen::VectorXd rhs(K.rows());
+    for (int i = 0; i < rhs.size(); ++i) rhs[i] = n01(rng);
+    const Eigen::VectorXd ref = K.fullPivLu().solve(rhs);
+    const int nz = Riccati::NumZ(s2.N);
+    Eigen::VectorXd sol(K.rows()), sol_fresh(K.rows());
+    r.Solve(rhs.data(), rhs.data() + nz, sol.data(), sol.data() + nz);
+    fresh.Solve(rhs.data(), rhs.data() + nz, sol_fresh.data(), sol_fresh.data() + nz);
+    EXPECT_LT((sol - ref).norm(), 1e-8 * ref.norm()) << "diagonal F: " << diagonal_f;
+    EXPECT_LT((K * sol - rhs).norm(), 1e-9 * rhs.norm());
+    EXPECT_EQ(sol, sol_fresh);
+  }
+}
+
 // Inertia: Factorize succeeds exactly when the KKT matrix has nz positive and ny negative
 // eigenvalues (what Ipopt's inertia check needs). Checked on systems whose stage Hessians
 // are shifted down until some become indefinite: the dense eigenvalue count must agree
