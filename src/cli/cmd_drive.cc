@@ -150,7 +150,7 @@ void Drive(const DriveArgs& a) {
     pacer.Start();
   };
   opt.after_human_station = [&](const teleop::HumanStation& st) {
-    sim::WriteInputsCsv(st, *mode, sc.seed, sc.max_time_s, (mode_dir / "inputs.csv").string());
+    sim::WriteInputsCsv(st, sc.name, *mode, sc.seed, sc.max_time_s, (mode_dir / "inputs.csv").string());
     station = nullptr;
   };
   opt.before_tick = [&](SimTime t) {

@@ -86,6 +86,10 @@ void Run(const RunArgs& a) {
                        std::string("the inputs were recorded in mode ") +
                            sim::ModeName(replay->header().mode) + ": replay them with --mode " +
                            sim::ModeName(replay->header().mode));
+    if (replay->header().scenario != sim::ScenarioToken(sc.name))
+      throw InputError(a.replay_inputs, "scenario",
+                       "the inputs were recorded on scenario '" + replay->header().scenario + "', not '" +
+                           sim::ScenarioToken(sc.name) + "' (" + sc.file + ")");
     sc.seed = replay->header().seed;
     if (replay->header().max_time_s > 0) sc.max_time_s = replay->header().max_time_s;
   }
@@ -144,7 +148,7 @@ void Run(const RunArgs& a) {
       opt.after_human_station = [&](const teleop::HumanStation& st) {
         const auto dir = std::filesystem::path(a.out) / sim::ModeName(m);
         std::filesystem::create_directories(dir);
-        sim::WriteInputsCsv(st, m, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
+        sim::WriteInputsCsv(st, sc.name, m, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
       };
     }
     if (!a.quiet)

@@ -60,12 +60,19 @@ std::vector<std::string> Split(const std::string& line, char sep) {
 
 }  // namespace
 
-void WriteInputsCsv(const teleop::HumanStation& station, Mode mode, std::uint64_t seed, double max_time_s,
-                    const std::string& path) {
+std::string ScenarioToken(const std::string& name) {
+  std::string t = name.empty() ? std::string("unnamed") : name;
+  for (char& c : t)
+    if (c == ' ' || c == '\t' || c == '=' || c == '\n' || c == '\r') c = '_';
+  return t;
+}
+
+void WriteInputsCsv(const teleop::HumanStation& station, const std::string& scenario, Mode mode,
+                    std::uint64_t seed, double max_time_s, const std::string& path) {
   std::ofstream f(path, std::ios::binary);
   if (!f) throw InputError(path, "--out", "cannot write the inputs record");
-  f << kMagic << " mode=" << ChoiceName(kModeNames, mode) << " seed=" << seed
-    << " max_time_s=" << G17(max_time_s);
+  f << kMagic << " scenario=" << ScenarioToken(scenario) << " mode=" << ChoiceName(kModeNames, mode)
+    << " seed=" << seed << " max_time_s=" << G17(max_time_s);
   for (const auto& p : kParamFields) f << ' ' << p.name << '=' << G17(station.params().*p.field);
   f << '\n' << kColumns << '\n';
   char buf[512];
@@ -115,6 +122,7 @@ ReplayInput::ReplayInput(const std::string& path) : path_(path) {
     if (it == kv.end()) throw InputError(path, std::string("line 1: ") + key, "missing");
     return it->second;
   };
+  header_.scenario = need("scenario");
   const auto mode = ParseChoice(kModeNames, need("mode"));
   if (!mode) throw InputError(path, "line 1: mode", "unknown mode '" + kv["mode"] + "'");
   header_.mode = *mode;

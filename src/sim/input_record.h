@@ -3,9 +3,9 @@
 // it; `run --replay-inputs` reads it back and drives the same loop from it). docs/results.md,
 // "inputs.csv".
 //
-//   # teleopsim inputs 1: mode=srpt seed=1 max_time_s=0 steer_dead_zone=0.05 steer_gain=1 ...
-//   #   (the run's time limit and the HumanInputParams the station shaped with, so a replay
-//   #   ends and shapes the same way)
+//   # teleopsim inputs 1: scenario=paper_track mode=srpt seed=1 max_time_s=0 steer_dead_zone=0.05
+//   steer_gain=1 ... #   (the scenario, the run's time limit and the HumanInputParams the station shaped
+//   with, so a replay #   ends and shapes the same way)
 //   t_us,t_s,wall_s,device,connected,end,end_reason,steer,throttle,brake,raw_axes,buttons,
 //   sent,steer_cmd_rad,speed_cmd_mps,accel_cmd_mps2,pose_x_m,pose_y_m,pose_yaw_rad,mu_cons
 //
@@ -23,6 +23,7 @@
 namespace teleopsim::sim {
 
 struct InputsHeader {
+  std::string scenario;  // the scenario's name, blanks as '_' (a replay on another is refused)
   Mode mode = Mode::kNoDelay;
   std::uint64_t seed = 0;
   double max_time_s = 0;  // the drive's time limit (drive --duration-s; 0: the scenario's own)
@@ -30,8 +31,10 @@ struct InputsHeader {
 };
 
 // Writes the station's record; throws InputError(path) when the file cannot be written.
-void WriteInputsCsv(const teleop::HumanStation& station, Mode mode, std::uint64_t seed, double max_time_s,
-                    const std::string& path);
+// ScenarioToken: the scenario's name as the header holds it (blanks and '=' as '_').
+std::string ScenarioToken(const std::string& name);
+void WriteInputsCsv(const teleop::HumanStation& station, const std::string& scenario, Mode mode,
+                    std::uint64_t seed, double max_time_s, const std::string& path);
 
 // A recorded session as an input source: Sample(now) returns the row at t_us == now. A row
 // missing at a command instant (another command rate, or a scenario whose run differs) throws

@@ -175,6 +175,13 @@ TEST_F(DriveCli, CtrlCEndsTheDriveWithEveryFileWritten) {
   EXPECT_EQ(mr["outcome"], "interrupted");
   EXPECT_EQ(mr["sim_s"], m["sim_s"]);
   EXPECT_EQ(ReadFile(replay / "srpt" / "trajectory.csv"), ReadFile(drive / "srpt" / "trajectory.csv"));
+  // The person reacted to this scenario: a replay on another one is refused in one line.
+  const CliRun other = RunTeleopsim(
+      "run -s " + std::string(TELEOPSIM_SOURCE_DIR) + "/scenarios/lead_brake.yaml -m srpt --replay-inputs " +
+          (drive / "srpt" / "inputs.csv").string() + " -q -o " + (out_ / "o").string(),
+      "2>&1", 60);
+  EXPECT_EQ(other.exit_code, 2) << other.text;
+  EXPECT_NE(other.text.find("recorded on scenario 'paper_track'"), std::string::npos) << other.text;
 }
 
 TEST_F(DriveCli, NoDisplayIsOneLineNamingDisplay) {

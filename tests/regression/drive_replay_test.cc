@@ -75,7 +75,7 @@ TEST_P(DriveReplay, ReplayReproducesTheDriveAndItsFaults) {
   opt.quiet = true;
   opt.human_input = &person;
   opt.after_human_station = [&](const teleop::HumanStation& st) {
-    WriteInputsCsv(st, mode, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
+    WriteInputsCsv(st, sc.name, mode, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
   };
   const RunResult drive = RunMode(world, mode, opt);
   EXPECT_EQ(drive.outcome, Outcome::kInterrupted);
@@ -117,7 +117,7 @@ TEST_P(DriveReplay, ReplayReproducesTheDriveAndItsFaults) {
   ro.human_input = &replay;
   ro.human_params = replay.header().params;
   ro.after_human_station = [&](const teleop::HumanStation& st) {
-    WriteInputsCsv(st, mode, sc.seed, sc.max_time_s, (dir / "inputs_replayed.csv").string());
+    WriteInputsCsv(st, sc.name, mode, sc.seed, sc.max_time_s, (dir / "inputs_replayed.csv").string());
   };
   const RunResult again = RunMode(world, mode, ro);
   EXPECT_EQ(again.outcome, drive.outcome);
@@ -152,7 +152,7 @@ TEST(DriveReplayErrors, ARecordOfAnotherCommandRateIsOneLineNamingTheColumn) {
   opt.quiet = true;
   opt.human_input = &person;
   opt.after_human_station = [&](const teleop::HumanStation& st) {
-    WriteInputsCsv(st, Mode::kNoDelay, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
+    WriteInputsCsv(st, sc.name, Mode::kNoDelay, sc.seed, sc.max_time_s, (dir / "inputs.csv").string());
   };
   RunMode(world, Mode::kNoDelay, opt);
   Scenario other = sc;

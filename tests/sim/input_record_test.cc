@@ -16,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kHeader =
-    "# teleopsim inputs 1: mode=srpt seed=3 max_time_s=20 steer_dead_zone=0.05 steer_gain=1 "
+    "# teleopsim inputs 1: scenario=paper_track mode=srpt seed=3 max_time_s=20 steer_dead_zone=0.05 "
+    "steer_gain=1 "
     "steer_max_rad=0.43633231299858238 steer_rate_max_rad_s=0.17453292519943295 full_pedal_speed_mps=5.5 "
     "command_rate_hz=30 brake_decel_mps2=6\n"
     "t_us,t_s,wall_s,device,connected,end,end_reason,steer,throttle,brake,raw_axes,buttons,sent,steer_cmd_"
@@ -33,6 +34,7 @@ std::string Write(const std::string& name, const std::string& text) {
 
 TEST(InputRecord, ReadsTheHeaderAndTheRowsExactly) {
   ReplayInput r(Write("good", std::string(kHeader) + kRow0 + kRow1));
+  EXPECT_EQ(r.header().scenario, "paper_track");
   EXPECT_EQ(r.header().mode, Mode::kSrpt);
   EXPECT_EQ(r.header().seed, 3u);
   EXPECT_EQ(r.header().max_time_s, 20.0);
@@ -64,12 +66,14 @@ TEST(InputRecord, MalformedFilesAreOneLineNamingTheFileAndField) {
   const std::string h(kHeader), second_line = h.substr(h.find('\n') + 1);
   const Bad cases[] = {
       {"magic", "t_us\n", "line 1"},
-      {"mode", "# teleopsim inputs 1: mode=fast seed=1\n" + second_line + kRow0, "line 1: mode"},
-      {"no_seed", "# teleopsim inputs 1: mode=srpt\n" + second_line + kRow0, "line 1: seed"},
+      {"no_scenario", "# teleopsim inputs 1: mode=srpt seed=1\n" + second_line + kRow0, "line 1: scenario"},
+      {"mode", "# teleopsim inputs 1: scenario=x mode=fast seed=1\n" + second_line + kRow0, "line 1: mode"},
+      {"no_seed", "# teleopsim inputs 1: scenario=x mode=srpt\n" + second_line + kRow0, "line 1: seed"},
       {"gain",
-       std::string("# teleopsim inputs 1: mode=srpt seed=3 max_time_s=0 steer_dead_zone=0.05 steer_gain=7 "
-                   "steer_max_rad=0.4 steer_rate_max_rad_s=0.17 full_pedal_speed_mps=5.5 "
-                   "command_rate_hz=30 brake_decel_mps2=6\n") +
+       std::string(
+           "# teleopsim inputs 1: scenario=x mode=srpt seed=3 max_time_s=0 steer_dead_zone=0.05 steer_gain=7 "
+           "steer_max_rad=0.4 steer_rate_max_rad_s=0.17 full_pedal_speed_mps=5.5 "
+           "command_rate_hz=30 brake_decel_mps2=6\n") +
            second_line + kRow0,
        "steer_gain"},
       {"columns", h.substr(0, h.find('\n') + 1) + "t_us,t_s\n" + kRow0, "line 2"},
