@@ -29,6 +29,11 @@ struct Finding {
 Finding Measured(const std::string& key) {
   // Two Ipopt failures at the restart after the 7 m right turn; the fallback held the plan.
   if (key == "city_adlershof_a_srpt") return {0, 0, 2};
+  // Seed 2, since the Riccati factorisation's reordered products (issue 16's speed work; the
+  // same results to rounding on the paper track) and the nudge past car 98: four failed Ipopt
+  // updates on the restarts from standstill in the queue before J6; the fallback held the plan,
+  // the run finishes without a collision (measured 2026-12-18).
+  if (key == "city_adlershof_a_srpt_s2") return {0, 0, 4};
   return {};
 }
 
