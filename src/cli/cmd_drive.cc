@@ -13,7 +13,6 @@
 //   5. on the tick after a command instant (at most 30 / 0.8 per second of wall time) the
 //      station's view is drawn and shown: the drawing then has the command period (33 ms)
 //      before the next deadline.
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>

@@ -1,6 +1,6 @@
 // A person at the station, recorded and replayed (issue 15; teleop/human_station.h,
 // src/sim/input_record.h): a scripted person drives the paper track's straight start in each
-// mode through RunMode, with the device unplugged for 1.5 s and the session ended at 8 s;
+// mode through RunMode, with the device unplugged over [3, 6) s and the session ended at 9 s;
 // inputs.csv is written, read back by ReplayInput and replayed: the trajectory is identical
 // sample for sample and the metrics equal, and inputs.csv comes out byte for byte. The faults
 // are asserted as measured: unplugged, the steer modes hold the last command (speed kept),
