@@ -100,6 +100,7 @@ NmpcResult Nmpc::Solve(const NmpcProblem& problem) {
           rti_->Solve(&start_, warm, warm ? config_.rti_warm_iterations : config_.rti_cold_max_iterations);
       r.iterations = run.sqp_iterations;
       r.qp_iterations = run.qp_iterations;
+      r.qp_active_set = run.qp_active_set;
       r.eval_ms = run.linearize_ms;
       r.linear_solver_ms = run.qp_ms;
       r.status = run.status;

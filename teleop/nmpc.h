@@ -54,6 +54,7 @@ struct NmpcResult {
   std::string reason;           // Ipopt's return status or our check that failed
   int iterations = 0;           // Ipopt iterations, or the RTI's SQP steps
   int qp_iterations = 0;        // RTI: interior-point iterations of its QPs (0 with Ipopt)
+  int qp_active_set = 0;        // RTI: QPs solved on their predicted active set, no IPM iteration
   double wall_ms = 0;           // whole Solve() call
   double cpu_ms = 0;            // its thread CPU time (what an idle core would take; robust to load)
   double eval_ms = 0;           // of which in our function/derivative evaluations

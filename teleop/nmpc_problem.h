@@ -106,6 +106,9 @@ struct NmpcConfig {
   int rti_warm_iterations = 1;
   int rti_cold_max_iterations = 30;
   double rti_step_tol = 1e-6;
+  // Warm QPs first solved on the active set their warm start predicts (StageQpIpm::Solve,
+  // "Predicted active set"), the interior point only where that fails.
+  bool rti_active_set = true;
   // Targets closer than this along the vehicle's x axis cannot define the spline
   // (eq. spline2 is singular at x_ref = 0): the solve returns kInfeasible without Ipopt.
   double min_target_ahead_m = 0.5;

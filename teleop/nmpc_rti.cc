@@ -27,6 +27,7 @@ int NlpIndex(const NmpcLayout& ly, int k, int c) {
 }  // namespace
 
 NmpcRtiSolver::NmpcRtiSolver(const NmpcOcp* ocp) : ocp_(ocp) {
+  opts_.warm_active_set = ocp_->config().rti_active_set;
   const NmpcLayout& ly = ocp_->layout();
   qp_.Resize(ly.N);
   xl_.resize(ly.n());
@@ -212,6 +213,7 @@ NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) 
       const Ipm::Status st = ipm_.Solve(qp_, have_multipliers ? &warm_ : nullptr, opts_, &sol_);
       run.qp_ms += MsSince(t1);
       run.qp_iterations += sol_.iterations;
+      run.qp_active_set += sol_.active_set ? 1 : 0;
       if (st != Ipm::Status::kConverged) {
         run.status = SolveStatus::kNumericalFailure;
         run.reason = st == Ipm::Status::kIterationLimit        ? "qp: interior-point iteration limit"

@@ -51,6 +51,7 @@ struct NmpcRtiRun {
   std::string reason;
   int sqp_iterations = 0;
   int qp_iterations = 0;    // IPM iterations, all SQP steps
+  int qp_active_set = 0;    // QPs solved on their predicted active set (no IPM iteration)
   double linearize_ms = 0;  // building the QPs (dynamics and ellipse Jacobians, gradient)
   double qp_ms = 0;         // in the IPM
   double step_norm = 0;     // ||d||_inf of the last step

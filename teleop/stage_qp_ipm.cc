@@ -198,6 +198,126 @@ double StageQpIpm<NX, NW, NG>::MaxStep(const Step& st) const {
 }
 
 template <int NX, int NW, int NG>
+bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipliers& warm, const Options& o,
+                                                     Solution* s) {
+  const int N = qp.N;
+  // The prediction: l_i > t_i at z = 0 (t = the distance to the bound there).
+  fixed_.assign(static_cast<std::size_t>(N) * NW, 0);
+  const auto predicted = [](double lower, double upper, double l_lo, double l_up, signed char* f) {
+    const bool lo = lower > -kNoBound && l_lo > -lower;  // z >= lower: t = 0 - lower
+    const bool up = upper < kNoBound && l_up > upper;    // z <= upper: t = upper - 0
+    if (lo && up) return false;
+    *f = lo ? -1 : up ? 1 : 0;
+    return true;
+  };
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < kNz; ++i) {
+      signed char f = 0;
+      if (!predicted(qp.lb[k][i], qp.ub[k][i], warm.lb[k][i], warm.ub[k][i], &f)) return false;
+      if (f == 0) continue;
+      if (i < NX) return false;  // a state bound: not an input to fix
+      fixed_[k * NW + (i - NX)] = f;
+    }
+    for (int a = 0; a < NG; ++a)
+      if (qp.d[k][a] < kNoBound && warm.g[k][a] > qp.d[k][a]) return false;
+  }
+  for (int i = 0; i < NX; ++i) {
+    signed char f = 0;
+    if (!predicted(qp.lbN[i], qp.ubN[i], warm.lbN[i], warm.ubN[i], &f) || f != 0) return false;
+  }
+  // Primal-dual active-set iterations on the inputs' bounds from that prediction: solve
+  // with the set fixed; then fix every free input bound the solution crosses and free every
+  // fixed one whose multiplier is negative; stop when nothing changes (the QP's solution).
+  Multipliers& lam = s->lam;
+  for (int trial = 0;; ++trial) {
+    if (trial >= o.active_set_max_trials) return false;
+    // The equality-constrained QP with the set fixed: r = -q, b = (x0, c), a fixed w_kj = v
+    // moved to the right-hand side (r -= H_k e_j v, b_{k+1} += B_k e_j v).
+    for (int k = 0; k < N; ++k) {
+      MatZ& H = sys_.H[k];
+      H = qp.H[k];
+      VecZ r = -qp.q[k];
+      VecX b = qp.c[k];
+      sys_.L[k] = -qp.B[k];
+      for (int j = 0; j < NW; ++j) {
+        const signed char f = fixed_[k * NW + j];
+        if (f == 0) continue;
+        const double v = f < 0 ? qp.lb[k][NX + j] : qp.ub[k][NX + j];
+        r -= qp.H[k].col(NX + j) * v;
+        b += qp.B[k].col(j) * v;
+      }
+      for (int j = 0; j < NW; ++j) {
+        const signed char f = fixed_[k * NW + j];
+        if (f == 0) continue;
+        H.row(NX + j).setZero();
+        H.col(NX + j).setZero();
+        H(NX + j, NX + j) = 1.0;
+        r[NX + j] = f < 0 ? qp.lb[k][NX + j] : qp.ub[k][NX + j];
+        sys_.L[k].col(j).setZero();
+      }
+      Eigen::Map<VecZ>{&rhs_r_[k * kNz]} = r;
+      Eigen::Map<VecX>{&rhs_b_[(k + 1) * NX]} = b;
+    }
+    sys_.HN = qp.HN;
+    Eigen::Map<VecX>{&rhs_r_[N * kNz]} = -qp.qN;
+    Eigen::Map<VecX>{&rhs_b_[0]} = qp.x0;
+    const bool factored = riccati_.Factorize(sys_, /*same_dynamics=*/false);
+    for (int k = 0; k < N; ++k) sys_.L[k] = -qp.B[k];  // as Solve set it, for the interior point
+    if (!factored) return false;
+    riccati_.Solve(rhs_r_.data(), rhs_b_.data(), sol_z_.data(), sol_y_.data());
+    // A state bound or a general inequality crossed ends the trials; input bounds update the
+    // set; the fixed bounds' multipliers are read off their stationarity rows.
+    lam.Resize(N);
+    bool changed = false;
+    for (int k = 0; k < N; ++k) {
+      const VecZ z = Eigen::Map<const VecZ>(&sol_z_[k * kNz]);
+      if (!z.allFinite()) return false;
+      for (int i = 0; i < kNz; ++i) {
+        if (i >= NX && fixed_[k * NW + (i - NX)] != 0) continue;
+        const bool below = qp.lb[k][i] > -kNoBound && z[i] < qp.lb[k][i];
+        const bool above = qp.ub[k][i] < kNoBound && z[i] > qp.ub[k][i];
+        if (!below && !above) continue;
+        if (i < NX) return false;  // a state bound
+        fixed_[k * NW + (i - NX)] = below ? -1 : 1;
+        changed = true;
+      }
+      const VecG g = qp.D[k].lazyProduct(z);
+      for (int a = 0; a < NG; ++a)
+        if (qp.d[k][a] < kNoBound && g[a] > qp.d[k][a]) return false;
+      const VecX y1 = Eigen::Map<const VecX>(&sol_y_[(k + 1) * NX]);
+      for (int j = 0; j < NW; ++j) {
+        signed char& f = fixed_[k * NW + j];
+        if (f == 0) continue;
+        // Stationarity row NX + j of the full QP: (H z + q)_j - (B' y_{k+1})_j = l_lb - l_ub.
+        const double row = qp.H[k].row(NX + j).dot(z) + qp.q[k][NX + j] - qp.B[k].col(j).dot(y1);
+        const double l = f < 0 ? row : -row;
+        if (!std::isfinite(l)) return false;
+        if (l < 0.0) {
+          f = 0;
+          changed = true;
+          continue;
+        }
+        (f < 0 ? lam.lb[k][NX + j] : lam.ub[k][NX + j]) = l;
+      }
+    }
+    const VecX xN = Eigen::Map<const VecX>(&sol_z_[N * kNz]);
+    if (!xN.allFinite()) return false;
+    for (int i = 0; i < NX; ++i)
+      if ((qp.lbN[i] > -kNoBound && xN[i] < qp.lbN[i]) || (qp.ubN[i] < kNoBound && xN[i] > qp.ubN[i]))
+        return false;
+    if (!changed) break;
+  }
+  for (int k = 0; k < N; ++k) s->z[k] = Eigen::Map<const VecZ>(&sol_z_[k * kNz]);
+  s->xN = Eigen::Map<const VecX>(&sol_z_[N * kNz]);
+  for (int k = 0; k <= N; ++k) s->y[k] = Eigen::Map<const VecX>(&sol_y_[k * NX]);
+  s->iterations = 0;
+  s->mu = 0;
+  s->active_set = true;
+  s->status = Status::kConverged;
+  return true;
+}
+
+template <int NX, int NW, int NG>
 typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& qp, const Multipliers* warm,
                                                                       const Options& o, Solution* s) {
   const int N = qp.N;
@@ -233,10 +353,12 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
   s->y.assign(N + 1, VecX::Zero());
   s->iterations = 0;
   s->mu = 0;
-
-  // Initial slacks and multipliers (z = 0: t = b).
+  s->active_set = false;
   const bool is_warm = warm != nullptr && static_cast<int>(warm->lb.size()) == N &&
                        static_cast<int>(warm->ub.size()) == N && static_cast<int>(warm->g.size()) == N;
+  if (is_warm && o.warm_active_set && SolvePredictedActiveSet(qp, *warm, o, s)) return Status::kConverged;
+
+  // Initial slacks and multipliers (z = 0: t = b).
   const double t_min = is_warm ? o.warm_min_slack : 1.0;
   const auto init = [&](double b, bool present, double l_warm, double* t, double* l, double* mask) {
     *mask = present ? 1.0 : 0.0;

@@ -97,6 +97,11 @@ class StageQpIpm {
     // 1e-4 / 1e-6: 3.01, 1e-5 / 1e-7: 2.37, 1e-7 / 1e-9: 2.19 but a slower worst case.
     double warm_min_slack = 1e-5;
     double warm_min_complementarity = 1e-7;
+    // Warm solves first try the active set the warm start predicts ("Predicted active set"
+    // in Solve): one Riccati factorisation and back-solve instead of the interior point
+    // wherever the prediction holds.
+    bool warm_active_set = true;
+    int active_set_max_trials = 3;  // Riccati solves before the interior point takes over
   };
 
   enum class Status { kConverged, kIterationLimit, kFactorizationFailed, kNonFinite };
@@ -107,12 +112,26 @@ class StageQpIpm {
     std::vector<VecX> y;  // N + 1 row blocks
     Multipliers lam;
     Status status = Status::kNonFinite;
-    int iterations = 0;
-    double mu = 0;  // final complementarity t' l / m
+    int iterations = 0;       // interior-point iterations (0 when solved on the predicted active set)
+    double mu = 0;            // final complementarity t' l / m
+    bool active_set = false;  // solved exactly on the warm start's predicted active set
   };
 
   // Solves from z = 0, y = 0 with the given multipliers (warm != nullptr) or cold.
   // Never throws.
+  //
+  // Predicted active set (warm, Options::warm_active_set): bound i is predicted active when
+  // its warm multiplier exceeds its distance from the bound at z = 0 (l_i > t_i, the usual
+  // interior-point indicator; an iterate that a previous step put on the bound has t_i = 0).
+  // If only bounds on stage inputs w_k are predicted (no state bound, no general
+  // inequality), those components are fixed at their bounds and the equality-constrained
+  // QP in the rest is solved by one Riccati factorisation and back-solve (a fixed w_kj:
+  // its row and column of H_k replaced by e_j, its column of L_k moved to the right-hand
+  // side). If that point satisfies every other inequality and each fixed bound's
+  // multiplier, read off its stationarity row, is >= 0, it meets the KKT conditions with
+  // exact complementarity: the QP's (unique, the reduced Hessian being positive definite)
+  // solution, returned with iterations = 0 and active_set = true. Otherwise the interior
+  // point runs from the same warm start (the trial costs one factorisation).
   Status Solve(const Qp& qp, const Multipliers* warm, const Options& options, Solution* out);
 
  private:
@@ -128,6 +147,9 @@ class StageQpIpm {
     Ineq dN;
   };
   void Residuals(const Qp& qp, const Solution& s);
+  // The predicted active set's solve (see Solve); true if it is the QP's solution, written
+  // to *s. Leaves sys_'s dynamics blocks as Solve set them.
+  bool SolvePredictedActiveSet(const Qp& qp, const Multipliers& warm, const Options& o, Solution* s);
   // Assemble and factorise the condensed system at the current iterate; false on failure.
   // same_dynamics: not the first factorisation of this Solve (A, B are unchanged, so the
   // Riccati recursion reuses its dynamics blocks).
@@ -153,6 +175,7 @@ class StageQpIpm {
     int col[kNz];
   };
   std::vector<DCols> d_cols_;
+  std::vector<signed char> fixed_;  // per stage input: 0 free, -1 at its lower, +1 at its upper bound
   // Residuals at the current iterate.
   std::vector<VecZ> rd_, ri_l_, ri_u_;
   VecX rdN_, ri_lN_, ri_uN_;

@@ -56,18 +56,33 @@ teleop::NmpcKkt ParseKkt(const std::string& s) {
   throw InputError(kCmdLine, "--kkt", "'" + s + "' is not one of " + ChoiceList(kKktSolverNames));
 }
 
-std::vector<teleop::NmpcSolver> ParseSolvers(const std::string& list) {
-  std::vector<teleop::NmpcSolver> out;
+// A solver as replayed: the NMPC solvers, and the bench-only variant rti-ipm (the RTI with
+// every QP solved by the interior point, no predicted active set) for side-by-side figures.
+struct SolverVariant {
+  std::string name;
+  teleop::NmpcSolver solver = teleop::NmpcSolver::kIpopt;
+  bool rti_active_set = true;
+};
+
+std::vector<SolverVariant> ParseSolvers(const std::string& list) {
+  std::vector<SolverVariant> out;
   std::size_t pos = 0;
   while (pos <= list.size()) {
     const std::size_t comma = std::min(list.find(',', pos), list.size());
     const std::string name = list.substr(pos, comma - pos);
-    const auto k = ParseChoice(kNmpcSolverNames, name);
-    if (!k)
-      throw InputError(kCmdLine, "--solver", "'" + name + "' is not one of " + ChoiceList(kNmpcSolverNames));
-    if (std::find(out.begin(), out.end(), *k) != out.end())
-      throw InputError(kCmdLine, "--solver", "'" + name + "' given twice");
-    out.push_back(*k);
+    SolverVariant v{name};
+    if (name == "rti-ipm") {
+      v.solver = teleop::NmpcSolver::kRti;
+      v.rti_active_set = false;
+    } else if (const auto k = ParseChoice(kNmpcSolverNames, name)) {
+      v.solver = *k;
+    } else {
+      throw InputError(kCmdLine, "--solver",
+                       "'" + name + "' is not one of " + ChoiceList(kNmpcSolverNames) + ", rti-ipm");
+    }
+    for (const SolverVariant& o : out)
+      if (o.name == name) throw InputError(kCmdLine, "--solver", "'" + name + "' given twice");
+    out.push_back(v);
     pos = comma + 1;
   }
   return out;
@@ -79,13 +94,15 @@ struct Replay {
   std::vector<std::array<double, 2>> u0;  // first repeat's (steer rate, accel) per problem
 };
 
-Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop::NmpcSolver solver,
+Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const SolverVariant& variant,
                       const std::vector<teleop::NmpcProblem>& problems, std::ofstream* per_solve) {
-  cfg.solver = solver;
-  const char* solver_name = ChoiceName(kNmpcSolverNames, solver);
+  cfg.solver = variant.solver;
+  cfg.rti_active_set = variant.rti_active_set;
+  const teleop::NmpcSolver solver = variant.solver;
+  const std::string& solver_name = variant.name;
   teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
-  long qp_iterations = 0;
+  long qp_iterations = 0, qp_active_set = 0;
   double eval_ms = 0, kkt_ms = 0;
   teleop::KktSolverStats kkt;
   bool riccati = false;
@@ -103,6 +120,7 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop:
                                      {"status", teleop::ToString(r.status)},
                                      {"iterations", r.iterations},
                                      {"qp_iterations", r.qp_iterations},
+                                     {"qp_active_set", r.qp_active_set},
                                      {"cpu_ms", r.cpu_ms},
                                      {"speed_mps", p.x0[vehicle::kSpeed]}}
                           .dump()
@@ -111,6 +129,7 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop:
       ++st.solves;
       st.total_iterations += r.iterations;
       qp_iterations += r.qp_iterations;
+      qp_active_set += r.qp_active_set;
       ++st.status_counts[static_cast<int>(r.status)];
       st.solve_ms.push_back(r.wall_ms);
       cpu.solve_ms.push_back(r.cpu_ms);
@@ -157,6 +176,7 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop:
               {"mean_iterations", st.MeanIterations()},
               {"max_iterations", max_it},
               {"mean_qp_iterations", static_cast<double>(qp_iterations) / st.solves},
+              {"qp_active_set_solves", qp_active_set},
               {"failures", st.failures},
               {"status", status},
               {"mean_eval_ms", eval_ms / st.solves},
@@ -167,7 +187,7 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, teleop:
 void RunBenchNmpc(const BenchNmpcOptions& o) {
   if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
   if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
-  const std::vector<teleop::NmpcSolver> solvers = ParseSolvers(o.solver);
+  const std::vector<SolverVariant> solvers = ParseSolvers(o.solver);
   const std::vector<teleop::NmpcProblem> problems = teleop::ReadNmpcProblems(o.problems);
   if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
   teleop::NmpcConfig cfg;
@@ -181,8 +201,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
     if (!per_solve) throw InputError(o.per_solve, "", "cannot write --per-solve file");
   }
   std::vector<Replay> replays;
-  for (const teleop::NmpcSolver s : solvers)
-    replays.push_back(ReplayProblems(o, cfg, s, problems, &per_solve));
+  for (const SolverVariant& s : solvers) replays.push_back(ReplayProblems(o, cfg, s, problems, &per_solve));
   nlohmann::json out;
   if (replays.size() == 1) {
     out = replays[0].json;  // one solver: its figures at the top level, as before --solver
@@ -244,8 +263,10 @@ void AddBenchCommand(CLI::App& app) {
                    "KKT solver inside Ipopt: riccati (default; stage-wise, needs Ipopt 3.11.9) "
                    "or mumps (Ipopt's own sparse path)");
   nmpc->add_option("--solver", o->solver,
-                   "NMPC solver(s), comma-separated: ipopt (default), rti, or ipopt,rti to replay the same "
-                   "problems through both and print both distributions and their ratio");
+                   "NMPC solver(s), comma-separated: ipopt (default), rti, rti-ipm (rti with every QP by "
+                   "its interior point, no predicted active set); several, e.g. ipopt,rti,rti-ipm, replay "
+                   "the same problems through each and print every distribution and the first's ratio to "
+                   "each other");
   nmpc->add_option("--deadline-ms", o->deadline_ms, "wall-clock stop per solve [ms], 0 = none (default)");
   nmpc->add_option("--repeat", o->repeat, "replay the whole file this many times (default 1)");
   nmpc->add_option("--ipopt-option", o->ipopt_options,
