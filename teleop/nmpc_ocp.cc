@@ -96,7 +96,8 @@ void NmpcOcp::IntervalValue(const double* z, double* out) const {
 // Fixed-size derivative vectors: no heap (2 us per RK4 step in the Ipopt note's probe), 9
 // directions (the positions' columns are exact: d x_{k+1} / d x_k = 1, d (other) / d x_k =
 // 0, as forward AutoDiff over all 11 directions computed them).
-void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac) const {
+void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac, double* util, double* ellipse_jac,
+                               double* component_jac) const {
   AdInterval x[kNx], xn[kNx], u[kNu];
   for (int j = 0; j < kNx; ++j) {
     x[j].value() = z[j] * L::kScale[j];
@@ -108,15 +109,42 @@ void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac) const 
     u[j].derivatives().setZero();
     u[j].derivatives()[AdDir(kNx + j)] = 1.0;
   }
+  const auto f = [&](const AdInterval* xs, AdInterval* xdot) {
+    vehicle::SingleTrack9Derivative<AdInterval>(p_, prob_.mu_cons, xs, u, xdot);
+  };
+  AdInterval k1[kNx];
+  const AdInterval* k1_given = nullptr;
+  if (util != nullptr) {
+    // The first slope's tyre terms at z_k give the friction utilisation and its derivatives
+    // (its dependencies beta, r, delta, V, a are unscaled NLP variables: direction = z).
+    const vehicle::SingleTrackTyreTerms<AdInterval> t = vehicle::SingleTrackTyres<AdInterval>(
+        p_, prob_.mu_cons, x[kBeta], x[kYawRate], x[kDelta], x[kSpeed], u[kAccel]);
+    vehicle::SingleTrack9DerivativeGivenTyres<AdInterval>(p_, x, u, t, k1);
+    k1_given = k1;
+    const double nf = 1.0 / (p_.mF() * p_.g), nr = 1.0 / (p_.mR() * p_.g);
+    const AdInterval comp[4] = {AdInterval(t.zeta_F * p_.C_alpha_f * t.alpha_F * nf), AdInterval(t.Fx_F * nf),
+                                AdInterval(t.zeta_R * p_.C_alpha_r * t.alpha_R * nr),
+                                AdInterval(t.Fx_R * nr)};
+    for (int a = 0; a < L::kAxles; ++a) {
+      const AdInterval v = comp[2 * a] * comp[2 * a] + comp[2 * a + 1] * comp[2 * a + 1];
+      util[a] = v.value();
+      for (int d = 0; d < 5; ++d) ellipse_jac[a * 5 + d] = v.derivatives()[AdDir(kEllipseDeps[d])];
+    }
+    if (component_jac != nullptr)
+      for (int q = 0; q < 4; ++q)
+        for (int d = 0; d < 5; ++d) component_jac[q * 5 + d] = comp[q].derivatives()[AdDir(kEllipseDeps[d])];
+  }
   for (int s = 0; s < c_.rk4_substeps; ++s) {
-    vehicle::SingleTrack9Rk4Step<AdInterval>(p_, prob_.mu_cons, x, u, h_, xn);
+    vehicle::single_track_detail::Rk4<kNx>(f, x, h_, xn, s == 0 ? k1_given : nullptr);
     std::copy(xn, xn + kNx, x);
   }
   for (int j = 0; j < kNx; ++j) {
-    out[j] = x[j].value() / L::kScale[j];
-    for (int c = 0; c < kNz; ++c)
-      jac[j * kNz + c] =
-          c == kPosX || c == kPosY ? (c == j ? 1.0 : 0.0) : x[j].derivatives()[AdDir(c)] / L::kScale[j];
+    const double scale = L::kScale[j];  // 1 or 1000; x / 1 skipped (exact either way)
+    out[j] = scale == 1.0 ? x[j].value() : x[j].value() / scale;
+    for (int c = 0; c < kNz; ++c) {
+      const double v = c == kPosX || c == kPosY ? (c == j ? 1.0 : 0.0) : x[j].derivatives()[AdDir(c)];
+      jac[j * kNz + c] = scale == 1.0 ? v : v / scale;
+    }
   }
 }
 

@@ -55,8 +55,11 @@ class NmpcOcp {
 
   // ---- dynamics: one interval x_{k+1} = F(x_k, u_k) in scaled variables, z = z_k ----
   void IntervalValue(const double* z, double* x_next) const;
-  // Value and dense nx x nz Jacobian (row-major) by forward AutoDiff.
-  void IntervalJacobian(const double* z, double* x_next, double* jac) const;
+  // Value and dense nx x nz Jacobian (row-major) by forward AutoDiff. If util is not null,
+  // also EllipseJacobian's outputs (util, ellipse_jac, component_jac), read off the tyre
+  // terms of the first RK4 slope at z_k (the same values; one tyre evaluation fewer).
+  void IntervalJacobian(const double* z, double* x_next, double* jac, double* util = nullptr,
+                        double* ellipse_jac = nullptr, double* component_jac = nullptr) const;
 
   // Squared friction utilisation of both axles of node k (without the slack) and its
   // gradient over kEllipseDeps (row-major 2 x 5; by 5-direction AutoDiff), z = z_k; if

@@ -54,8 +54,8 @@ void NmpcRtiSolver::BuildQp(const double* w, const double* ellipse_multipliers, 
   const auto bound = [&](double b, double v, double none) { return std::abs(b) >= 1e19 ? none : b - v; };
   const double mu2 = ocp_->problem().mu_cons * ocp_->problem().mu_cons;
   for (int k = 0; k < N; ++k) {
-    double next[kNx], jac[kNx * kNz];
-    ocp_->IntervalJacobian(&w[ly.Z(k, 0)], next, jac);
+    double next[kNx], jac[kNx * kNz], util[L::kAxles], ej[L::kAxles * 5], vj[4 * 5];
+    ocp_->IntervalJacobian(&w[ly.Z(k, 0)], next, jac, util, ej, vj);
     Ipm::MatX& A = qp->A[k];
     auto& B = qp->B[k];
     B.setZero();
@@ -75,8 +75,6 @@ void NmpcRtiSolver::BuildQp(const double* w, const double* ellipse_multipliers, 
       qp->lb[k][s] = bound(xl[idx], w[idx], -Ipm::kNoBound);
       qp->ub[k][s] = bound(xu[idx], w[idx], Ipm::kNoBound);
     }
-    double util[L::kAxles], ej[L::kAxles * 5], vj[4 * 5];
-    ocp_->EllipseJacobian(&w[ly.Z(k, 0)], util, ej, vj);
     // Generalised Gauss-Newton curvature of the ellipse rows, 2 lambda_A J_v' J_v (PSD,
     // lambda_A >= 0 from the last QP): without it, full Gauss-Newton steps cycle or diverge
     // where the ellipse binds (as Ipopt did with pure Gauss-Newton, docs/nmpc.md).

@@ -229,11 +229,15 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
   // with the set fixed; then fix every free input bound the solution crosses and free every
   // fixed one whose multiplier is negative; stop when nothing changes (the QP's solution).
   Multipliers& lam = s->lam;
+  applied_.assign(fixed_.size(), 2);  // the set sys_ and the right-hand sides hold (2: none yet)
   for (int trial = 0;; ++trial) {
     if (trial >= o.active_set_max_trials) return false;
     // The equality-constrained QP with the set fixed: r = -q, b = (x0, c), a fixed w_kj = v
-    // moved to the right-hand side (r -= H_k e_j v, b_{k+1} += B_k e_j v).
+    // moved to the right-hand side (r -= H_k e_j v, b_{k+1} += B_k e_j v). Only the stages
+    // whose set changed since the last trial are rebuilt.
     for (int k = 0; k < N; ++k) {
+      if (std::equal(&fixed_[k * NW], &fixed_[k * NW] + NW, &applied_[k * NW])) continue;
+      std::copy(&fixed_[k * NW], &fixed_[k * NW] + NW, &applied_[k * NW]);
       MatZ& H = sys_.H[k];
       H = qp.H[k];
       VecZ r = -qp.q[k];
@@ -261,9 +265,7 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
     sys_.HN = qp.HN;
     Eigen::Map<VecX>{&rhs_r_[N * kNz]} = -qp.qN;
     Eigen::Map<VecX>{&rhs_b_[0]} = qp.x0;
-    const bool factored = riccati_.Factorize(sys_, /*same_dynamics=*/false);
-    for (int k = 0; k < N; ++k) sys_.L[k] = -qp.B[k];  // as Solve set it, for the interior point
-    if (!factored) return false;
+    if (!riccati_.Factorize(sys_, /*same_dynamics=*/false)) return false;
     riccati_.Solve(rhs_r_.data(), rhs_b_.data(), sol_z_.data(), sol_y_.data());
     // A state bound or a general inequality crossed ends the trials; input bounds update the
     // set; the fixed bounds' multipliers are read off their stationarity rows.
@@ -322,6 +324,21 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
                                                                       const Options& o, Solution* s) {
   const int N = qp.N;
   if (static_cast<int>(sys_.H.size()) != N) sys_.Resize(N);
+  rhs_r_.resize(Riccati::NumZ(N));  // fully written before every back-solve
+  sol_z_.resize(Riccati::NumZ(N));
+  rhs_b_.resize(Riccati::NumY(N));
+  sol_y_.resize(Riccati::NumY(N));
+  for (int k = 0; k < N; ++k) sys_.G[k] = -qp.A[k];  // the same through every factorisation
+  s->z.resize(N);
+  s->y.resize(N + 1);
+  s->iterations = 0;
+  s->mu = 0;
+  s->active_set = false;
+  const bool is_warm = warm != nullptr && static_cast<int>(warm->lb.size()) == N &&
+                       static_cast<int>(warm->ub.size()) == N && static_cast<int>(warm->g.size()) == N;
+  if (is_warm && o.warm_active_set && SolvePredictedActiveSet(qp, *warm, o, s)) return Status::kConverged;
+
+  // The interior point, from z = 0, y = 0.
   in_.resize(N);
   inv_.resize(N);
   rc_.resize(N);
@@ -330,18 +347,13 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
   ri_u_.resize(N);
   ri_g_.resize(N);
   re_.resize(N + 1);
-  rhs_r_.assign(Riccati::NumZ(N), 0.0);
-  sol_z_.assign(Riccati::NumZ(N), 0.0);
-  rhs_b_.assign(Riccati::NumY(N), 0.0);
-  sol_y_.assign(Riccati::NumY(N), 0.0);
   for (Step* st : {&aff_, &cor_}) {
     st->dz.resize(N);
     st->dy.resize(N + 1);
     st->d.resize(N);
   }
   d_cols_.resize(N);
-  for (int k = 0; k < N; ++k) {  // the dynamics rows stay the same through the iterations
-    sys_.G[k] = -qp.A[k];
+  for (int k = 0; k < N; ++k) {
     sys_.L[k] = -qp.B[k];
     DCols& dc = d_cols_[k];
     dc.n = 0;
@@ -351,12 +363,6 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
   s->z.assign(N, VecZ::Zero());
   s->xN.setZero();
   s->y.assign(N + 1, VecX::Zero());
-  s->iterations = 0;
-  s->mu = 0;
-  s->active_set = false;
-  const bool is_warm = warm != nullptr && static_cast<int>(warm->lb.size()) == N &&
-                       static_cast<int>(warm->ub.size()) == N && static_cast<int>(warm->g.size()) == N;
-  if (is_warm && o.warm_active_set && SolvePredictedActiveSet(qp, *warm, o, s)) return Status::kConverged;
 
   // Initial slacks and multipliers (z = 0: t = b).
   const double t_min = is_warm ? o.warm_min_slack : 1.0;

@@ -148,7 +148,7 @@ class StageQpIpm {
   };
   void Residuals(const Qp& qp, const Solution& s);
   // The predicted active set's solve (see Solve); true if it is the QP's solution, written
-  // to *s. Leaves sys_'s dynamics blocks as Solve set them.
+  // to *s. Changes sys_'s H and L blocks (the interior point sets them again).
   bool SolvePredictedActiveSet(const Qp& qp, const Multipliers& warm, const Options& o, Solution* s);
   // Assemble and factorise the condensed system at the current iterate; false on failure.
   // same_dynamics: not the first factorisation of this Solve (A, B are unchanged, so the
@@ -175,7 +175,8 @@ class StageQpIpm {
     int col[kNz];
   };
   std::vector<DCols> d_cols_;
-  std::vector<signed char> fixed_;  // per stage input: 0 free, -1 at its lower, +1 at its upper bound
+  std::vector<signed char> fixed_;    // per stage input: 0 free, -1 at its lower, +1 at its upper bound
+  std::vector<signed char> applied_;  // the fixed_ that sys_ holds
   // Residuals at the current iterate.
   std::vector<VecZ> rd_, ri_l_, ri_u_;
   VecX rdN_, ri_lN_, ri_uN_;

@@ -205,11 +205,15 @@ void SingleTrack7Derivative(const SingleTrackParams& p, double mu_cons, const T*
 namespace single_track_detail {
 
 // One classical RK4 step x_next = x + h/6 (k1 + 2 k2 + 2 k3 + k4) of xdot = f(x) (inputs held),
-// n states; x and x_next may not alias.
+// n states; x and x_next may not alias. k1_given: f(x), if the caller has it already.
 template <int n, class T, class F>
-void Rk4(const F& f, const T* x, double h, T* x_next) {
+void Rk4(const F& f, const T* x, double h, T* x_next, const T* k1_given = nullptr) {
   T k1[n], k2[n], k3[n], k4[n], xs[n];
-  f(x, k1);
+  if (k1_given != nullptr) {
+    for (int i = 0; i < n; ++i) k1[i] = k1_given[i];
+  } else {
+    f(x, k1);
+  }
   for (int i = 0; i < n; ++i) xs[i] = x[i] + (0.5 * h) * k1[i];
   f(xs, k2);
   for (int i = 0; i < n; ++i) xs[i] = x[i] + (0.5 * h) * k2[i];
