@@ -116,9 +116,16 @@ bool StageRiccati<NX, NW>::DynamicsBlocks(const System& s) {
   pattern_.resize(N);
   if (!c0_.Compute(s.C0)) return false;
   for (int k = N - 1; k >= 0; --k) {
-    if (!f_[k].Compute(s.F[k])) return false;
-    A_[k] = -f_[k].Solve(s.G[k]);
-    B_[k] = -f_[k].Solve(s.L[k]);
+    if (s.F[k] == MatX::Identity()) {  // the RTI's QP (F = I): A = -G, B = -L, nothing to invert
+      f_[k].diagonal = true;
+      f_[k].inv_diag.setOnes();
+      A_[k] = -s.G[k];
+      B_[k] = -s.L[k];
+    } else {
+      if (!f_[k].Compute(s.F[k])) return false;
+      A_[k] = -f_[k].Solve(s.G[k]);
+      B_[k] = -f_[k].Solve(s.L[k]);
+    }
     pattern_[k].From(A_[k], B_[k]);
   }
   dynamics_ready_ = true;

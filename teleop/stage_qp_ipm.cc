@@ -229,6 +229,7 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
   // with the set fixed; then fix every free input bound the solution crosses and free every
   // fixed one whose multiplier is negative; stop when nothing changes (the QP's solution).
   Multipliers& lam = s->lam;
+  lam.Resize(N);  // the fixed bounds' entries are written per trial, zeroed when freed
   applied_.assign(fixed_.size(), 2);  // the set sys_ and the right-hand sides hold (2: none yet)
   for (int trial = 0;; ++trial) {
     if (trial >= o.active_set_max_trials) return false;
@@ -269,7 +270,6 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
     riccati_.Solve(rhs_r_.data(), rhs_b_.data(), sol_z_.data(), sol_y_.data());
     // A state bound or a general inequality crossed ends the trials; input bounds update the
     // set; the fixed bounds' multipliers are read off their stationarity rows.
-    lam.Resize(N);
     bool changed = false;
     for (int k = 0; k < N; ++k) {
       const VecZ z = Eigen::Map<const VecZ>(&sol_z_[k * kNz]);
@@ -295,6 +295,7 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
         const double l = f < 0 ? row : -row;
         if (!std::isfinite(l)) return false;
         if (l < 0.0) {
+          (f < 0 ? lam.lb[k][NX + j] : lam.ub[k][NX + j]) = 0.0;
           f = 0;
           changed = true;
           continue;
