@@ -47,6 +47,10 @@ void NmpcRtiSolver::BuildQp(const double* w, const double* ellipse_multipliers, 
   const NmpcLayout& ly = ocp_->layout();
   const NmpcConfig& c = ocp_->config();
   const int N = ly.N;
+  // Resize zeroes H, B and D; below only their structural entries are written (the same
+  // set at every call: three diagonal entries and the ellipse's 5 x 5 dependency block of
+  // H, B's two input columns, D's dependency and slack columns), so the rest stays zero
+  // without clearing the blocks at every update.
   if (qp->N != N) qp->Resize(N);
   std::vector<double>&xl = xl_, &xu = xu_, &grad = grad_;
   ocp_->Bounds(xl.data(), xu.data(), gl_.data(), gu_.data());
@@ -58,14 +62,14 @@ void NmpcRtiSolver::BuildQp(const double* w, const double* ellipse_multipliers, 
     ocp_->IntervalJacobian(&w[ly.Z(k, 0)], next, jac, util, ej, vj);
     Ipm::MatX& A = qp->A[k];
     auto& B = qp->B[k];
-    B.setZero();
     for (int i = 0; i < kNx; ++i) {
       for (int j = 0; j < kNx; ++j) A(i, j) = jac[i * kNz + j];
       for (int j = 0; j < kNu; ++j) B(i, j) = jac[i * kNz + kNx + j];
       qp->c[k][i] = next[i] - w[ly.X(k + 1, i)];
     }
     Ipm::MatZ& H = qp->H[k];
-    H.setZero();
+    for (const int i : NmpcOcp::kEllipseDeps)
+      for (const int j : NmpcOcp::kEllipseDeps) H(i, j) = 0.0;
     H(L::kZSteerRate, L::kZSteerRate) = 2.0 * c.r_steer_rate;
     H(L::kZAccel, L::kZAccel) = 2.0 * c.r_accel;
     H(kSpeed, kSpeed) = 2.0 * c.q_speed;
@@ -89,7 +93,6 @@ void NmpcRtiSolver::BuildQp(const double* w, const double* ellipse_multipliers, 
                   2.0 * lam * vj[q * 5 + i] * vj[q * 5 + j];
       }
     Ipm::MatG& D = qp->D[k];
-    D.setZero();
     for (int a = 0; a < L::kAxles; ++a) {
       for (int d = 0; d < 5; ++d) D(a, NmpcOcp::kEllipseDeps[d]) = ej[a * 5 + d];
       D(a, kNx + kNu + a) = -1.0;

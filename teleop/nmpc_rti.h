@@ -69,6 +69,7 @@ class NmpcRtiSolver {
 
   // The QP at w (for tests): stage-major, as described above; ellipse_multipliers (the
   // NLP's constraint multipliers, m of them; null = none) give the ellipse curvature.
+  // *qp: fresh (N = 0), or as a previous BuildQp of this solver's layout left it.
   void BuildQp(const double* w, const double* ellipse_multipliers, Ipm::Qp* qp) const;
   // The QP's solution as an NLP step (layout of w) and its multipliers into `point`.
   void ScatterStep(const Ipm::Solution& sol, double* step) const;
