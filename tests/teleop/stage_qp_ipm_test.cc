@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "tests/teleop/dense_qp.h"
 
@@ -161,8 +162,10 @@ TEST(StageQpIpm, WarmStartFromTheSolutionsMultipliersTakesFewerIterations) {
   const Ipm::Qp qp = RandomQp(6, rng);
   Ipm ipm;
   Ipm::Solution cold, warm;
-  ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &cold), Ipm::Status::kConverged);
-  ASSERT_EQ(ipm.Solve(qp, &cold.lam, Tight(), &warm), Ipm::Status::kConverged);
+  Ipm::Options o = Tight();
+  o.warm_active_set = false;  // the interior point's own warm start
+  ASSERT_EQ(ipm.Solve(qp, nullptr, o, &cold), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, &cold.lam, o, &warm), Ipm::Status::kConverged);
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_LE((Stack(warm) - Stack(cold)).cwiseAbs().maxCoeff(), 1e-6);
 }
@@ -184,6 +187,138 @@ TEST(StageQpIpm, WithoutInequalitiesOneNewtonStepSolves) {
   EXPECT_EQ(sol.iterations, 1);
   const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(Dense(qp), {});
   EXPECT_LE((Stack(sol) - ref.d).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// RandomQp with only the input boxes and the slacks' bounds able to bind: the general rows
+// and the state bounds moved out of reach (the NMPC's usual QP: friction ellipse and speed
+// bounds inactive, a steer-rate or acceleration bound hit in places).
+Ipm::Qp InputBoundQp(int N, std::mt19937& rng) {
+  Ipm::Qp qp = RandomQp(N, rng);
+  for (int k = 0; k < N; ++k) {
+    qp.d[k].setConstant(50.0);
+    qp.ub[k][0] = Ipm::kNoBound;
+  }
+  qp.ubN[0] = Ipm::kNoBound;
+  return qp;
+}
+
+// The same QP in the step from the point p (z = p + d, a QP in d), as the NMPC's SQP builds
+// each QP around its current iterate: the predicted active set reads distances to the
+// bounds at d = 0, i.e. at p.
+Ipm::Qp Recentre(const Ipm::Qp& qp, const Ipm::Solution& p) {
+  Ipm::Qp r = qp;
+  for (int k = 0; k < qp.N; ++k) {
+    const Ipm::VecZ& z = p.z[k];
+    r.q[k] += qp.H[k] * z;
+    for (int i = 0; i < kZ; ++i) {
+      if (qp.lb[k][i] > -Ipm::kNoBound) r.lb[k][i] -= z[i];
+      if (qp.ub[k][i] < Ipm::kNoBound) r.ub[k][i] -= z[i];
+    }
+    for (int a = 0; a < 2; ++a)
+      if (qp.d[k][a] < Ipm::kNoBound) r.d[k][a] -= qp.D[k].row(a).dot(z);
+    const Ipm::VecX xn = k + 1 < qp.N ? Ipm::VecX(p.z[k + 1].head<kX>()) : p.xN;
+    r.c[k] += qp.A[k] * z.head<kX>() + qp.B[k] * z.tail<kW>() - xn;
+  }
+  r.x0 -= p.z[0].head<kX>();
+  r.qN += qp.HN * p.xN;
+  for (int i = 0; i < kX; ++i) {
+    if (qp.lbN[i] > -Ipm::kNoBound) r.lbN[i] -= p.xN[i];
+    if (qp.ubN[i] < Ipm::kNoBound) r.ubN[i] -= p.xN[i];
+  }
+  return r;
+}
+
+// Checks z against the dense QP: its active rows solved densely as equalities give a
+// feasible point with non-negative multipliers equal to z (so z is the optimum).
+void ExpectDenseOptimum(const Ipm::Qp& qp, const Eigen::VectorXd& z, double tol, const std::string& what) {
+  const testing_qp::DenseQp dense = Dense(qp);
+  const std::vector<int> act = testing_qp::ActiveRows(dense, z, 1e-6);
+  const testing_qp::DenseSolution ref = testing_qp::SolveOnActiveSet(dense, act);
+  EXPECT_LE(ref.max_violation, 1e-9) << what;
+  EXPECT_GE(ref.min_multiplier, -1e-8) << what;
+  EXPECT_LE((z - ref.d).cwiseAbs().maxCoeff(), tol) << what;
+}
+
+// Warm from the interior point's multipliers, the predicted active set (the input bounds and
+// slacks the multipliers mark) is the solution's: one Riccati solve, no interior-point
+// iteration, and the point is the exact optimum (1e-9 of the dense active-set solve, where
+// the interior point at its tight tolerances is 1e-6 off; at least 4 input bounds active
+// besides the slacks). Seeds 1-5, N = 8.
+TEST(StageQpIpm, PredictedActiveSetFromWarmMultipliersIsTheExactSolution) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(seed);
+    const Ipm::Qp qp = InputBoundQp(8, rng);
+    Ipm ipm;
+    Ipm::Solution cold, warm;
+    ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &cold), Ipm::Status::kConverged) << "seed " << seed;
+    const Ipm::Qp step = Recentre(qp, cold);  // the next SQP step's QP: d = 0 is ~optimal
+    ASSERT_EQ(ipm.Solve(step, &cold.lam, Tight(), &warm), Ipm::Status::kConverged) << "seed " << seed;
+    EXPECT_TRUE(warm.active_set) << "seed " << seed;
+    EXPECT_EQ(warm.iterations, 0) << "seed " << seed;
+    ExpectDenseOptimum(step, Stack(warm), 1e-9, "seed " + std::to_string(seed));
+    EXPECT_LE(Stack(warm).cwiseAbs().maxCoeff(), 1e-6) << "seed " << seed;  // the interior point's 1e-6
+    int input_bounds = 0;
+    for (int k = 0; k < qp.N; ++k)
+      for (int j = 0; j < 2; ++j) input_bounds += (warm.lam.lb[k][kX + j] > 0) + (warm.lam.ub[k][kX + j] > 0);
+    EXPECT_GE(input_bounds, 4) << "seed " << seed;
+    // Its multipliers are the dense solve's: stationarity of the full QP holds with them.
+    for (int k = 0; k < qp.N; ++k)
+      for (int j = 0; j < 2; ++j) {
+        EXPECT_NEAR(warm.lam.lb[k][kX + j], cold.lam.lb[k][kX + j], 1e-5) << "seed " << seed << " k " << k;
+        EXPECT_NEAR(warm.lam.ub[k][kX + j], cold.lam.ub[k][kX + j], 1e-5) << "seed " << seed << " k " << k;
+      }
+  }
+}
+
+// A wrong prediction (the solution and multipliers of another QP, whose input gradients
+// differ by N(0, 0.5^2): the problem moved between two NMPC updates) is corrected by the
+// active-set trials or handed to the interior point; either way the result is the optimum
+// (1e-9 of the dense solve when the trials settle it, else 1e-6, the interior point's
+// accuracy). Measured over seeds 1-10 with 3 trials: 9 settled, 5 of them with a set other
+// than the predicted one; asserted at least 7 and 3 (so that the trials' corrections are
+// exercised) -- correctness is checked on every seed.
+TEST(StageQpIpm, WrongPredictionIsCorrectedOrLeftToTheInteriorPoint) {
+  int settled = 0, corrected = 0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    std::mt19937 rng(seed);
+    const Ipm::Qp qp = InputBoundQp(8, rng);
+    Ipm::Qp other = qp;
+    std::normal_distribution<double> n01;
+    for (int k = 0; k < qp.N; ++k)
+      for (int j = 0; j < 2; ++j) other.q[k][kX + j] += 0.5 * n01(rng);
+    Ipm ipm;
+    Ipm::Solution guess, sol;
+    ASSERT_EQ(ipm.Solve(other, nullptr, Tight(), &guess), Ipm::Status::kConverged) << "seed " << seed;
+    const Ipm::Qp step = Recentre(qp, guess);  // qp around the other QP's solution
+    ASSERT_EQ(ipm.Solve(step, &guess.lam, Tight(), &sol), Ipm::Status::kConverged) << "seed " << seed;
+    settled += sol.active_set;
+    // Did the prediction (guess's active input bounds) differ from the solution's?
+    bool differs = false;
+    for (int k = 0; k < qp.N; ++k)
+      for (int j = 0; j < 2; ++j) {
+        const int i = kX + j;
+        differs |= (guess.lam.lb[k][i] > -step.lb[k][i]) != (sol.lam.lb[k][i] > 1e-9);
+        differs |= (guess.lam.ub[k][i] > step.ub[k][i]) != (sol.lam.ub[k][i] > 1e-9);
+      }
+    corrected += sol.active_set && differs;
+    ExpectDenseOptimum(step, Stack(sol), sol.active_set ? 1e-9 : 1e-6, "seed " + std::to_string(seed));
+  }
+  EXPECT_GE(settled, 7);
+  EXPECT_GE(corrected, 3);
+}
+
+// Where a state bound or a general row binds, the prediction is not tried (only inputs are
+// fixed): the interior point solves, from the same warm start (RandomQp's active rows).
+TEST(StageQpIpm, ActiveStateBoundsOrGeneralRowsGoToTheInteriorPoint) {
+  std::mt19937 rng(3);
+  const Ipm::Qp qp = RandomQp(6, rng);
+  Ipm ipm;
+  Ipm::Solution cold, warm;
+  ASSERT_EQ(ipm.Solve(qp, nullptr, Tight(), &cold), Ipm::Status::kConverged);
+  ASSERT_EQ(ipm.Solve(qp, &cold.lam, Tight(), &warm), Ipm::Status::kConverged);
+  EXPECT_FALSE(warm.active_set);
+  EXPECT_GT(warm.iterations, 0);
+  ExpectDenseOptimum(qp, Stack(warm), 1e-6, "seed 3");
 }
 
 }  // namespace
