@@ -9,16 +9,21 @@
 
 namespace teleopsim::teleop {
 
-std::string ToJsonLine(const NmpcProblem& p) {
+std::string ToJsonLine(const NmpcProblem& p, bool reset_before) {
   nlohmann::json j;
   j["x0"] = p.x0;
   j["target"] = {p.target_V.x, p.target_V.y, p.target_V.yaw};
   j["v_ref"] = p.v_ref_mps;
   j["mu_cons"] = p.mu_cons;
+  if (reset_before) j["reset"] = true;
   return j.dump();
 }
 
 NmpcProblem NmpcProblemFromJsonLine(const std::string& line, const std::string& source, int line_number) {
+  return NmpcRecordFromJsonLine(line, source, line_number).problem;
+}
+
+NmpcRecord NmpcRecordFromJsonLine(const std::string& line, const std::string& source, int line_number) {
   const std::string where = "line " + std::to_string(line_number);
   nlohmann::json j;
   try {
@@ -55,20 +60,31 @@ NmpcProblem NmpcProblemFromJsonLine(const std::string& line, const std::string& 
   p.mu_cons = numbers("mu_cons", 1)[0];
   if (p.mu_cons <= 0 || p.mu_cons > 2) throw InputError(source, where + ": mu_cons", "must be in (0, 2]");
   if (p.v_ref_mps < 0) throw InputError(source, where + ": v_ref", "must be >= 0");
-  return p;
+  NmpcRecord r{p};
+  if (j.contains("reset")) {
+    if (!j["reset"].is_boolean()) throw InputError(source, where + ": reset", "must be true or false");
+    r.reset_before = j["reset"].get<bool>();
+  }
+  return r;
 }
 
-std::vector<NmpcProblem> ReadNmpcProblems(const std::string& path) {
+std::vector<NmpcRecord> ReadNmpcRecords(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open file");
-  std::vector<NmpcProblem> out;
+  std::vector<NmpcRecord> out;
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    out.push_back(NmpcProblemFromJsonLine(line, path, n));
+    out.push_back(NmpcRecordFromJsonLine(line, path, n));
   }
+  return out;
+}
+
+std::vector<NmpcProblem> ReadNmpcProblems(const std::string& path) {
+  std::vector<NmpcProblem> out;
+  for (const NmpcRecord& r : ReadNmpcRecords(path)) out.push_back(r.problem);
   return out;
 }
 

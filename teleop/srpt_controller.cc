@@ -153,6 +153,7 @@ vs::CarCommand SrptController::Update(SimTime now, const vs::CarState& s) {
     have_plan_ = false;
     consecutive_failures_ = 0;
     nmpc_.ResetWarmStart();
+    reset_since_record_ = true;
     const Pose2 t = ToVehicleFrame({s.x, s.y, s.yaw}, {pose_->x, pose_->y, pose_->yaw});
     const double d2 = std::max(t.x * t.x + t.y * t.y, 1.0);
     const double pp = std::clamp(std::atan(2.0 * params_.L() * t.y / d2), -steer_max_rad_, steer_max_rad_);
@@ -165,7 +166,10 @@ vs::CarCommand SrptController::Update(SimTime now, const vs::CarState& s) {
   }
 
   const NmpcProblem problem = MakeProblem(s, yaw_accel);
-  if (recorder_) *recorder_ << ToJsonLine(problem) << '\n';
+  if (recorder_) {
+    *recorder_ << ToJsonLine(problem, reset_since_record_) << '\n';
+    reset_since_record_ = false;
+  }
   last_result_ = nmpc_.Solve(problem);
   const NmpcResult& r = last_result_;
   ++stats_.solves;

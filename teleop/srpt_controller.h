@@ -123,6 +123,7 @@ class SrptController {
   int consecutive_failures_ = 0;
   bool stopping_ = false;
   std::unique_ptr<std::ofstream> recorder_;
+  bool reset_since_record_ = false;  // the next record is marked "reset" (its solve starts cold)
 };
 
 }  // namespace teleopsim::teleop

@@ -229,7 +229,7 @@ bool StageQpIpm<NX, NW, NG>::SolvePredictedActiveSet(const Qp& qp, const Multipl
   // with the set fixed; then fix every free input bound the solution crosses and free every
   // fixed one whose multiplier is negative; stop when nothing changes (the QP's solution).
   Multipliers& lam = s->lam;
-  lam.Resize(N);  // the fixed bounds' entries are written per trial, zeroed when freed
+  lam.Resize(N);                      // the fixed bounds' entries are written per trial, zeroed when freed
   applied_.assign(fixed_.size(), 2);  // the set sys_ and the right-hand sides hold (2: none yet)
   for (int trial = 0;; ++trial) {
     if (trial >= o.active_set_max_trials) return false;
@@ -530,7 +530,8 @@ typename StageQpIpm<NX, NW, NG>::Status StageQpIpm<NX, NW, NG>::Solve(const Qp& 
     // near the solution, so the last steps are almost full and the linear residuals vanish
     // with them (2.0 instead of 2.6 warm iterations); the cap keeps the slacks from
     // collapsing onto the bounds, where l / t overflows the Riccati blocks' pivot test.
-    const double tau = std::max(o.fraction_to_boundary, std::min(1.0 - mu, o.max_fraction_to_boundary));
+    const double floor = is_warm ? o.fraction_to_boundary : o.cold_fraction_to_boundary;
+    const double tau = std::max(floor, std::min(1.0 - mu, o.max_fraction_to_boundary));
     const double alpha = std::min(1.0, tau * MaxStep(cor_));
     if (!std::isfinite(alpha)) return finish(Status::kNonFinite);
     for (int k = 0; k < N; ++k) {

@@ -87,8 +87,13 @@ class StageQpIpm {
     int max_iter = 50;
     double tol_stationarity = 1e-6;
     double tol_feasibility = 1e-7;
-    double tol_complementarity = 1e-6;         // on the largest single product t_i l_i
-    double fraction_to_boundary = 0.995;       // tau_b's floor
+    double tol_complementarity = 1e-6;    // on the largest single product t_i l_i
+    double fraction_to_boundary = 0.995;  // tau_b's floor (warm solves)
+    // tau_b's floor on a cold solve, far from the solution (mu >> 1, so the floor is what
+    // applies): 0.995 there jammed a restart from standstill on the A10 net, one steer-rate
+    // box's multipliers swapping at a complementarity of ~0.3 for 400 iterations; 0.95
+    // solved it in 12 (docs/nmpc.md, "Real-time iteration solver").
+    double cold_fraction_to_boundary = 0.95;
     double max_fraction_to_boundary = 0.9999;  // tau_b's cap (see Solve)
     // Warm start: slacks t_i = max(a_i' z + b_i, warm_min_slack), multipliers
     // l_i = max(l_warm_i, warm_min_complementarity / t_i). Cold: Mehrotra's starting-point

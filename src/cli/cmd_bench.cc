@@ -95,14 +95,14 @@ struct Replay {
 };
 
 Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const SolverVariant& variant,
-                      const std::vector<teleop::NmpcProblem>& problems, std::ofstream* per_solve) {
+                      const std::vector<teleop::NmpcRecord>& problems, std::ofstream* per_solve) {
   cfg.solver = variant.solver;
   cfg.rti_active_set = variant.rti_active_set;
   const teleop::NmpcSolver solver = variant.solver;
   const std::string& solver_name = variant.name;
   teleop::NmpcStats st, cpu;  // cpu: the same statistics over thread CPU time
   int max_it = 0;
-  long qp_iterations = 0, qp_active_set = 0;
+  long qp_iterations = 0, qp_active_set = 0, cold_failures = 0;
   double eval_ms = 0, kkt_ms = 0;
   teleop::KktSolverStats kkt;
   bool riccati = false;
@@ -111,7 +111,9 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
     teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
     riccati = nmpc.uses_riccati_kkt();
     for (std::size_t i = 0; i < problems.size(); ++i) {
-      const teleop::NmpcProblem& p = problems[i];
+      const teleop::NmpcProblem& p = problems[i].problem;
+      const bool cold = i == 0 || problems[i].reset_before;
+      if (problems[i].reset_before) nmpc.ResetWarmStart();  // as the run did (a stop)
       const teleop::NmpcResult r = nmpc.Solve(p);
       if (per_solve->is_open())
         *per_solve << nlohmann::json{{"solver", solver_name},
@@ -122,6 +124,7 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
                                      {"qp_iterations", r.qp_iterations},
                                      {"qp_active_set", r.qp_active_set},
                                      {"cpu_ms", r.cpu_ms},
+                                     {"cold", cold},
                                      {"speed_mps", p.x0[vehicle::kSpeed]}}
                           .dump()
                    << '\n';
@@ -133,7 +136,10 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
       ++st.status_counts[static_cast<int>(r.status)];
       st.solve_ms.push_back(r.wall_ms);
       cpu.solve_ms.push_back(r.cpu_ms);
-      if (!teleop::IsUsable(r.status)) ++st.failures;
+      if (!teleop::IsUsable(r.status)) {
+        ++st.failures;
+        if (cold) ++cold_failures;
+      }
       max_it = std::max(max_it, r.iterations);
       eval_ms += r.eval_ms;
       kkt_ms += r.linear_solver_ms;
@@ -144,13 +150,21 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
     kkt.general_factorizations += k.general_factorizations;
     kkt.solves += k.solves;
   }
-  // The first solve of each repeat starts cold (initialisation; exempt from the deadline).
-  const auto max_warm = [&](const std::vector<double>& v) {
+  // The first solve of each repeat starts cold (initialisation; exempt from the deadline), and
+  // so does every one after a recorded reset (a restart from standstill).
+  const auto is_cold = [&](std::size_t i) {
+    const std::size_t p = i % problems.size();
+    return p == 0 || problems[p].reset_before;
+  };
+  const auto max_of = [&](const std::vector<double>& v, bool cold) {
     double m = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (i % problems.size() != 0) m = std::max(m, v[i]);
+      if (is_cold(i) == cold) m = std::max(m, v[i]);
     return m;
   };
+  const auto max_warm = [&](const std::vector<double>& v) { return max_of(v, false); };
+  long cold_solves = 0;
+  for (std::size_t i = 0; i < problems.size(); ++i) cold_solves += is_cold(i);
   nlohmann::json status;
   for (int s = 0; s < static_cast<int>(st.status_counts.size()); ++s)
     status[teleop::ToString(static_cast<teleop::SolveStatus>(s))] = st.status_counts[s];
@@ -173,6 +187,9 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
               {"cpu_max_warm_ms", max_warm(cpu.solve_ms)},
               {"first_ms", st.solve_ms.front()},
               {"cpu_first_ms", cpu.solve_ms.front()},
+              {"cold_solves", cold_solves},
+              {"cpu_max_cold_ms", max_of(cpu.solve_ms, true)},
+              {"cold_failures", cold_failures},
               {"mean_iterations", st.MeanIterations()},
               {"max_iterations", max_it},
               {"mean_qp_iterations", static_cast<double>(qp_iterations) / st.solves},
@@ -188,7 +205,7 @@ void RunBenchNmpc(const BenchNmpcOptions& o) {
   if (o.repeat < 1) throw InputError(kCmdLine, "--repeat", "must be >= 1");
   if (o.deadline_ms < 0) throw InputError(kCmdLine, "--deadline-ms", "must be >= 0");
   const std::vector<SolverVariant> solvers = ParseSolvers(o.solver);
-  const std::vector<teleop::NmpcProblem> problems = teleop::ReadNmpcProblems(o.problems);
+  const std::vector<teleop::NmpcRecord> problems = teleop::ReadNmpcRecords(o.problems);
   if (problems.empty()) throw InputError(o.problems, "", "no problems in file");
   teleop::NmpcConfig cfg;
   cfg.hessian = ParseHessian(o.hessian);

@@ -46,6 +46,23 @@ TEST(NmpcProblemJson, BadLinesNameTheField) {
               ThrowsMessage<InputError>(HasSubstr("line 5")));
 }
 
+// The "reset" mark (the solve after a warm-start reset starts cold) round-trips, is written
+// only when set (older files read as before), and must be a boolean.
+TEST(NmpcProblemJson, ResetMarkRoundTripsAndIsOptional) {
+  const NmpcProblem p = Cornering();
+  EXPECT_EQ(ToJsonLine(p).find("reset"), std::string::npos);
+  EXPECT_FALSE(NmpcRecordFromJsonLine(ToJsonLine(p)).reset_before);
+  const NmpcRecord r = NmpcRecordFromJsonLine(ToJsonLine(p, /*reset_before=*/true));
+  EXPECT_TRUE(r.reset_before);
+  EXPECT_EQ(r.problem.v_ref_mps, p.v_ref_mps);
+  EXPECT_THAT(
+      [] {
+        NmpcRecordFromJsonLine(
+            R"({"x0":[0,0,0,0,0,0,0,0,5],"target":[1,2,3],"v_ref":1,"mu_cons":0.9,"reset":1})", "p.jsonl", 7);
+      },
+      ThrowsMessage<InputError>(HasSubstr("line 7: reset")));
+}
+
 // A file of two records with a blank line between them: both read, in order; an error names
 // the file and the line number counted with the blank line.
 TEST(NmpcProblemJson, ReadsFilesAndNamesTheLine) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "teleop/nmpc.h"
+#include "teleop/nmpc_io.h"
 #include "tests/teleop/dense_qp.h"
 #include "tests/teleop/nmpc_test_util.h"
 
@@ -193,6 +194,28 @@ TEST(NmpcRti, ColdSolveConvergesWhereFullGaussNewtonStepsOscillate) {
 }
 
 // Failures are statuses: a target behind the car and NaN data, as with Ipopt.
+// A restart from standstill recorded on the A10 motorway net (scenarios/osm/a10kw.yaml, seed
+// 1, `run --record-nmpc`: the first solve after a stop, so cold; 1.0 m/s, target 2.6 m ahead
+// and 0.7 m left at 0.29 rad, steer 0.155 rad). With the warm floor 0.995 of the interior
+// point's fraction to the boundary, its first QP jammed (one steer-rate box's two multipliers
+// swapping at a complementarity of ~0.3, 50 iterations, then 400 when allowed: the run's one
+// failed rti update); with the cold floor 0.95 the cold solve converges in 5 SQP steps, 16
+// IPM iterations in all (measured), to Ipopt's optimum: every input within 1e-4 (as the tests
+// above).
+TEST(NmpcRti, ColdRestartFromStandstillOnTheA10NetConverges) {
+  const NmpcProblem prob = NmpcProblemFromJsonLine(
+      R"({"mu_cons":0.9,"target":[2.6478348440340795,0.6813674327008544,0.28999854505468026],)"
+      R"("v_ref":0.9390832705612557,"x0":[0.0741823876906013,0.05170714015409833,0.0,118.27789899078701,)"
+      R"(61.489863192431145,0.0,0.0,0.15535693940490308,1.0016344997288504]})");
+  const NmpcResult r = ColdRti(prob);
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_LE(r.iterations, 8);
+  EXPECT_LE(r.qp_iterations, 30);
+  const NmpcResult ref = IpoptOptimum(prob);
+  ASSERT_TRUE(IsUsable(ref.status));
+  EXPECT_LE(MaxInputError(r, ref), 1e-4);
+}
+
 TEST(NmpcRti, FailuresAreStatusesNotExceptions) {
   Nmpc nmpc(SingleTrackParams::Paper(), RtiConfig());
   EXPECT_EQ(nmpc.Solve(Straight(5.0, Pose2{-1.0, 0.0, 0.0}, 5.0)).status, SolveStatus::kInfeasible);
