@@ -58,6 +58,8 @@ void NmpcConfig::Validate() const {
   require(rti_warm_iterations >= 1, "rti_warm_iterations", "must be >= 1");
   require(rti_cold_max_iterations >= 1, "rti_cold_max_iterations", "must be >= 1");
   require(rti_step_tol > 0, "rti_step_tol", "must be > 0");
+  require(rti_acceptable_step_tol >= rti_step_tol, "rti_acceptable_step_tol", "must be >= rti_step_tol");
+  require(rti_acceptable_violation > 0, "rti_acceptable_violation", "must be > 0");
   require(min_target_ahead_m > 0, "min_target_ahead_m", "must be > 0");
   require(max_target_heading_deg > 0 && max_target_heading_deg < 90, "max_target_heading_deg",
           "must be in (0, 90)");

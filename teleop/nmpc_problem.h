@@ -106,6 +106,10 @@ struct NmpcConfig {
   int rti_warm_iterations = 1;
   int rti_cold_max_iterations = 30;
   double rti_step_tol = 1e-6;
+  // A cold solve that ends its iterations with a step below rti_acceptable_step_tol at a
+  // point within rti_acceptable_violation of every constraint is usable (kAcceptable).
+  double rti_acceptable_step_tol = 1e-3;
+  double rti_acceptable_violation = 1e-6;
   // Warm QPs first solved on the active set their warm start predicts (StageQpIpm::Solve,
   // "Predicted active set"), the interior point only where that fails.
   bool rti_active_set = true;

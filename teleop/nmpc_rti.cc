@@ -158,6 +158,16 @@ void NmpcRtiSolver::ScatterMultipliers(const Ipm::Solution& sol, NmpcWarmStart* 
     for (int i = 0; i < kNx; ++i) p->lambda[ly.RowNode(k, i)] = sol.y[k][i];
 }
 
+double NmpcRtiSolver::MaxViolation(const double* w) const {
+  const NmpcLayout& ly = ocp_->layout();
+  ocp_->Constraints(w, g_.data());
+  ocp_->Bounds(xl_.data(), xu_.data(), gl_.data(), gu_.data());
+  double viol = 0;
+  for (int r = 0; r < ly.m(); ++r) viol = std::max({viol, g_[r] - gu_[r], gl_[r] - g_[r]});
+  for (int i = 0; i < ly.n(); ++i) viol = std::max({viol, w[i] - xu_[i], xl_[i] - w[i]});
+  return viol;
+}
+
 double NmpcRtiSolver::Merit(const double* w, double nu) const {
   const NmpcLayout& ly = ocp_->layout();
   ocp_->Constraints(w, g_.data());
@@ -211,9 +221,16 @@ NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) 
       if (have_multipliers) GatherMultipliers(*point, &warm_);
       run.linearize_ms += MsSince(t0);
       const auto t1 = std::chrono::steady_clock::now();
-      const Ipm::Status st = ipm_.Solve(qp_, have_multipliers ? &warm_ : nullptr, opts_, &sol_);
-      run.qp_ms += MsSince(t1);
+      Ipm::Status st = ipm_.Solve(qp_, have_multipliers ? &warm_ : nullptr, opts_, &sol_);
       run.qp_iterations += sol_.iterations;
+      if (st == Ipm::Status::kIterationLimit && have_multipliers) {
+        // A warm start that jams (seen once in ~60 000 city updates: 50 iterations at a
+        // stuck complementarity) gets one cold retry, whose step rule is the cautious one.
+        st = ipm_.Solve(qp_, nullptr, opts_, &sol_);
+        run.qp_iterations += sol_.iterations;
+        ++run.qp_cold_retries;
+      }
+      run.qp_ms += MsSince(t1);
       run.qp_active_set += sol_.active_set ? 1 : 0;
       if (st != Ipm::Status::kConverged) {
         run.status = SolveStatus::kNumericalFailure;
@@ -248,8 +265,21 @@ NmpcRtiRun NmpcRtiSolver::Solve(NmpcWarmStart* point, bool warm, int max_steps) 
         return run;
       }
     }
-    run.status = warm ? SolveStatus::kAcceptable : SolveStatus::kIterationLimit;
-    run.reason = warm ? "rti: real-time iterate" : "rti: cold SQP iteration limit";
+    if (warm) {
+      run.status = SolveStatus::kAcceptable;
+      run.reason = "rti: real-time iterate";
+    } else if (run.step_norm <= ocp_->config().rti_acceptable_step_tol &&
+               MaxViolation(point->primal.data()) <= ocp_->config().rti_acceptable_violation) {
+      // Gauss-Newton SQP without the dynamics' curvature can circle the optimum at the 1e-4
+      // level where a bound and the ellipse meet (a restart from standstill at the steer
+      // limit in Adlershof: objective constant to 1e-5, defects 1e-9, steps 2e-5..6e-4 for
+      // 120 steps); that point is a plan as good as Ipopt's acceptable level.
+      run.status = SolveStatus::kAcceptable;
+      run.reason = "rti: cold SQP at the acceptable step tolerance";
+    } else {
+      run.status = SolveStatus::kIterationLimit;
+      run.reason = "rti: cold SQP iteration limit";
+    }
   } catch (const std::exception& e) {
     run.status = SolveStatus::kNumericalFailure;
     run.reason = std::string("exception: ") + e.what();

@@ -32,11 +32,13 @@
 //   Armijo step (halving, at least 1/32) on the L1 merit f + nu (||c_eq||_1 +
 //   sum max(0, g_ell - mu^2)), nu >= 1.5 max |QP multiplier| + 1.
 // Status: a cold solve is kConverged when ||d||_inf <= rti_step_tol within
-//   rti_cold_max_iterations steps, else kIterationLimit; a warm update (rti_warm_iterations
+//   rti_cold_max_iterations steps; kAcceptable if its last step was below
+//   rti_acceptable_step_tol at a point violating no constraint by more than
+//   rti_acceptable_violation; else kIterationLimit. A warm update (rti_warm_iterations
 //   steps) is kConverged if its last step met that tolerance, else kAcceptable (the RTI
 //   iterate). A QP that fails (IPM iteration limit, Riccati failure, non-finite values) is
 //   kNumericalFailure (the point keeps the previous steps' iterate; the caller
-//   discards it).
+//   discards it); a warm QP at the IPM's iteration limit is first re-solved once cold.
 #include <string>
 
 #include "teleop/nmpc_ocp.h"
@@ -52,6 +54,7 @@ struct NmpcRtiRun {
   int sqp_iterations = 0;
   int qp_iterations = 0;    // IPM iterations, all SQP steps
   int qp_active_set = 0;    // QPs solved on their predicted active set (no IPM iteration)
+  int qp_cold_retries = 0;  // warm QPs that hit the IPM's iteration limit and were re-solved cold
   double linearize_ms = 0;  // building the QPs (dynamics and ellipse Jacobians, gradient)
   double qp_ms = 0;         // in the IPM
   double step_norm = 0;     // ||d||_inf of the last step
@@ -78,6 +81,8 @@ class NmpcRtiSolver {
   Ipm::Options& ipm_options() { return opts_; }
 
  private:
+  // The largest violation of a constraint or bound at w (scaled NLP units).
+  double MaxViolation(const double* w) const;
   // L1 merit f + nu (constraint violation) and the Armijo step length along d (cold SQP).
   double Merit(const double* w, double nu) const;
   double MeritStep(const double* w, const double* d);

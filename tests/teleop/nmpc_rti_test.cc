@@ -216,6 +216,26 @@ TEST(NmpcRti, ColdRestartFromStandstillOnTheA10NetConverges) {
   EXPECT_LE(MaxInputError(r, ref), 1e-4);
 }
 
+// A restart from standstill at the steer limit recorded in Adlershof (adlershof_a.yaml, seed
+// 3; 1.0 m/s, steer -0.436 rad, target 2.5 m ahead and 1.15 m right at -0.59 rad): the cold
+// Gauss-Newton SQP circles the optimum (measured: objective 4.48500 +- 4e-5 from step 2 on,
+// defects <= 4e-9, steps 2e-5..6e-4, 120 steps without meeting rti_step_tol 1e-6), so it
+// ends at the acceptable tolerance: a usable plan, whose applied inputs u_0 are within 1e-3
+// of Ipopt's optimum (the steps' size) instead of a failed update and a safe stop.
+TEST(NmpcRti, ColdSqpCirclingTheOptimumEndsAcceptable) {
+  const NmpcProblem prob = NmpcProblemFromJsonLine(
+      R"({"mu_cons":0.9,"target":[2.5024763001799486,-1.153541462729642,-0.5853438205611234],)"
+      R"("v_ref":1.5115998914552327,"x0":[-0.22424029300318404,-0.148198059361177,0.0,-152.98667196310979,)"
+      R"(-99.68251864247956,0.0,0.0,-0.4355195796745957,1.0073578244850006]})");
+  const NmpcResult r = ColdRti(prob);
+  EXPECT_EQ(r.status, SolveStatus::kAcceptable) << r.reason;
+  EXPECT_EQ(r.iterations, RtiConfig().rti_cold_max_iterations);
+  const NmpcResult ref = IpoptOptimum(prob);
+  ASSERT_TRUE(IsUsable(ref.status));
+  EXPECT_NEAR(r.steer_rate_radps, ref.steer_rate_radps, 1e-3);
+  EXPECT_NEAR(r.accel_mps2, ref.accel_mps2, 1e-3);
+}
+
 TEST(NmpcRti, FailuresAreStatusesNotExceptions) {
   Nmpc nmpc(SingleTrackParams::Paper(), RtiConfig());
   EXPECT_EQ(nmpc.Solve(Straight(5.0, Pose2{-1.0, 0.0, 0.0}, 5.0)).status, SolveStatus::kInfeasible);
