@@ -8,7 +8,11 @@
 //   machine wall time includes waiting for a core, CPU time does not;
 //   time_s: where the wall time goes (RunResult.time: plant, sumo, control, nmpc, other) and
 //   the same as fractions of wall_s;
-//   nmpc (srpt): solves, mean/p50/p99/max solve time [ms], failures.
+//   nmpc (srpt): solves, mean/p50/p99/max solve time [ms], failures;
+//   traffic: SUMO's step and options as run, background vehicles after each traffic step
+//   (mean, min, max; halting = standing below 0.1 m/s, so a gridlock shows), SUMO's step,
+//   the vehicle read and the whole loop per traffic step [ms]; large_network_target: issue
+//   13's >= 20x real time (the loop) with >= 1,000 vehicles at every step.
 // Then it renders every image of the runs (sim::RenderResults) into --out (default: a
 // temporary directory, removed afterwards) and reports render_s against the 2 s target.
 // The machine's load average at start is printed too: figures taken under load are not
@@ -17,6 +21,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +43,10 @@ namespace teleopsim::cli {
 namespace {
 
 constexpr const char* kCmdLine = "command line";
+// Issue 13's speed target on large networks: at least this many background vehicles in the
+// network at every traffic step, and the loop (SUMO's load and warm-up excluded) this fast.
+constexpr long kLargeNetworkVehicles = 1000;
+constexpr double kLargeNetworkRtf = 20.0;
 
 struct BenchRunOptions {
   std::string scenario = "scenarios/paper_track.yaml";
@@ -131,7 +140,33 @@ void RunBenchRun(const BenchRunOptions& o) {
         t.traffic_steps > 0 ? sim::Round(static_cast<double>(t.vehicle_reads) / t.traffic_steps, 1) : 0.0;
     // The loop alone (SUMO's load and the warm-up left out): what a run costs per simulated second.
     const double loop_s = r.wall_s - t.start_s;
-    j["real_time_factor_loop"] = loop_s > 0 ? sim::Round(r.sim_s / loop_s, 1) : 0.0;
+    const double rtf_loop = loop_s > 0 ? r.sim_s / loop_s : 0.0;
+    j["real_time_factor_loop"] = sim::Round(rtf_loop, 1);
+    // The background traffic the loop carried: how much of it there was and whether it moved
+    // (a network full of standing vehicles is a gridlock, not traffic), and SUMO's step as run.
+    const double steps = static_cast<double>(std::max(1L, t.traffic_steps));
+    nlohmann::ordered_json options = nlohmann::ordered_json::array();
+    for (const auto& v : sc.sumo_config_options) options.push_back(v);
+    for (const auto& v : sc.sumo_options) options.push_back(v);
+    j["traffic"] = {
+        {"sumo_step_s", sc.sumo_step_s},
+        {"sumo_options", options},
+        {"traffic_steps", t.traffic_steps},
+        {"vehicles_mean", sim::Round(static_cast<double>(t.vehicle_reads) / steps, 1)},
+        {"vehicles_min", t.min_vehicles},
+        {"vehicles_max", t.max_vehicles},
+        {"halting_mean", sim::Round(static_cast<double>(t.halting_reads) / steps, 1)},
+        {"halting_fraction",
+         t.vehicle_reads > 0 ? sim::Round(static_cast<double>(t.halting_reads) / t.vehicle_reads, 3) : 0.0},
+        {"sumo_step_ms_per_step", R3(1e3 * t.sumo_step_s / steps)},
+        {"read_vehicles_ms_per_step", R3(1e3 * t.sumo_read_s / steps)},
+        {"loop_ms_per_step", R3(1e3 * loop_s / steps)}};
+    // Issue 13: with >= 1,000 vehicles in the network the loop runs >= 20x real time.
+    j["large_network_target"] = {
+        {"vehicles_min_at_least", kLargeNetworkVehicles},
+        {"real_time_factor_loop_at_least", kLargeNetworkRtf},
+        {"applies", t.min_vehicles >= kLargeNetworkVehicles},
+        {"meets_target", t.min_vehicles >= kLargeNetworkVehicles && rtf_loop >= kLargeNetworkRtf}};
     j["time_fraction"] = {{"plant", frac(t.plant_s)},
                           {"sumo", frac(t.sumo_s)},
                           {"control", frac(t.control_s)},

@@ -115,6 +115,8 @@ struct TimeBreakdown {
   double sumo_step_s = 0, sumo_read_s = 0, perception_s = 0, collision_s = 0;
   double start_s = 0;  // loading SUMO and the warm-up, before the loop (not in the parts above)
   long traffic_steps = 0, vehicle_reads = 0;  // mean vehicles in the network = reads / steps
+  long halting_reads = 0;                     // of vehicle_reads, standing (< 0.1 m/s)
+  long min_vehicles = 0, max_vehicles = 0;    // background vehicles after a traffic step
 };
 
 // The wiring, built once per run; the loop owns none of it.

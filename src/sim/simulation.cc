@@ -131,6 +131,9 @@ RunResult RunMode(const World& world, Mode mode, const RunOptions& options) {
     res.time.sumo_read_s = t.read_s;
     res.time.perception_s = t.perception_s;
     res.time.vehicle_reads = t.vehicle_reads;
+    res.time.halting_reads = t.halting_reads;
+    res.time.min_vehicles = t.min_vehicles;
+    res.time.max_vehicles = t.max_vehicles;
     res.time.start_s = start_s;
   }
   // Packets that entered the link (not lost in an outage) and packets delivered.

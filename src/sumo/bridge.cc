@@ -257,7 +257,13 @@ EgoStatus SumoBridge::Step() {
     const auto r0 = std::chrono::steady_clock::now();
     ReadVehicles();
     read_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-    vehicle_reads_ += static_cast<long>(vehicles_.size());
+    const auto n = static_cast<long>(vehicles_.size());
+    vehicle_reads_ += n;
+    min_vehicles_ = counted_ ? std::min(min_vehicles_, n) : n;
+    max_vehicles_ = counted_ ? std::max(max_vehicles_, n) : n;
+    counted_ = true;
+    constexpr double kHaltingSpeed = 0.1;  // [m/s] SUMO's threshold for "halting"
+    for (const auto& v : vehicles_) halting_reads_ += v.speed_mps < kHaltingSpeed;
     if (ego_in_sumo_ && config_.perception.enabled) {
       const auto t0 = std::chrono::steady_clock::now();
       street_ = perception_->Perceive(ego_cg_, ego_front_s_, vehicles_);

@@ -166,7 +166,9 @@ class SumoBridge final : public Traffic {
   // Wall time spent in StreetPerception::Perceive so far [s] (its share of Step; the
   // co-simulation benchmark reports it per step).
   double PerceptionSeconds() const { return perception_s_; }
-  Timing StepTiming() const override { return {step_s_, read_s_, perception_s_, vehicle_reads_}; }
+  Timing StepTiming() const override {
+    return {step_s_, read_s_, perception_s_, vehicle_reads_, halting_reads_, min_vehicles_, max_vehicles_};
+  }
   // Arc length of the ego's front bumper along the route centre line at the last MoveEgo.
   double EgoFrontS() const { return ego_front_s_; }
   const RouteCentreLine& CentreLine() const { return centre_line_; }
@@ -194,8 +196,10 @@ class SumoBridge final : public Traffic {
   teleop::StreetView street_;
   double perception_s_ = 0;
   double step_s_ = 0, read_s_ = 0;
-  long vehicle_reads_ = 0;
-  PlanarPose ego_cg_;  // the last pose given to MoveEgo
+  long vehicle_reads_ = 0, halting_reads_ = 0;
+  long min_vehicles_ = 0, max_vehicles_ = 0;
+  bool counted_ = false;  // min_vehicles_ / max_vehicles_ hold a step
+  PlanarPose ego_cg_;     // the last pose given to MoveEgo
   std::vector<BackgroundVehicle> vehicles_;
   std::unordered_map<std::string, Size> sizes_;  // vehicle sizes do not change: read once
   bool sim_failed_ = false;

@@ -52,6 +52,10 @@ class Traffic {
     double read_s = 0;        // reading every background vehicle's pose, speed and size
     double perception_s = 0;  // the street in the frame (sumo/perception.h)
     long vehicle_reads = 0;   // background vehicles read, summed over the steps
+    // Of those, standing (speed < 0.1 m/s, SUMO's "halting"): a network full of vehicles can
+    // be a gridlock, and a benchmark should say so.
+    long halting_reads = 0;
+    long min_vehicles = 0, max_vehicles = 0;  // fewest / most background vehicles after a step
   };
   virtual Timing StepTiming() const { return {}; }
 };

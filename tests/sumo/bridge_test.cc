@@ -79,6 +79,15 @@ TEST(BridgeTest, DrivesTenSecondsOnThePaperTrack) {
   EXPECT_DOUBLE_EQ(it->length_m, 4.5);
   EXPECT_DOUBLE_EQ(it->width_m, 1.8);
   EXPECT_DOUBLE_EQ(it->speed_mps, 0.0);
+  // The bench's traffic counts (bench run's "traffic"): the parked obstacle stands in every
+  // step (Start's and these 500), so each step has at least one halting vehicle; no vehicle
+  // leaves the track in 10 s, so the most after any step is the most seen here.
+  const Traffic::Timing timing = bridge.StepTiming();
+  EXPECT_GE(timing.halting_reads, steps + 1);
+  EXPECT_LT(timing.halting_reads, timing.vehicle_reads);  // the flows move
+  EXPECT_EQ(timing.max_vehicles, max_vehicles);
+  EXPECT_GE(timing.min_vehicles, 1);
+  EXPECT_LE(timing.min_vehicles * (steps + 1), timing.vehicle_reads);
   // Side-road traffic at J1 yields to the ego: x_J1_LR.0 (departed at t = 0 on the side road
   // north of J1) waits at the stop line while the ego is in the junction, and moves off once
   // the ego has passed (2 s more, front bumper ~11 m beyond the junction centre).
