@@ -1,7 +1,7 @@
 # Closed-loop regression bounds (docs/regression.md). Written by tools/rebaseline; the
 # numbers are measurements, do not edit them by hand: change the code or the scenario, then
 # re-baseline deliberately and commit this file with the reason.
-# Last re-baselined 2026-12-18 05:50 UTC at commit 750efd6.
+# Last re-baselined 2026-12-18 08:31 UTC at commit 348aeba.
 margin:
   factor: 1.25
   offset_m: 0.01
@@ -623,6 +623,21 @@ runs:
     measured_rms_m: {J1: 0.0611, J2: 0.0887, J3: 0.0321, J4: 0.0327, J5: 0.0618, J6: 0.5863, overall: 0.1427}
     max_rms_m: {J1: 0.087, J2: 0.121, J3: 0.051, J4: 0.051, J5: 0.088, J6: 0.743, overall: 0.189}
     min_speed_ratio: {J1: 0.1103, J2: 0.1283, J3: 0.0, J4: 0.0, J5: 0.1096, J6: 0.0203}
+  - key: city_adlershof_a_srpt_rti_s3
+    scenario: scenarios/osm/adlershof_a.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 3
+    srpt_solver: rti
+    check_rms: true
+    reason: >
+      issue 16: srpt with the RTI solver in the DRT district, seed 3: 2 913 updates below
+      the low-speed threshold, so many restarts from standstill (cold solves), one at the
+      steer limit where the cold Gauss-Newton SQP circles the optimum (docs/nmpc.md).
+    outcome: finished
+    measured_rms_m: {J1: 0.0611, J2: 0.0887, J3: 0.0305, J4: 0.0327, J5: 0.062, J6: 0.5976, overall: 0.1453}
+    max_rms_m: {J1: 0.087, J2: 0.121, J3: 0.049, J4: 0.051, J5: 0.088, J6: 0.757, overall: 0.192}
+    min_speed_ratio: {J1: 0.1103, J2: 0.1283, J3: 0.0, J4: 0.0, J5: 0.1096, J6: 0.0205}
   - key: city_adlershof_a_delayed
     scenario: scenarios/osm/adlershof_a.yaml
     mode: delayed
@@ -869,6 +884,21 @@ runs:
     measured_rms_m: {J1: 0.0327, J2: 0.0296, J3: 0.0867, overall: 0.0441}
     max_rms_m: {J1: 0.051, J2: 0.047, J3: 0.119, overall: 0.066}
     min_speed_ratio: {J1: 0.2769, J2: 0.0, J3: 0.1152}
+  - key: city_a10kw_srpt_rti
+    scenario: scenarios/osm/a10kw.yaml
+    mode: srpt
+    speed_kmh: null
+    seed: 1
+    srpt_solver: rti
+    check_rms: true
+    reason: >
+      issue 16: srpt with the RTI solver on the A10KW motorway junction: restarts from
+      standstill behind the signals, one of which jammed the interior point's first cold QP
+      at the warm step rule (docs/nmpc.md).
+    outcome: finished
+    measured_rms_m: {J1: 0.0327, J2: 0.0296, J3: 0.0874, overall: 0.0443}
+    max_rms_m: {J1: 0.051, J2: 0.047, J3: 0.12, overall: 0.066}
+    min_speed_ratio: {J1: 0.2769, J2: 0.0, J3: 0.1156}
   - key: city_a10kw_srpt_s2
     scenario: scenarios/osm/a10kw.yaml
     mode: srpt

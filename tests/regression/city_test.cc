@@ -105,5 +105,24 @@ TEST(CityA10kw, Smith) { ExpectMode("a10kw", "smith"); }
 TEST(CityA10kw, Srpt) { ExpectMode("a10kw", "srpt"); }
 TEST(CityA10kw, DelayedAsMeasured) { ExpectAsMeasured(Key("a10kw", "delayed", 1)); }
 
+// Issue 16: srpt with the real-time-iteration solver where the restarts from standstill are
+// (docs/nmpc.md, "Real-time iteration solver"): the A10KW run, whose one failed update was a
+// cold QP jammed at the warm step rule (0.995 of the boundary), and Adlershof seed 3 (2 913
+// low-speed updates), whose 5 failed updates and 4 safe stops were cold Gauss-Newton SQP
+// solves circling the optimum at the steer limit and one warm QP at the IPM's iteration
+// limit. Measured since: both finish, nobody touched, every update usable (Ipopt's own runs
+// on these keys: 0 and 0 failed updates; on Adlershof seeds 1-2 it has 2 and 4, rti 0).
+TEST(CityRti, RestartsFromStandstillWithoutAFailedUpdate) {
+  for (const char* key : {"city_a10kw_srpt_rti", "city_adlershof_a_srpt_rti_s3"}) {
+    ExpectAsMeasured(key);
+    const RunDigest& d = GetRun(B(), key);
+    EXPECT_EQ(d.outcome, "finished") << key;
+    EXPECT_EQ(d.collisions, 0) << key;
+    EXPECT_EQ(d.nmpc_failures, 0) << key;
+    EXPECT_EQ(d.nmpc_safe_stops, 0) << key;
+    EXPECT_GT(d.nmpc_low_speed_updates, 2000) << key;  // the restarts are there
+  }
+}
+
 }  // namespace
 }  // namespace teleopsim::regression
