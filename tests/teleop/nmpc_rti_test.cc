@@ -137,16 +137,22 @@ TEST(NmpcRti, OneStepEqualsTheDenseSqpStep) {
   }
 }
 
-// Ipopt's optimum (tol 1e-9, the default Euler-exact Hessian) of three problems (straight,
-// the 1 m lateral target at the steer-rate limit, the low-friction target where the ellipse
-// binds) and the RTI's: both a cold RTI solve (SQP to rti_step_tol) and 40 single RTI steps
+// Ipopt's optimum (tol 1e-9, the default Euler-exact Hessian) of five problems (straight,
+// the 1 m lateral target at the steer-rate limit, cornering, the low-friction target where
+// the ellipse binds, and one recorded on the paper track: update 1503 of a default srpt run,
+// `run --record-nmpc`, the sharpest target of the run, 1.3 m right at -0.39 rad in 5.4 m)
+// and the RTI's: both a cold RTI solve (SQP to rti_step_tol) and 40 single RTI steps
 // with warm-started multipliers from the rollout on the fixed problem reach it, every input
 // of the horizon within 1e-4 (rad/s, m/s^2). Gauss-Newton SQP converges linearly to the
 // same KKT point; Ipopt's interior point leaves active bounds ~1e-6 inside.
 TEST(NmpcRti, RepeatedStepsConvergeToIpoptsOptimum) {
-  const NmpcProblem problems[] = {Straight(5.56, Pose2{5.56, 0.0, 0.0}, 5.56),
-                                  Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56), testing_problems::Cornering(),
-                                  Straight(8.0, Pose2{8.8, 0.5, 2 * std::atan(0.5 / 8.8)}, 8.0, 0.25)};
+  const NmpcProblem problems[] = {
+      Straight(5.56, Pose2{5.56, 0.0, 0.0}, 5.56), Straight(5.56, Pose2{6.0, 1.0, 0.0}, 5.56),
+      testing_problems::Cornering(), Straight(8.0, Pose2{8.8, 0.5, 2 * std::atan(0.5 / 8.8)}, 8.0, 0.25),
+      NmpcProblemFromJsonLine(R"({"mu_cons":0.9,"target":[5.376621447477546,-1.3042604683002237,)"
+                              R"(-0.39176663392563493],"v_ref":5.555555555555555,"x0":[-0.07558077653507647,)"
+                              R"(-0.31897586525128885,0.0,-1045.9421985651716,-1049.653676488537,0.0,0.0,)"
+                              R"(-0.172779884518254,5.555223209224552]})")};
   for (const NmpcProblem& prob : problems) {
     const NmpcResult ref = IpoptOptimum(prob);
     ASSERT_EQ(ref.status, SolveStatus::kConverged) << ref.reason;
