@@ -270,7 +270,10 @@ void AddBenchCommand(CLI::App& app) {
       "Replay recorded NMPC problems (JSON lines from a srpt run) through one warm-started\n"
       "NMPC and print solve time mean/p50/p99/max [ms], iterations and failures as JSON.\n"
       "Run on one idle core for meaningful times: taskset -c 1 teleopsim bench nmpc ...");
-  nmpc->add_option("--problems", o->problems, "JSON-lines file of NmpcProblem records")->required();
+  nmpc->add_option("--problems", o->problems,
+                   "JSON-lines file of NmpcProblem records (run --record-nmpc); a record marked \"reset\" is "
+                   "solved cold, as in the run")
+      ->required();
   nmpc->add_option("--hessian", o->hessian,
                    "Hessian: gauss-newton, gn-kinematic, euler-exact (default), limited-memory");
   nmpc->add_option("--per-solve", o->per_solve,
