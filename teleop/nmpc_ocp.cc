@@ -51,15 +51,43 @@ using AdEllipse = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
 
 // Squared friction utilisation of both axles (without the slack), eq. (constraints):
 // ((zeta_A C_A alpha_A)^2 + Fx_A^2) / (m_A g)^2.
+// The normalised force components v = (lat_F, lon_F, lat_R, lon_R) of both axles from the
+// tyre terms; util_A = |v_A|^2.
+template <class T>
+void EllipseComponents(const vehicle::SingleTrackParams& p, const vehicle::SingleTrackTyreTerms<T>& t, T* v) {
+  const double nf = 1.0 / (p.mF() * p.g), nr = 1.0 / (p.mR() * p.g);
+  v[0] = t.zeta_F * p.C_alpha_f * t.alpha_F * nf;
+  v[1] = t.Fx_F * nf;
+  v[2] = t.zeta_R * p.C_alpha_r * t.alpha_R * nr;
+  v[3] = t.Fx_R * nr;
+}
+
 template <class T>
 void Utilisation(const vehicle::SingleTrackParams& p, double mu_cons, const T& beta, const T& r,
                  const T& delta, const T& V, const T& a, T* util) {
   const vehicle::SingleTrackTyreTerms<T> t = vehicle::SingleTrackTyres<T>(p, mu_cons, beta, r, delta, V, a);
-  const double nf = 1.0 / (p.mF() * p.g), nr = 1.0 / (p.mR() * p.g);
-  const T lat_f = t.zeta_F * p.C_alpha_f * t.alpha_F * nf, lon_f = t.Fx_F * nf;
-  const T lat_r = t.zeta_R * p.C_alpha_r * t.alpha_R * nr, lon_r = t.Fx_R * nr;
-  util[L::kFront] = lat_f * lat_f + lon_f * lon_f;
-  util[L::kRear] = lat_r * lat_r + lon_r * lon_r;
+  T v[4];
+  EllipseComponents<T>(p, t, v);
+  util[L::kFront] = v[0] * v[0] + v[1] * v[1];
+  util[L::kRear] = v[2] * v[2] + v[3] * v[3];
+}
+
+// EllipseJacobian's outputs from AutoDiff tyre terms t whose derivative direction of
+// NmpcOcp::kEllipseDeps[d] is dir(d): util, its gradient (2 x 5) and, if not null, the
+// components' gradients (4 x 5).
+template <class T, class Dir>
+void EllipseOutputs(const vehicle::SingleTrackParams& p, const vehicle::SingleTrackTyreTerms<T>& t,
+                    const Dir& dir, double* util, double* jac, double* component_jac) {
+  T v[4];
+  EllipseComponents<T>(p, t, v);
+  for (int a = 0; a < L::kAxles; ++a) {
+    const T u = v[2 * a] * v[2 * a] + v[2 * a + 1] * v[2 * a + 1];
+    util[a] = u.value();
+    for (int d = 0; d < 5; ++d) jac[a * 5 + d] = u.derivatives()[dir(d)];
+  }
+  if (component_jac != nullptr)
+    for (int q = 0; q < 4; ++q)
+      for (int d = 0; d < 5; ++d) component_jac[q * 5 + d] = v[q].derivatives()[dir(d)];
 }
 
 }  // namespace
@@ -121,18 +149,8 @@ void NmpcOcp::IntervalJacobian(const double* z, double* out, double* jac, double
         p_, prob_.mu_cons, x[kBeta], x[kYawRate], x[kDelta], x[kSpeed], u[kAccel]);
     vehicle::SingleTrack9DerivativeGivenTyres<AdInterval>(p_, x, u, t, k1);
     k1_given = k1;
-    const double nf = 1.0 / (p_.mF() * p_.g), nr = 1.0 / (p_.mR() * p_.g);
-    const AdInterval comp[4] = {AdInterval(t.zeta_F * p_.C_alpha_f * t.alpha_F * nf), AdInterval(t.Fx_F * nf),
-                                AdInterval(t.zeta_R * p_.C_alpha_r * t.alpha_R * nr),
-                                AdInterval(t.Fx_R * nr)};
-    for (int a = 0; a < L::kAxles; ++a) {
-      const AdInterval v = comp[2 * a] * comp[2 * a] + comp[2 * a + 1] * comp[2 * a + 1];
-      util[a] = v.value();
-      for (int d = 0; d < 5; ++d) ellipse_jac[a * 5 + d] = v.derivatives()[AdDir(kEllipseDeps[d])];
-    }
-    if (component_jac != nullptr)
-      for (int q = 0; q < 4; ++q)
-        for (int d = 0; d < 5; ++d) component_jac[q * 5 + d] = comp[q].derivatives()[AdDir(kEllipseDeps[d])];
+    EllipseOutputs(
+        p_, t, [](int d) { return AdDir(kEllipseDeps[d]); }, util, ellipse_jac, component_jac);
   }
   for (int s = 0; s < c_.rk4_substeps; ++s) {
     vehicle::single_track_detail::Rk4<kNx>(f, x, h_, xn, s == 0 ? k1_given : nullptr);
@@ -266,20 +284,10 @@ void NmpcOcp::EllipseJacobian(const double* z, double* util, double* jac, double
     in[d].derivatives().setZero();
     in[d].derivatives()[d] = 1.0;
   }
-  // As Utilisation, keeping the four normalised force components.
   const vehicle::SingleTrackTyreTerms<AdEllipse> t =
       vehicle::SingleTrackTyres<AdEllipse>(p_, prob_.mu_cons, in[0], in[1], in[2], in[3], in[4]);
-  const double nf = 1.0 / (p_.mF() * p_.g), nr = 1.0 / (p_.mR() * p_.g);
-  const AdEllipse comp[4] = {AdEllipse(t.zeta_F * p_.C_alpha_f * t.alpha_F * nf), AdEllipse(t.Fx_F * nf),
-                             AdEllipse(t.zeta_R * p_.C_alpha_r * t.alpha_R * nr), AdEllipse(t.Fx_R * nr)};
-  for (int a = 0; a < L::kAxles; ++a) {
-    const AdEllipse u = comp[2 * a] * comp[2 * a] + comp[2 * a + 1] * comp[2 * a + 1];
-    util[a] = u.value();
-    for (int d = 0; d < 5; ++d) jac[a * 5 + d] = u.derivatives()[d];
-  }
-  if (component_jac != nullptr)
-    for (int q = 0; q < 4; ++q)
-      for (int d = 0; d < 5; ++d) component_jac[q * 5 + d] = comp[q].derivatives()[d];
+  EllipseOutputs(
+      p_, t, [](int d) { return d; }, util, jac, component_jac);
 }
 
 // ------------------------------------------------------------------------------------------

@@ -107,12 +107,18 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
   teleop::KktSolverStats kkt;
   bool riccati = false;
   Replay out;
+  // The first solve of each repeat starts cold (initialisation; exempt from the deadline), and
+  // so does every one after a recorded reset (a restart from standstill).
+  const auto is_cold = [&](std::size_t i) {  // i: index over all repeats
+    const std::size_t p = i % problems.size();
+    return p == 0 || problems[p].reset_before;
+  };
   for (int rep = 0; rep < o.repeat; ++rep) {
     teleop::Nmpc nmpc(vehicle::SingleTrackParams::Paper(), cfg);  // cold start per repeat
     riccati = nmpc.uses_riccati_kkt();
     for (std::size_t i = 0; i < problems.size(); ++i) {
       const teleop::NmpcProblem& p = problems[i].problem;
-      const bool cold = i == 0 || problems[i].reset_before;
+      const bool cold = is_cold(i);
       if (problems[i].reset_before) nmpc.ResetWarmStart();  // as the run did (a stop)
       const teleop::NmpcResult r = nmpc.Solve(p);
       if (per_solve->is_open())
@@ -150,12 +156,6 @@ Replay ReplayProblems(const BenchNmpcOptions& o, teleop::NmpcConfig cfg, const S
     kkt.general_factorizations += k.general_factorizations;
     kkt.solves += k.solves;
   }
-  // The first solve of each repeat starts cold (initialisation; exempt from the deadline), and
-  // so does every one after a recorded reset (a restart from standstill).
-  const auto is_cold = [&](std::size_t i) {
-    const std::size_t p = i % problems.size();
-    return p == 0 || problems[p].reset_before;
-  };
   const auto max_of = [&](const std::vector<double>& v, bool cold) {
     double m = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
